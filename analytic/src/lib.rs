@@ -1,0 +1,49 @@
+//! # helistab-analytic
+//!
+//! Exact quasi-static statics of a nose-wheel tricycle helicopter standing on a moving helideck, after the
+//! UK CAA research paper "Helicopter Operations to Moving Offshore Helidecks, Part A: Modelling the on-deck
+//! helicopter Reserve Of Stability (ROS)" (sections 3, 4 and 6).
+//!
+//! This crate knows nothing of files, of rapier or of Rerun: it takes a [`Geometry`] and a [`LoadState`] and
+//! returns numbers. Everything is SI.
+//!
+//! ## Frame (one convention for the whole crate)
+//! Every vector is expressed in the **helicopter body frame** `body`: origin at the nose-wheel contact point N,
+//! x aft along the centreline, y to starboard, z up, normal to the deck (right-handed). While the helicopter
+//! stands on its wheels this frame is the deck frame translated to N and turned by the helicopter's heading, so
+//! "deck plane" means the body x–y plane. Names carry the frame: `f_specific_body`, `p_cog_body`.
+//!
+//! The paper's own frame has z down; its printed factors are not transcribed here. Every factor is derived from
+//! `r × F` about the axis in question (see [`tipping`]) and the property tests prove the three ways of computing
+//! the tipping ROS agree.
+//!
+//! ## Modules
+//! | module | holds |
+//! |---|---|
+//! | [`geometry`] | wheel contact points, CoG, FR/LY/L/CGX/CGY/CGZ, the tipping axes |
+//! | [`loads`] | specific force, external point forces, pure moments |
+//! | [`kinematics`] | specific force and rigid-body inertial moment from deck motion |
+//! | [`reactions`] | normal reactions at N, P, S |
+//! | [`motion_severity`] | MMS, a_h, a_z, θ_h (Eq. 2), orientation factor (Eq. 5) and f_grav (Eq. 8) |
+//! | [`tipping`] | tipping ROS about NS, NP, PS three independent ways (Eq. 1, 9, 16) |
+//! | [`references`] | closed-form reference solutions used by the tests of every crate |
+
+pub mod error;
+pub mod geometry;
+pub mod kinematics;
+pub mod loads;
+pub mod motion_severity;
+pub mod reactions;
+pub mod references;
+pub mod tipping;
+
+pub use error::{GeometryError, StateError};
+pub use geometry::{Geometry, Wheel};
+pub use kinematics::{DeckKinematics, Fidelity};
+pub use loads::{LoadState, PointForce};
+pub use motion_severity::MotionSeverity;
+pub use reactions::Reactions;
+pub use tipping::{TipAxis, TipRos, TipTerms};
+
+/// Standard gravity, m/s².
+pub const STANDARD_GRAVITY: f64 = 9.80665;

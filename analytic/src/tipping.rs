@@ -1,0 +1,191 @@
+//! Tipping Reserve of Stability about the axes N–S, N–P (roll-over) and P–S (nose lift), section 4.1 and 6.
+//!
+//! ROS = 1 − (−M_D)/M_R (Eq. 1). For an axis through wheels A, B with lifting wheel C, let n be the in-plane unit
+//! normal to A–B pointing at C, and e = z × n the axis direction (a positive moment about e presses C down). Then
+//! - the restoring moment is that of the deck-normal part of the weight/inertia force m·f:
+//!   M_R = e·(r_AG × m·f_z·z) = m·a_z·d_G, with d_G = n·r_AG the CoG's distance from the axis;
+//! - the destabilising moment M_D (signed: negative destabilises) is e·(Σ r × F + Σ M) of everything else: the
+//!   in-plane part m·a_h at the CoG, every point force, every pure moment.
+//!
+//! Three independent ways are implemented and the property tests hold them to 1e-12:
+//! - [`ros_direct`]: Eq. (1), the moment sums about the axis;
+//! - [`ros_terms`]: Eq. (9), the sum 1 + motion + Σ force terms + Σ moment terms, the motion term built from MMS,
+//!   O_f and f_grav of Eq. (7) and each force term as −F·f_i·f_grav/(m·a_z), with the factors derived from r × F:
+//!   f_i = −(e × r_Ai)/CGZ, f_m = −e/CGZ. For NS on the symmetric tricycle (e = (FR, LY, 0)/L):
+//!   f_i = (−CFZ/CGZ·LY/L, CFZ/CGZ·FR/L, (CFX·LY − CFY·FR)/(L·CGZ)), f_m = −(FR/L, LY/L, 0)/CGZ. The third row of
+//!   the printed f_i is a misprint and the signs of the first rows belong to the paper's own frame;
+//! - [`ros_from_reactions`]: Eq. (16) and its P–S analogue, ROS = F_RC·d_C / (m·a_z·d_G). For the symmetric
+//!   tricycle this is 2/(CGX/FR − CGY/LY)·F_RP/(m·a_z) for NS, 2/(CGX/FR + CGY/LY)·F_RS/(m·a_z) for NP and
+//!   FR/(FR − CGX)·F_RN/(m·a_z) for PS.
+
+use crate::error::StateError;
+use crate::geometry::{AxisGeometry, Geometry, Wheel};
+use crate::loads::LoadState;
+use crate::motion_severity::{f_grav, orientation_factor, MotionSeverity};
+use crate::reactions::Reactions;
+use nalgebra::Vector3;
+
+/// A tipping axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum TipAxis {
+    /// Roll-over to starboard about N–S: P lifts.
+    NS,
+    /// Roll-over to port about N–P: S lifts.
+    NP,
+    /// Nose lift about P–S: N lifts.
+    PS,
+}
+
+impl TipAxis {
+    pub const ALL: [TipAxis; 3] = [TipAxis::NS, TipAxis::NP, TipAxis::PS];
+
+    /// The two wheels the axis runs through.
+    pub fn pivots(self) -> (Wheel, Wheel) {
+        match self {
+            TipAxis::NS => (Wheel::N, Wheel::S),
+            TipAxis::NP => (Wheel::N, Wheel::P),
+            TipAxis::PS => (Wheel::P, Wheel::S),
+        }
+    }
+
+    /// The wheel that lifts when the helicopter tips about this axis.
+    pub fn lifting_wheel(self) -> Wheel {
+        match self {
+            TipAxis::NS => Wheel::P,
+            TipAxis::NP => Wheel::S,
+            TipAxis::PS => Wheel::N,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TipAxis::NS => "NS",
+            TipAxis::NP => "NP",
+            TipAxis::PS => "PS",
+        }
+    }
+
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Tipping ROS about the three axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TipRos {
+    /// Indexed by [`TipAxis::index`]: NS, NP, PS.
+    pub ros: [f64; 3],
+}
+
+impl TipRos {
+    pub fn get(&self, axis: TipAxis) -> f64 {
+        self.ros[axis.index()]
+    }
+}
+
+/// Eq. (1) by direct moment sums about the axis.
+pub fn ros_direct(geometry: &Geometry, load: &LoadState, axis: TipAxis) -> Result<f64, StateError> {
+    load.validate()?;
+    Ok(ros_direct_unchecked(&geometry.axis(axis), geometry, load))
+}
+
+/// Eq. (1) about all three axes.
+pub fn ros_all(geometry: &Geometry, load: &LoadState) -> Result<TipRos, StateError> {
+    load.validate()?;
+    let mut out = TipRos::default();
+    for axis in TipAxis::ALL {
+        out.ros[axis.index()] = ros_direct_unchecked(&geometry.axis(axis), geometry, load);
+    }
+    Ok(out)
+}
+
+fn ros_direct_unchecked(ax: &AxisGeometry, geometry: &Geometry, load: &LoadState) -> f64 {
+    let m_r = load.mass * load.a_z() * ax.d_cog;
+    // Everything but the deck-normal part of m·f: subtract that part's moment from the total.
+    let m_total = load.moment_about(geometry, &ax.p_on_axis_body);
+    let r_ag = geometry.p_cog_body() - ax.p_on_axis_body;
+    let normal_part = r_ag.cross(&Vector3::new(0.0, 0.0, load.mass * load.f_specific_body.z));
+    let m_d = ax.e_body.dot(&(m_total - normal_part));
+    1.0 - (-m_d) / m_r
+}
+
+/// The per-term breakdown of Eq. (9): ROS = 1 + motion + Σ forces + Σ moments.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TipTerms {
+    /// −MMS·O_f·f_grav (Eq. 7).
+    pub motion: f64,
+    /// Σ of the force terms.
+    pub forces_total: f64,
+    /// Σ of the moment terms.
+    pub moments_total: f64,
+}
+
+impl TipTerms {
+    /// 1 + every term.
+    pub fn ros(&self) -> f64 {
+        1.0 + self.motion + self.forces_total + self.moments_total
+    }
+}
+
+/// Eq. (9), term by term. `force_terms[i]` receives the term of `load.forces[i]` and `moment_terms[j]` that of
+/// `load.moments_body[j]`, when the slices are long enough (pass empty slices to get the totals only).
+pub fn ros_terms(
+    geometry: &Geometry,
+    load: &LoadState,
+    axis: TipAxis,
+    force_terms: &mut [f64],
+    moment_terms: &mut [f64],
+) -> Result<TipTerms, StateError> {
+    load.validate()?;
+    let ax = geometry.axis(axis);
+    let sev = MotionSeverity::from_specific_force(&load.f_specific_body);
+    let fg = f_grav(geometry, axis);
+    let cgz = geometry.cgz();
+    let weight = load.mass * sev.a_z;
+    let motion = -sev.mms * orientation_factor(geometry, axis, sev.theta_h) * fg;
+    let mut forces_total = 0.0;
+    for (i, f) in load.forces.iter().enumerate() {
+        let f_i = -ax.e_body.cross(&(f.p_body - ax.p_on_axis_body)) / cgz;
+        let term = -f.force_body.dot(&f_i) / weight * fg;
+        if let Some(slot) = force_terms.get_mut(i) {
+            *slot = term;
+        }
+        forces_total += term;
+    }
+    let f_m = -ax.e_body / cgz;
+    let mut moments_total = 0.0;
+    for (j, m) in load.moments_body.iter().enumerate() {
+        let term = -m.dot(&f_m) / weight * fg;
+        if let Some(slot) = moment_terms.get_mut(j) {
+            *slot = term;
+        }
+        moments_total += term;
+    }
+    Ok(TipTerms {
+        motion,
+        forces_total,
+        moments_total,
+    })
+}
+
+/// Eq. (16) and its P–S analogue: ROS from the normal reaction of the lifting wheel, F_RC·d_C / (m·a_z·d_G).
+///
+/// Exact whenever the reactions are in equilibrium with the loads, because the lifting wheel's reaction is the
+/// only deck force with a moment about the axis. `a_z` is the deck-normal specific force (m/s²) the caller
+/// trusts: the modelled one for trial analysis, as in the paper.
+pub fn ros_from_reactions(
+    geometry: &Geometry,
+    reactions: &Reactions,
+    mass: f64,
+    a_z: f64,
+    axis: TipAxis,
+) -> Result<f64, StateError> {
+    if !(mass.is_finite() && mass > 0.0) {
+        return Err(StateError::Mass { mass });
+    }
+    if !(a_z > 0.0) {
+        return Err(StateError::NoNormalLoad { a_z });
+    }
+    let ax = geometry.axis(axis);
+    Ok(reactions.get(axis.lifting_wheel()) * ax.d_lifting_wheel / (mass * a_z * ax.d_cog))
+}

@@ -1,0 +1,311 @@
+//! Loading a helicopter type from a standard URDF.
+//!
+//! ## The rules (documented in the README; no custom tags)
+//! 1. Frames: the URDF follows REP-103 (x forward, y left, z up) with the helicopter standing level. The loader
+//!    turns it into the body frame: `body = Rz(π)·(urdf − N_urdf)`.
+//! 2. The root link (the one link that is no joint's child) is the fuselage. Every joint must be `fixed`; joints are
+//!    evaluated at their `<origin>`.
+//! 3. Mass properties are those of all links together (each `<inertial>` moved to the CoG by the parallel-axis
+//!    theorem). The fuselage must have a positive mass (urdf-rs reads a missing `<inertial>` as mass 0, which is
+//!    rejected); no link may have a negative mass; every link with mass needs a positive-definite inertia, and the
+//!    total inertia about the CoG must be positive definite.
+//! 4. **Wheels** are the links whose collision geometry is made only of spheres (one or more `<collision>`, all
+//!    `<sphere>`). There must be exactly three. Each contact point is the lowest point of its sphere; the three must
+//!    lie in one horizontal plane (within 1 mm), the deck. The nose wheel N is the one farthest forward; of the
+//!    other two, the port wheel P is the one on the left (+y_urdf), the starboard wheel S the other.
+//!
+//! urdf-rs 0.10 silently accepts joints to missing links and drops unknown elements, so the structure is checked
+//! here: every error names the file, the element and the value.
+
+use crate::error::ModelError;
+use crate::helicopter::{HelicopterModel, VisualBox, WheelDef};
+use helistab_analytic::{Geometry, Wheel};
+use nalgebra::{
+    Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector2, Vector3,
+};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// Contact points closer than this to a common plane count as coplanar, m.
+const COPLANAR_TOLERANCE_M: f64 = 1e-3;
+
+/// Loads and validates a helicopter type from a URDF file.
+pub fn load_urdf(path: &Path) -> Result<HelicopterModel, ModelError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    let robot = urdf_rs::read_from_string(&text).map_err(|e| ModelError::Parse {
+        file: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    from_robot(path, &robot)
+}
+
+fn pose_to_iso(pose: &urdf_rs::Pose) -> Isometry3<f64> {
+    let [x, y, z] = pose.xyz.0;
+    let [r, p, yaw] = pose.rpy.0;
+    // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z: R = Rz(yaw)·Ry(p)·Rx(r).
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_euler_angles(r, p, yaw),
+    )
+}
+
+fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, ModelError> {
+    let err = |element: String, message: String| ModelError::invalid(path, element, message);
+    if robot.links.is_empty() {
+        return Err(err("<robot>".into(), "no <link> elements".into()));
+    }
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    for (i, link) in robot.links.iter().enumerate() {
+        if index.insert(link.name.as_str(), i).is_some() {
+            return Err(err(
+                format!("link \"{}\"", link.name),
+                "duplicate link name".into(),
+            ));
+        }
+    }
+    // Structure: joints to existing links, fixed only, a single root.
+    let mut parent_of: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
+    for joint in &robot.joints {
+        for (role, link) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
+            if !index.contains_key(link.as_str()) {
+                return Err(err(
+                    format!("joint \"{}\" <{role} link>", joint.name),
+                    format!("link \"{link}\" does not exist"),
+                ));
+            }
+        }
+        if joint.joint_type != urdf_rs::JointType::Fixed {
+            return Err(err(
+                format!("joint \"{}\" type", joint.name),
+                format!(
+                    "\"{:?}\" is not supported (only fixed joints)",
+                    joint.joint_type
+                )
+                .to_lowercase(),
+            ));
+        }
+        if parent_of.insert(joint.child.link.as_str(), joint).is_some() {
+            return Err(err(
+                format!("link \"{}\"", joint.child.link),
+                "is the child of two joints".into(),
+            ));
+        }
+    }
+    let roots: Vec<&str> = robot
+        .links
+        .iter()
+        .map(|l| l.name.as_str())
+        .filter(|n| !parent_of.contains_key(n))
+        .collect();
+    if roots.len() != 1 {
+        return Err(err(
+            "<robot>".into(),
+            format!("expected one root link, found {}: {:?}", roots.len(), roots),
+        ));
+    }
+    let root = roots[0];
+
+    // Pose of every link in the root (urdf) frame.
+    let mut iso_root_link: HashMap<&str, Isometry3<f64>> = HashMap::new();
+    for link in &robot.links {
+        let mut chain = Isometry3::identity();
+        let mut name = link.name.as_str();
+        let mut depth = 0;
+        while let Some(joint) = parent_of.get(name) {
+            chain = pose_to_iso(&joint.origin) * chain;
+            name = joint.parent.link.as_str();
+            depth += 1;
+            if depth > robot.links.len() {
+                return Err(err(
+                    format!("link \"{}\"", link.name),
+                    "is part of a joint cycle".into(),
+                ));
+            }
+        }
+        iso_root_link.insert(link.name.as_str(), chain);
+    }
+
+    // Mass properties in the urdf root frame.
+    let fuselage = &robot.links[index[root]];
+    if !(fuselage.inertial.mass.value > 0.0) {
+        return Err(err(
+            format!("link \"{root}\" <inertial><mass value>"),
+            format!(
+                "fuselage mass must be > 0 (got {}; a missing <inertial> reads as 0)",
+                fuselage.inertial.mass.value
+            ),
+        ));
+    }
+    let mut total_mass = 0.0;
+    let mut first_moment = Vector3::zeros();
+    let mut parts: Vec<(f64, Vector3<f64>, Matrix3<f64>)> = Vec::new();
+    for link in &robot.links {
+        let m = link.inertial.mass.value;
+        let element = format!("link \"{}\" <inertial>", link.name);
+        if !m.is_finite() || m < 0.0 {
+            return Err(err(
+                format!("{element}<mass value>"),
+                format!("mass must be ≥ 0 and finite (got {m})"),
+            ));
+        }
+        let i = &link.inertial.inertia;
+        #[rustfmt::skip]
+        let inertia_local = Matrix3::new(
+            i.ixx, i.ixy, i.ixz,
+            i.ixy, i.iyy, i.iyz,
+            i.ixz, i.iyz, i.izz,
+        );
+        if inertia_local.iter().any(|v| !v.is_finite()) {
+            return Err(err(
+                format!("{element}<inertia>"),
+                "non-finite entry".into(),
+            ));
+        }
+        if m == 0.0 {
+            continue;
+        }
+        if !is_positive_definite(&inertia_local) {
+            return Err(err(
+                format!("{element}<inertia>"),
+                format!(
+                    "inertia must be positive definite (ixx={} iyy={} izz={} ixy={} ixz={} iyz={})",
+                    i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz
+                ),
+            ));
+        }
+        let iso = iso_root_link[link.name.as_str()] * pose_to_iso(&link.inertial.origin);
+        let rot = iso.rotation.to_rotation_matrix();
+        let inertia_root_axes = rot.matrix() * inertia_local * rot.matrix().transpose();
+        let c = iso.translation.vector;
+        total_mass += m;
+        first_moment += m * c;
+        parts.push((m, c, inertia_root_axes));
+    }
+    let cog_urdf = first_moment / total_mass;
+    let mut inertia_cog_urdf = Matrix3::zeros();
+    for (m, c, i) in &parts {
+        let d = c - cog_urdf;
+        inertia_cog_urdf += i + *m * (Matrix3::identity() * d.dot(&d) - d * d.transpose());
+    }
+
+    // Wheels: links whose collisions are all spheres.
+    struct Candidate<'a> {
+        link: &'a str,
+        p_contact_urdf: Vector3<f64>,
+        radius: f64,
+    }
+    let mut candidates: Vec<Candidate> = Vec::new();
+    for link in &robot.links {
+        if link.collision.is_empty()
+            || !link
+                .collision
+                .iter()
+                .all(|c| matches!(c.geometry, urdf_rs::Geometry::Sphere { .. }))
+        {
+            continue;
+        }
+        let c = &link.collision[0];
+        let urdf_rs::Geometry::Sphere { radius } = c.geometry else {
+            unreachable!()
+        };
+        if !(radius > 0.0 && radius.is_finite()) {
+            return Err(err(
+                format!("link \"{}\" <collision><sphere radius>", link.name),
+                format!("radius must be > 0 (got {radius})"),
+            ));
+        }
+        let centre = iso_root_link[link.name.as_str()] * pose_to_iso(&c.origin) * Point3::origin();
+        candidates.push(Candidate {
+            link: link.name.as_str(),
+            p_contact_urdf: centre.coords - Vector3::new(0.0, 0.0, radius),
+            radius,
+        });
+    }
+    if candidates.len() != 3 {
+        let names: Vec<&str> = candidates.iter().map(|c| c.link).collect();
+        return Err(err(
+            "<link> with sphere-only <collision>".into(),
+            format!(
+                "expected exactly 3 wheels, found {}: {:?}",
+                candidates.len(),
+                names
+            ),
+        ));
+    }
+    let z0 = candidates[0].p_contact_urdf.z;
+    for c in &candidates {
+        if (c.p_contact_urdf.z - z0).abs() > COPLANAR_TOLERANCE_M {
+            return Err(err(
+                format!("link \"{}\" <collision>", c.link),
+                format!(
+                    "wheel contact points must lie in one horizontal plane (z = {} m vs {} m)",
+                    c.p_contact_urdf.z, z0
+                ),
+            ));
+        }
+    }
+    candidates.sort_by(|a, b| b.p_contact_urdf.x.total_cmp(&a.p_contact_urdf.x));
+    let nose = candidates.remove(0);
+    candidates.sort_by(|a, b| b.p_contact_urdf.y.total_cmp(&a.p_contact_urdf.y));
+    let (port, starboard) = (candidates.remove(0), candidates.remove(0));
+
+    // urdf → body: origin at N, Rz(π).
+    let n_urdf = nose.p_contact_urdf;
+    let rz_pi = Rotation3::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI);
+    let to_body = |p: Vector3<f64>| {
+        let v = rz_pi * (p - n_urdf);
+        Vector3::new(v.x, v.y, v.z)
+    };
+    let p_cog_body = to_body(cog_urdf);
+    let inertia_cog_body = rz_pi.matrix() * inertia_cog_urdf * rz_pi.matrix().transpose();
+    if !is_positive_definite(&inertia_cog_body) {
+        return Err(err(
+            "<inertial> (all links)".into(),
+            "total inertia is not positive definite".into(),
+        ));
+    }
+    let make = |c: &Candidate, wheel| WheelDef {
+        link: c.link.to_string(),
+        wheel,
+        p_contact_body: to_body(c.p_contact_urdf),
+        radius: c.radius,
+    };
+    let wheels = [
+        make(&nose, Wheel::N),
+        make(&port, Wheel::P),
+        make(&starboard, Wheel::S),
+    ];
+    let xy = |w: &WheelDef| Vector2::new(w.p_contact_body.x, w.p_contact_body.y);
+    let geometry = Geometry::from_points(xy(&wheels[1]), xy(&wheels[2]), p_cog_body)
+        .map_err(|e| err("wheels and <inertial> (geometry)".into(), e.to_string()))?;
+
+    let mut visuals = Vec::new();
+    for v in &fuselage.visual {
+        if let urdf_rs::Geometry::Box { size } = &v.geometry {
+            let centre = pose_to_iso(&v.origin) * Point3::origin();
+            visuals.push(VisualBox {
+                p_centre_body: to_body(centre.coords),
+                half_extents: Vector3::new(size.0[0], size.0[1], size.0[2]) / 2.0,
+            });
+        }
+    }
+
+    Ok(HelicopterModel::new(
+        robot.name.clone(),
+        path.to_path_buf(),
+        total_mass,
+        p_cog_body,
+        inertia_cog_body,
+        wheels,
+        visuals,
+        geometry,
+    ))
+}
+
+fn is_positive_definite(m: &Matrix3<f64>) -> bool {
+    let sym = (m + m.transpose()) * 0.5;
+    sym.cholesky().is_some()
+}

@@ -1,0 +1,57 @@
+<?xml version="1.0"?>
+<!--
+  helistab canonical test body "reference" (not a real type; every number is chosen, not measured).
+  Frame: REP-103, x forward, y left, z up, origin on the deck directly below the CoG, helicopter level.
+  In helistab's body frame (origin at the nose-wheel contact N, x aft, y starboard, z up) this gives:
+    mass 5000 kg; CoG (CGX, CGY, CGZ) = (4.0, 0.0, 1.6) m;
+    principal inertia about the CoG (longitudinal, lateral, vertical) = (8000, 35000, 32000) kg m^2;
+    contact points N (0, 0), P (5.0, -1.22), S (5.0, +1.22) m, i.e. FR = 5.0 m, LY = 1.22 m.
+  Wheels are the links whose collision geometry is only spheres (radius 0.05 m); their lowest points are the
+  contact points, all at z = 0.
+-->
+<robot name="reference">
+  <link name="fuselage">
+    <inertial>
+      <origin xyz="0 0 1.6" rpy="0 0 0"/>
+      <mass value="5000"/>
+      <inertia ixx="8000" ixy="0" ixz="0" iyy="35000" iyz="0" izz="32000"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.5 0 1.8" rpy="0 0 0"/>
+      <geometry><box size="11.0 2.0 2.2"/></geometry>
+    </visual>
+  </link>
+  <link name="nose_wheel">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+  </link>
+  <link name="port_wheel">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+  </link>
+  <link name="starboard_wheel">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+  </link>
+  <joint name="nose_gear" type="fixed">
+    <parent link="fuselage"/>
+    <child link="nose_wheel"/>
+    <origin xyz="4.0 0 0.05" rpy="0 0 0"/>
+  </joint>
+  <joint name="port_gear" type="fixed">
+    <parent link="fuselage"/>
+    <child link="port_wheel"/>
+    <origin xyz="-1.0 1.22 0.05" rpy="0 0 0"/>
+  </joint>
+  <joint name="starboard_gear" type="fixed">
+    <parent link="fuselage"/>
+    <child link="starboard_wheel"/>
+    <origin xyz="-1.0 -1.22 0.05" rpy="0 0 0"/>
+  </joint>
+</robot>

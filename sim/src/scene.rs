@@ -1,0 +1,285 @@
+//! The rapier scene: a dynamic fuselage body with three massless ball colliders (the wheels) on a kinematic,
+//! position-based deck body.
+//!
+//! - The fuselage carries the URDF's mass properties exactly (`additional_mass_properties`; the colliders have
+//!   density 0).
+//! - The deck is a box whose top face is the deck frame's z = 0 plane; it is moved with
+//!   `set_next_kinematic_position` before every step to the pose at the end of that step, so the contacts see the
+//!   deck's velocity (teleporting it would not).
+//! - Friction: both colliders carry μ with the `Min` combine rule, so the μ that acts is exactly the scenario's.
+//! - External forces are reset every step (rapier keeps them across steps otherwise) and applied at their world
+//!   points.
+
+use crate::convert::{
+    iso_from_rapier, iso_to_rapier, point_from_rapier, vec_from_rapier, vec_to_rapier,
+};
+use crate::readout::{StepReadout, WheelReading};
+use crate::settings::SolverSettings;
+use helistab_models::{DeckState, HelicopterModel, Placement};
+use nalgebra::{Isometry3, Point3, Vector3};
+use rapier3d_f64::prelude::*;
+use rapier3d_f64::utils::OrthonormalBasis;
+
+/// Half extents of the deck box, m. Its top face is the deck surface.
+const DECK_HALF_EXTENTS_M: [f64; 3] = [30.0, 30.0, 0.5];
+
+/// A force applied at a point, world frame (N at m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointForceWorld {
+    pub force_world: Vector3<f64>,
+    pub p_world: Vector3<f64>,
+}
+
+/// The simulated world.
+pub struct Scene {
+    params: IntegrationParameters,
+    gravity: Vector,
+    pipeline: PhysicsPipeline,
+    islands: IslandManager,
+    broad_phase: DefaultBroadPhase,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    impulse_joints: ImpulseJointSet,
+    multibody_joints: MultibodyJointSet,
+    soft_bodies: SoftBodySet,
+    ccd_solver: CCDSolver,
+    heli: RigidBodyHandle,
+    deck: RigidBodyHandle,
+    deck_collider: ColliderHandle,
+    wheel_colliders: [ColliderHandle; 3],
+    /// Wheel sphere centres and radii, body frame.
+    wheel_centres_body: [Vector3<f64>; 3],
+    wheel_radii: [f64; 3],
+    /// Contact points at the start, deck frame (for slip).
+    p_contact0_deck: [Vector3<f64>; 3],
+    step: u64,
+    t: f64,
+}
+
+impl Scene {
+    /// Builds the scene with the helicopter at `placement` on the deck in state `deck0`, riding with it (its
+    /// initial velocity is the deck's at its CoG), friction coefficient `mu`, gravity `g_world`.
+    pub fn new(
+        model: &HelicopterModel,
+        placement: &Placement,
+        deck0: &DeckState,
+        mu: f64,
+        settings: &SolverSettings,
+        g_world: Vector3<f64>,
+    ) -> Scene {
+        let mut params = IntegrationParameters::default();
+        params.dt = settings.dt;
+        params.num_solver_iterations = settings.num_solver_iterations.max(1);
+        params.contact_recycling = settings.contact_recycling;
+        params.friction_in_bias_pass = settings.friction_in_bias_pass;
+        params.friction_model = if settings.coulomb_friction {
+            FrictionModel::Coulomb
+        } else {
+            FrictionModel::Simplified
+        };
+
+        let mut bodies = RigidBodySet::new();
+        let mut colliders = ColliderSet::new();
+
+        let deck = bodies.insert(
+            RigidBodyBuilder::kinematic_position_based().pose(iso_to_rapier(&deck0.iso_world_deck)),
+        );
+        let [hx, hy, hz] = DECK_HALF_EXTENTS_M;
+        let deck_collider = colliders.insert_with_parent(
+            ColliderBuilder::cuboid(hx, hy, hz)
+                .translation(Vector::new(0.0, 0.0, -hz))
+                .friction(mu)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0),
+            deck,
+            &mut bodies,
+        );
+
+        let iso_world_body = deck0.iso_world_deck * placement.iso_deck_body();
+        let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
+        let p_o_world = Point3::from(deck0.iso_world_deck.translation.vector);
+        let v_cog_world = deck0.v_o_world + deck0.w_world.cross(&(p_cog_world - p_o_world));
+        let inertia = rapier3d_f64::math::Matrix::from(model.inertia_cog_body);
+        let mass_props = MassProperties::with_inertia_matrix(
+            vec_to_rapier(&model.p_cog_body),
+            model.mass,
+            inertia,
+        );
+        let heli = bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(iso_to_rapier(&iso_world_body))
+                .additional_mass_properties(mass_props)
+                .linvel(vec_to_rapier(&v_cog_world))
+                .angvel(vec_to_rapier(&deck0.w_world))
+                .can_sleep(settings.can_sleep),
+        );
+        let mut wheel_colliders = [deck_collider; 3];
+        let mut wheel_centres_body = [Vector3::zeros(); 3];
+        let mut wheel_radii = [0.0; 3];
+        for (i, w) in model.wheels.iter().enumerate() {
+            wheel_centres_body[i] = w.p_centre_body();
+            wheel_radii[i] = w.radius;
+            wheel_colliders[i] = colliders.insert_with_parent(
+                ColliderBuilder::ball(w.radius)
+                    .translation(vec_to_rapier(&w.p_centre_body()))
+                    .density(0.0)
+                    .friction(mu)
+                    .friction_combine_rule(CoefficientCombineRule::Min)
+                    .restitution(0.0),
+                heli,
+                &mut bodies,
+            );
+        }
+        let mut scene = Scene {
+            params,
+            gravity: vec_to_rapier(&g_world),
+            pipeline: PhysicsPipeline::new(),
+            islands: IslandManager::new(),
+            broad_phase: DefaultBroadPhase::new(),
+            narrow_phase: NarrowPhase::new(),
+            bodies,
+            colliders,
+            impulse_joints: ImpulseJointSet::new(),
+            multibody_joints: MultibodyJointSet::new(),
+            soft_bodies: SoftBodySet::new(),
+            ccd_solver: CCDSolver::new(),
+            heli,
+            deck,
+            deck_collider,
+            wheel_colliders,
+            wheel_centres_body,
+            wheel_radii,
+            p_contact0_deck: [Vector3::zeros(); 3],
+            step: 0,
+            t: 0.0,
+        };
+        for i in 0..3 {
+            scene.p_contact0_deck[i] = scene.contact_point_deck(i);
+        }
+        scene
+    }
+
+    pub fn dt(&self) -> f64 {
+        self.params.dt
+    }
+
+    /// End time of the last step, s.
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// Advances one step: the deck moves to `deck_next` (its state at `time() + dt`) and `forces` act on the
+    /// helicopter during the step.
+    pub fn step(&mut self, deck_next: &DeckState, forces: &[PointForceWorld]) -> StepReadout {
+        self.bodies[self.deck]
+            .set_next_kinematic_position(iso_to_rapier(&deck_next.iso_world_deck));
+        {
+            let heli = &mut self.bodies[self.heli];
+            heli.reset_forces(false);
+            heli.reset_torques(false);
+            for f in forces {
+                heli.add_force_at_point(
+                    vec_to_rapier(&f.force_world),
+                    vec_to_rapier(&f.p_world),
+                    false,
+                );
+            }
+        }
+        self.pipeline.step(
+            self.gravity,
+            &self.params,
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &mut self.impulse_joints,
+            &mut self.multibody_joints,
+            &mut self.soft_bodies,
+            &mut self.ccd_solver,
+            &(),
+            &(),
+        );
+        self.step += 1;
+        let t_start = self.t;
+        self.t = t_start + self.params.dt;
+        self.readout(t_start)
+    }
+
+    fn iso_world_deck(&self) -> Isometry3<f64> {
+        iso_from_rapier(self.bodies[self.deck].position())
+    }
+
+    fn iso_world_body(&self) -> Isometry3<f64> {
+        iso_from_rapier(self.bodies[self.heli].position())
+    }
+
+    /// Lowest point of wheel `i`'s sphere towards the deck, deck frame.
+    fn contact_point_deck(&self, i: usize) -> Vector3<f64> {
+        let iso_deck_body = self.iso_world_deck().inverse() * self.iso_world_body();
+        let centre_deck = iso_deck_body * Point3::from(self.wheel_centres_body[i]);
+        centre_deck.coords - Vector3::new(0.0, 0.0, self.wheel_radii[i])
+    }
+
+    /// Total contact force of the deck on wheel `i` over the last step, world frame, N.
+    fn wheel_contact_force_world(&self, i: usize) -> Vector3<f64> {
+        let wheel = self.wheel_colliders[i];
+        let Some(pair) = self.narrow_phase.contact_pair(wheel, self.deck_collider) else {
+            return Vector3::zeros();
+        };
+        // The impulse acts on body 2 along +normal and on body 1 along −normal (normal points from 1 to 2).
+        let wheel_is_1 = pair.collider1 == wheel;
+        let mut impulse_on_wheel = Vector::ZERO;
+        for manifold in pair.solver_manifolds() {
+            let normal = manifold.data.normal;
+            let d1 = -normal;
+            let t1 = d1.orthonormal_vector();
+            let t2 = d1.cross(t1);
+            for sc in &manifold.data.solver_contacts {
+                let pt = &manifold.points[sc.contact_indices()[0] as usize];
+                let on_body1 = -normal * pt.data.impulse
+                    + t1 * pt.data.tangent_impulse.x
+                    + t2 * pt.data.tangent_impulse.y;
+                impulse_on_wheel += if wheel_is_1 { on_body1 } else { -on_body1 };
+            }
+        }
+        vec_from_rapier(impulse_on_wheel) / self.params.dt
+    }
+
+    fn readout(&self, t_start: f64) -> StepReadout {
+        let iso_world_deck = self.iso_world_deck();
+        let heli = &self.bodies[self.heli];
+        let mut wheels = [WheelReading::default(); 3];
+        for (i, w) in wheels.iter_mut().enumerate() {
+            let f_deck = iso_world_deck
+                .rotation
+                .inverse_transform_vector(&self.wheel_contact_force_world(i));
+            let p_contact_deck = self.contact_point_deck(i);
+            let mut slip = p_contact_deck - self.p_contact0_deck[i];
+            slip.z = 0.0;
+            *w = WheelReading {
+                normal: f_deck.z,
+                friction_deck: Vector3::new(f_deck.x, f_deck.y, 0.0),
+                gap: p_contact_deck.z,
+                p_contact_deck,
+                slip_deck: slip,
+            };
+        }
+        StepReadout {
+            step: self.step,
+            t: self.t,
+            t_mid: 0.5 * (t_start + self.t),
+            iso_world_body: iso_from_rapier(heli.position()),
+            iso_world_deck,
+            v_cog_world: vec_from_rapier(heli.linvel()),
+            w_world: vec_from_rapier(heli.angvel()),
+            wheels,
+        }
+    }
+
+    /// The helicopter's CoG in the world frame, m.
+    pub fn p_cog_world(&self) -> Point3<f64> {
+        point_from_rapier(self.bodies[self.heli].center_of_mass())
+    }
+}

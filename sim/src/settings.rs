@@ -1,0 +1,72 @@
+//! Every numerical knob of the scene in one documented struct (after rapier's `IntegrationParameters`).
+//!
+//! The defaults are not rapier's: each was measured on this scene with rapier3d-f64 0.36.1, and each has a test in
+//! `sim/tests/rapier_facts.rs` that fails if the problem it avoids comes back.
+
+/// Solver settings of the scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverSettings {
+    /// Step, s. With `num_solver_iterations` it sets the substep dt/iterations; ≤ 1/960 s gives ≤ 0.01° onsets.
+    pub dt: f64,
+    /// Solver iterations = substeps per step (rapier 0.36). More iterations: smaller substeps, more cost.
+    pub num_solver_iterations: usize,
+    /// rapier's `contact_recycling` (default there: true). When on, a contact pair's normal and lever arms are
+    /// frozen while the helicopter co-rotates with the deck, so wheel loads read wrong by up to 0.5·m·g at 10°
+    /// of roll. Off here.
+    pub contact_recycling: bool,
+    /// rapier's `friction_in_bias_pass` (default there: false). When off, a self-balancing set of friction forces
+    /// (|F_t| = μ·N at every wheel on a level deck) is locked in and the nose slips early. On here.
+    pub friction_in_bias_pass: bool,
+    /// Coulomb friction (a cone, per contact point, tangent impulses written). rapier's default `Simplified`
+    /// model leaves the per-point tangent impulses at 0, so friction cannot be measured. On here.
+    pub coulomb_friction: bool,
+    /// Let the helicopter sleep (rapier's default: true). A sleeping body reads stale impulses. Off here.
+    pub can_sleep: bool,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        SolverSettings {
+            dt: 1.0 / 240.0,
+            num_solver_iterations: 4,
+            contact_recycling: false,
+            friction_in_bias_pass: true,
+            coulomb_friction: true,
+            can_sleep: false,
+        }
+    }
+}
+
+impl SolverSettings {
+    /// Human-readable list of the settings that differ from the validated defaults (for a run's warnings).
+    pub fn departures_from_default(&self) -> Vec<String> {
+        let d = SolverSettings::default();
+        let mut out = Vec::new();
+        if self.contact_recycling != d.contact_recycling {
+            out.push("contact_recycling = true freezes contact normals while the deck rotates (wheel loads wrong)".into());
+        }
+        if self.friction_in_bias_pass != d.friction_in_bias_pass {
+            out.push(
+                "friction_in_bias_pass = false locks in spurious friction forces (early slip)"
+                    .into(),
+            );
+        }
+        if self.coulomb_friction != d.coulomb_friction {
+            out.push(
+                "coulomb_friction = false: per-wheel friction forces are not measured (read as 0)"
+                    .into(),
+            );
+        }
+        if self.can_sleep != d.can_sleep {
+            out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());
+        }
+        let substep = self.dt / self.num_solver_iterations.max(1) as f64;
+        if substep > 1.0 / 960.0 + 1e-12 {
+            out.push(format!(
+                "substep dt/iterations = 1/{:.0} s is coarser than the validated 1/960 s",
+                1.0 / substep
+            ));
+        }
+        out
+    }
+}

@@ -1,0 +1,41 @@
+//! Harness errors. Bad input (exit code 2) is kept apart from a run that failed part way (exit code 1).
+
+use std::path::PathBuf;
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum HarnessError {
+    #[error("{}: cannot read: {source}", file.display())]
+    Read {
+        file: PathBuf,
+        source: std::io::Error,
+    },
+    /// The toml crate's message names the line, the column and the key.
+    #[error("{}: {message}", file.display())]
+    Scenario { file: PathBuf, message: String },
+    #[error("{}: key `{key}`: {message}", file.display())]
+    ScenarioValue {
+        file: PathBuf,
+        key: String,
+        message: String,
+    },
+    #[error(transparent)]
+    Model(#[from] helistab_models::ModelError),
+    #[error("run stopped at t = {t:.4} s (step {step}): {reason}")]
+    RunFailed { t: f64, step: u64, reason: String },
+    #[error("{}: cannot write: {message}", file.display())]
+    Write { file: PathBuf, message: String },
+}
+
+impl HarnessError {
+    /// Process exit code: 2 for bad input, 1 for a failed run or a failed write.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            HarnessError::Read { .. }
+            | HarnessError::Scenario { .. }
+            | HarnessError::ScenarioValue { .. }
+            | HarnessError::Model(_) => 2,
+            HarnessError::RunFailed { .. } | HarnessError::Write { .. } => 1,
+        }
+    }
+}

@@ -1,0 +1,21 @@
+//! # helistab (harness)
+//!
+//! The cross-validation harness: a scenario file is loaded ([`scenario`]), the helicopter model and the deck
+//! motion are built from it, the analytic model and the rapier simulation run in lockstep ([`runner`]), their
+//! results are compared ([`comparison`]) and written out ([`summary`], [`recording`]). Data flows one way:
+//!
+//! scenario → models → (analytic | sim) → comparison → summary / recording.
+//!
+//! The binary (`src/main.rs`) only parses arguments and calls [`cli`]-level functions here.
+
+pub mod comparison;
+pub mod error;
+pub mod quasi_static;
+pub mod recording;
+pub mod run_command;
+pub mod runner;
+pub mod scenario;
+pub mod summary;
+pub mod timeseries;
+
+pub use error::HarnessError;

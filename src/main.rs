@@ -1,0 +1,79 @@
+//! The `helistab` command line: parses arguments and calls the harness library.
+
+use clap::{Parser, Subcommand};
+use helistab::run_command::{run_scenario, RunOptions};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Reserve of Stability of a helicopter on a moving helideck: exact statics cross-validated by simulation.
+#[derive(Parser)]
+#[command(version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one scenario: analytic and simulation in lockstep, compared; writes summary.json and recording.rrd.
+    Run {
+        /// Scenario file (TOML).
+        scenario: PathBuf,
+        /// Output folder (default: out/<scenario name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Recording path (default: <out>/recording.rrd).
+        #[arg(long)]
+        rrd: Option<PathBuf>,
+        /// Do not write a recording.
+        #[arg(long, conflicts_with = "rrd")]
+        no_rrd: bool,
+        /// Print the summary JSON instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Run {
+            scenario,
+            out,
+            rrd,
+            no_rrd,
+            json,
+        } => {
+            let opts = RunOptions {
+                scenario,
+                out_dir: out,
+                rrd,
+                no_rrd,
+            };
+            match run_scenario(&opts) {
+                Ok(outcome) => {
+                    if json {
+                        println!(
+                            "{}",
+                            serde_json::to_string_pretty(&outcome.summary).expect("serialises")
+                        );
+                    } else {
+                        print!("{}", helistab::summary::table(&outcome.summary));
+                        println!("outputs in {}", outcome.out_dir.display());
+                    }
+                    match outcome.failure {
+                        Some(e) => {
+                            eprintln!("error: {e} (outputs hold what was computed)");
+                            ExitCode::from(e.exit_code() as u8)
+                        }
+                        None => ExitCode::SUCCESS,
+                    }
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(e.exit_code() as u8)
+                }
+            }
+        }
+    }
+}

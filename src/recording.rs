@@ -1,0 +1,262 @@
+//! The Rerun recording (`recording.rrd`, Rerun 0.36): the deck and the helicopter in 3D, wheel reaction arrows,
+//! ROS plots (analytic vs sim), wheel loads and MMS, onset events as text log entries, the scenario as static text.
+//!
+//! Timelines `sim_time` (the step's end time, integer nanoseconds) and `step`. Everything temporal is sent in
+//! columns (`send_columns`) after the run, and the recording id is fixed, so two runs of a scenario carry the same
+//! content (the file bytes differ: Rerun's row ids embed the wall clock). Contact forces and ROS are step
+//! averages belonging to the step midpoint; they are plotted at the step's `sim_time`.
+
+use crate::comparison::Comparison;
+use crate::error::HarnessError;
+use crate::runner::Run;
+use crate::scenario::Scenario;
+use helistab_analytic::{Fidelity, TipAxis};
+use helistab_models::HelicopterModel;
+use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use rerun::archetypes::{
+    Arrows3D, Boxes3D, Ellipsoids3D, Scalars, SeriesLines, TextDocument, TextLog, Transform3D,
+};
+use rerun::components::{FillMode, TextLogLevel};
+use rerun::datatypes::Quaternion;
+use rerun::log::ChunkBatcherConfig;
+use rerun::{RecordingStream, RecordingStreamBuilder, TimeCell, TimeColumn};
+use std::path::Path;
+
+/// Arrow length per newton of wheel reaction, m/N (10 kN ↔ 1 m).
+const ARROW_M_PER_N: f64 = 1e-4;
+
+fn f32x3(v: &Vector3<f64>) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}
+
+fn quat(q: &UnitQuaternion<f64>) -> Quaternion {
+    let c = q.coords;
+    Quaternion::from_xyzw([c.x as f32, c.y as f32, c.z as f32, c.w as f32])
+}
+
+fn nanos(t: f64) -> i64 {
+    (t * 1e9).round() as i64
+}
+
+/// Writes the recording of a (possibly partial) run. The file is complete when this returns `Ok`.
+pub fn write(
+    path: &Path,
+    scenario: &Scenario,
+    model: &HelicopterModel,
+    run: &Run,
+    cmp: &Comparison,
+) -> Result<(), HarnessError> {
+    let werr = |e: &dyn std::fmt::Display| HarnessError::Write {
+        file: path.to_path_buf(),
+        message: e.to_string(),
+    };
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| werr(&e))?;
+    }
+    let rec = RecordingStreamBuilder::new("helistab")
+        .recording_id(format!("helistab-{}", scenario.name))
+        .enabled(true)
+        .batcher_config(ChunkBatcherConfig::DEFAULT)
+        .save(path)
+        .map_err(|e| werr(&e))?;
+    rec.set_log_time_enabled(false);
+    log_all(&rec, scenario, model, run, cmp).map_err(|e| werr(&e))?;
+    rec.flush_blocking().map_err(|e| werr(&e))?;
+    rec.disconnect();
+    Ok(())
+}
+
+fn log_all(
+    rec: &RecordingStream,
+    scenario: &Scenario,
+    model: &HelicopterModel,
+    run: &Run,
+    cmp: &Comparison,
+) -> rerun::RecordingStreamResult<()> {
+    rec.log_static(
+        "scenario",
+        &TextDocument::from_markdown(format!(
+            "# {}\n\nfile `{}`, helicopter `{}`\n\n```toml\n{}\n```",
+            scenario.name,
+            scenario.file.display(),
+            model.name,
+            scenario.text
+        )),
+    )?;
+    // Static geometry, in the frames of their parents.
+    rec.log_static(
+        "world/deck/surface",
+        &Boxes3D::from_centers_and_half_sizes([[0.0f32, 0.0, -0.05]], [[12.0f32, 12.0, 0.05]])
+            .with_colors([rerun::Color::from_rgb(90, 90, 100)])
+            .with_fill_mode(FillMode::Solid),
+    )?;
+    if !model.visuals.is_empty() {
+        rec.log_static(
+            "world/helicopter/fuselage",
+            &Boxes3D::from_centers_and_half_sizes(
+                model.visuals.iter().map(|v| f32x3(&v.p_centre_body)),
+                model.visuals.iter().map(|v| f32x3(&v.half_extents)),
+            )
+            .with_colors([rerun::Color::from_rgb(230, 160, 40)]),
+        )?;
+    }
+    rec.log_static(
+        "world/helicopter/wheels",
+        &Ellipsoids3D::from_centers_and_radii(
+            model.wheels.iter().map(|w| f32x3(&w.p_centre_body())),
+            model.wheels.iter().map(|w| w.radius as f32),
+        )
+        .with_fill_mode(FillMode::Solid),
+    )?;
+
+    let samples = &run.samples;
+    if samples.is_empty() {
+        return Ok(());
+    }
+    let t_ns: Vec<i64> = samples.iter().map(|s| nanos(s.sim.t)).collect();
+    let steps: Vec<i64> = samples.iter().map(|s| s.sim.step as i64).collect();
+    let times = || {
+        [
+            TimeColumn::new_duration_nanos("sim_time", t_ns.iter().copied()),
+            TimeColumn::new_sequence("step", steps.iter().copied()),
+        ]
+    };
+    let pose_columns = |isos: Vec<Isometry3<f64>>| {
+        Transform3D::update_fields()
+            .with_many_translation(
+                isos.iter()
+                    .map(|i| f32x3(&i.translation.vector))
+                    .collect::<Vec<_>>(),
+            )
+            .with_many_quaternion(isos.iter().map(|i| quat(&i.rotation)).collect::<Vec<_>>())
+            .columns_of_unit_batches()
+    };
+    rec.send_columns(
+        "world/deck",
+        times(),
+        pose_columns(samples.iter().map(|s| s.sim.iso_world_deck).collect())?,
+    )?;
+    rec.send_columns(
+        "world/helicopter",
+        times(),
+        pose_columns(samples.iter().map(|s| s.sim.iso_world_body).collect())?,
+    )?;
+
+    // Wheel reactions (normal + friction) as world-frame arrows from the contact points.
+    let mut origins = Vec::with_capacity(3 * samples.len());
+    let mut vectors = Vec::with_capacity(3 * samples.len());
+    for s in samples {
+        let q = s.sim.iso_world_deck.rotation;
+        for w in &s.sim.wheels {
+            let p_world = s.sim.iso_world_deck * Point3::from(w.p_contact_deck);
+            let f_deck = Vector3::new(w.friction_deck.x, w.friction_deck.y, w.normal);
+            origins.push(f32x3(&p_world.coords));
+            vectors.push(f32x3(&(q * f_deck * ARROW_M_PER_N)));
+        }
+    }
+    rec.send_columns(
+        "world/reactions",
+        times(),
+        Arrows3D::from_vectors(vectors)
+            .with_origins(origins)
+            .columns(std::iter::repeat_n(3usize, samples.len()))?,
+    )?;
+
+    // Plots.
+    for axis in TipAxis::ALL {
+        let base = format!("plots/ros_{}", axis.name());
+        let series: [(&str, [u8; 3], Box<dyn Fn(&crate::runner::Sample) -> f64>); 3] = [
+            (
+                "analytic_rigid_body",
+                [40, 120, 230],
+                Box::new(move |s| s.analytic.ros[Fidelity::RigidBody as usize].get(axis)),
+            ),
+            (
+                "analytic_point_mass",
+                [150, 150, 150],
+                Box::new(move |s| s.analytic.ros[Fidelity::PointMass as usize].get(axis)),
+            ),
+            ("sim", [230, 60, 40], Box::new(move |s| s.ros_sim.get(axis))),
+        ];
+        for (name, color, f) in series {
+            let path = format!("{base}/{name}");
+            rec.log_static(
+                path.as_str(),
+                &SeriesLines::new().with_names([name]).with_colors([color]),
+            )?;
+            let values: Vec<f64> = samples
+                .iter()
+                .map(|s| f(s))
+                .map(|v| if v.is_finite() { v } else { f64::NAN })
+                .collect();
+            rec.send_columns(
+                path.as_str(),
+                times(),
+                Scalars::new(values).columns_of_unit_batches()?,
+            )?;
+        }
+    }
+    for (i, name) in ["N", "P", "S"].iter().enumerate() {
+        let path = format!("plots/wheel_load/{name}");
+        rec.log_static(path.as_str(), &SeriesLines::new().with_names([*name]))?;
+        let values: Vec<f64> = samples.iter().map(|s| s.sim.wheels[i].normal).collect();
+        rec.send_columns(
+            path.as_str(),
+            times(),
+            Scalars::new(values).columns_of_unit_batches()?,
+        )?;
+    }
+    rec.log_static("plots/mms", &SeriesLines::new().with_names(["MMS"]))?;
+    rec.send_columns(
+        "plots/mms",
+        times(),
+        Scalars::new(
+            samples
+                .iter()
+                .map(|s| s.analytic.severity.mms)
+                .collect::<Vec<_>>(),
+        )
+        .columns_of_unit_batches()?,
+    )?;
+
+    // Events.
+    for z in &cmp.zero_crossings {
+        rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(z.t)));
+        rec.set_time_sequence("step", (z.t / scenario.solver.dt).ceil() as i64);
+        rec.log(
+            "events/analytic",
+            &TextLog::new(format!(
+                "analytic ROS tip_{} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                z.axis.name(),
+                z.fidelity.name(),
+                z.t,
+                z.attitude.roll.to_degrees(),
+                z.attitude.pitch.to_degrees()
+            ))
+            .with_level(TextLogLevel::INFO),
+        )?;
+    }
+    for o in &cmp.onsets {
+        rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(o.event.t)));
+        rec.set_time_sequence("step", o.event.step as i64);
+        rec.log(
+            "events/sim",
+            &TextLog::new(format!(
+                "sim {} of wheel {} at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                o.event.kind.name(),
+                o.event.wheel.name(),
+                o.event.t,
+                o.attitude.roll.to_degrees(),
+                o.attitude.pitch.to_degrees()
+            ))
+            .with_level(TextLogLevel::WARN),
+        )?;
+    }
+    if let Some(f) = &run.failure {
+        rec.log(
+            "events/sim",
+            &TextLog::new(f.to_string()).with_level(TextLogLevel::ERROR),
+        )?;
+    }
+    Ok(())
+}

@@ -1,0 +1,66 @@
+//! `helistab run`: one scenario end to end, outputs written even when the run stops early.
+
+use crate::comparison::{compare, Comparison};
+use crate::error::HarnessError;
+use crate::quasi_static::QuasiStatic;
+use crate::summary::{self, Summary};
+use crate::{recording, runner, scenario, timeseries};
+use helistab_models::load_urdf;
+use std::path::PathBuf;
+
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    pub scenario: PathBuf,
+    /// Output folder; default `out/<scenario name>`.
+    pub out_dir: Option<PathBuf>,
+    /// Recording path; default `<out_dir>/recording.rrd`.
+    pub rrd: Option<PathBuf>,
+    pub no_rrd: bool,
+}
+
+/// What a run produced.
+pub struct RunOutcome {
+    pub summary: Summary,
+    pub comparison: Comparison,
+    pub out_dir: PathBuf,
+    /// Set when the simulation stopped early (the outputs hold what was computed).
+    pub failure: Option<HarnessError>,
+}
+
+pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
+    let scenario = scenario::load(&opts.scenario)?;
+    let model = load_urdf(&scenario.helicopter_urdf)?;
+    let mut run = runner::run(&scenario, &model);
+    let analytic = QuasiStatic::new(
+        &model,
+        &scenario.placement,
+        scenario.deck_motion.as_ref(),
+        scenario.g_world,
+    );
+    let comparison = compare(
+        &run,
+        &analytic,
+        scenario.deck_motion.as_ref(),
+        &scenario.agreement,
+    );
+    let summary = summary::build(&scenario, &model, &run, &comparison);
+    let out_dir = opts
+        .out_dir
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
+    summary::write_json(&summary, &out_dir.join("summary.json"))?;
+    timeseries::write_csv(&run, &out_dir.join("timeseries.csv"))?;
+    if !opts.no_rrd {
+        let rrd = opts
+            .rrd
+            .clone()
+            .unwrap_or_else(|| out_dir.join("recording.rrd"));
+        recording::write(&rrd, &scenario, &model, &run, &comparison)?;
+    }
+    Ok(RunOutcome {
+        summary,
+        comparison,
+        out_dir,
+        failure: run.failure.take(),
+    })
+}

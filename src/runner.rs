@@ -1,0 +1,121 @@
+//! The lockstep runner: at every step the simulation advances and the analytic model is evaluated at the time
+//! the step's averaged contact forces belong to (the step midpoint), so the two are compared like for like.
+
+use crate::error::HarnessError;
+use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
+use crate::scenario::Scenario;
+use helistab_analytic::tipping::ros_from_reactions;
+use helistab_analytic::{Reactions, TipAxis, TipRos};
+use helistab_models::HelicopterModel;
+use helistab_sim::{OnsetDetector, OnsetEvent, Scene, StepReadout};
+
+/// Penetration beyond which the contact model is no longer trusted, m.
+const MAX_PENETRATION_M: f64 = 0.05;
+/// Speed of the CoG beyond which the run has blown up, m/s.
+const MAX_SPEED_M_S: f64 = 100.0;
+
+/// One step of the lockstep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    pub sim: StepReadout,
+    /// The analytic model at `sim.t_mid`.
+    pub analytic: QuasiStaticSample,
+    /// ROS from the measured wheel loads (Eq. 16 and its P–S analogue), with the modelled a_z.
+    pub ros_sim: TipRos,
+}
+
+/// Everything a run computed, complete or not.
+pub struct Run {
+    pub samples: Vec<Sample>,
+    pub onsets: Vec<OnsetEvent>,
+    /// Set when the run stopped early; what was computed before is still in `samples`.
+    pub failure: Option<HarnessError>,
+}
+
+/// Runs the scenario to its end (or to the first failure).
+pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
+    let motion = scenario.deck_motion.as_ref();
+    let analytic = QuasiStatic::new(model, &scenario.placement, motion, scenario.g_world);
+    let mut scene = Scene::new(
+        model,
+        &scenario.placement,
+        &motion.state(0.0),
+        scenario.mu,
+        &scenario.solver,
+        scenario.g_world,
+    );
+    let dt = scene.dt();
+    let n_steps = (scenario.duration_s / dt).round() as u64;
+    let mut detector = OnsetDetector::default();
+    let mut run = Run {
+        samples: Vec::with_capacity(n_steps as usize),
+        onsets: Vec::new(),
+        failure: None,
+    };
+    for k in 1..=n_steps {
+        let deck_next = motion.state(k as f64 * dt);
+        let readout = scene.step(&deck_next, &[]);
+        if let Some(reason) = health(&readout) {
+            run.failure = Some(HarnessError::RunFailed {
+                t: readout.t,
+                step: readout.step,
+                reason,
+            });
+            break;
+        }
+        let a = analytic.at(readout.t_mid);
+        let measured = Reactions {
+            f_r: readout.wheels.map(|w| w.normal),
+        };
+        let mut ros_sim = TipRos::default();
+        for axis in TipAxis::ALL {
+            ros_sim.ros[axis.index()] = ros_from_reactions(
+                model.geometry(),
+                &measured,
+                model.mass,
+                a.severity.a_z,
+                axis,
+            )
+            .unwrap_or(f64::NEG_INFINITY);
+        }
+        detector.update(&readout, &mut run.onsets);
+        run.samples.push(Sample {
+            sim: readout,
+            analytic: a,
+            ros_sim,
+        });
+    }
+    run
+}
+
+/// Why the step cannot be trusted, if it cannot.
+fn health(r: &StepReadout) -> Option<String> {
+    let finite = r
+        .iso_world_body
+        .translation
+        .vector
+        .iter()
+        .all(|v| v.is_finite())
+        && r.v_cog_world.iter().all(|v| v.is_finite())
+        && r.wheels
+            .iter()
+            .all(|w| w.normal.is_finite() && w.gap.is_finite());
+    if !finite {
+        return Some("non-finite state".into());
+    }
+    let speed = r.v_cog_world.norm();
+    if speed > MAX_SPEED_M_S {
+        return Some(format!(
+            "CoG speed {speed:.1} m/s exceeds {MAX_SPEED_M_S} m/s (blow-up)"
+        ));
+    }
+    for (w, name) in r.wheels.iter().zip(["N", "P", "S"]) {
+        if w.gap < -MAX_PENETRATION_M {
+            return Some(format!(
+                "wheel {name} penetrates the deck by {:.3} m (> {MAX_PENETRATION_M} m)",
+                -w.gap
+            ));
+        }
+    }
+    None
+}

@@ -1,0 +1,309 @@
+//! Scenario files (TOML): what is simulated and what counts as agreement.
+//!
+//! Every key, its unit and its default is documented in the README ("Scenario files"). Unknown keys are errors;
+//! the toml parser's messages name the line, the column and the key, and [`load`] prefixes the file name.
+//! Angles are degrees in the file (`_deg`) and radians everywhere after [`load`].
+
+use crate::error::HarnessError;
+use helistab_models::{AngleProfile, DeckMotion, Placement, SingleAxisRotation};
+use helistab_sim::SolverSettings;
+use nalgebra::{Unit, Vector3};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// The file as written.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Helicopter URDF, relative to the scenario file.
+    pub helicopter: PathBuf,
+    /// Deck friction coefficient μ (–).
+    pub mu: f64,
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Gravitational acceleration, m/s² (default 9.80665).
+    #[serde(default = "default_gravity")]
+    pub gravity_m_s2: f64,
+    #[serde(default)]
+    pub placement: PlacementFile,
+    pub deck_motion: DeckMotionFile,
+    #[serde(default)]
+    pub solver: SolverFile,
+    #[serde(default)]
+    pub agreement: AgreementFile,
+}
+
+fn default_gravity() -> f64 {
+    helistab_analytic::STANDARD_GRAVITY
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlacementFile {
+    /// Position of N on the deck (deck frame x aft, y starboard), m. Default [0, 0]: N at the deck reference point.
+    #[serde(default)]
+    pub n_deck_m: [f64; 2],
+    /// Nose relative to the vessel's bow, > 0 to starboard, degrees. Default 0.
+    #[serde(default)]
+    pub heading_deg: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TiltAxisFile {
+    /// Roll, > 0 starboard side down (rotation about the deck's longitudinal axis).
+    Roll,
+    /// Pitch, > 0 bow up (rotation about the deck's lateral axis).
+    Pitch,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum DeckMotionFile {
+    /// Still for `hold_s`, then tilting at `rate_deg_s` until `max_deg`, about an axis through `pivot_deck_m`.
+    TiltRamp {
+        axis: TiltAxisFile,
+        hold_s: f64,
+        rate_deg_s: f64,
+        max_deg: f64,
+        /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
+        pivot_deck_m: Option<[f64; 3]>,
+    },
+    /// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
+    Harmonic {
+        axis: TiltAxisFile,
+        amplitude_deg: f64,
+        period_s: f64,
+        pivot_deck_m: Option<[f64; 3]>,
+    },
+}
+
+/// Solver settings; see `helistab_sim::SolverSettings` for what each trades.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverFile {
+    /// Steps per second (dt = 1/step_hz). Default 240.
+    #[serde(default = "default_step_hz")]
+    pub step_hz: f64,
+    /// Solver iterations (= substeps). Default 4.
+    #[serde(default = "default_iterations")]
+    pub iterations: usize,
+    #[serde(default)]
+    pub contact_recycling: bool,
+    #[serde(default = "yes")]
+    pub friction_in_bias_pass: bool,
+    #[serde(default = "yes")]
+    pub coulomb_friction: bool,
+    #[serde(default)]
+    pub can_sleep: bool,
+}
+
+fn default_step_hz() -> f64 {
+    240.0
+}
+fn default_iterations() -> usize {
+    4
+}
+fn yes() -> bool {
+    true
+}
+
+impl Default for SolverFile {
+    fn default() -> Self {
+        SolverFile {
+            step_hz: default_step_hz(),
+            iterations: default_iterations(),
+            contact_recycling: false,
+            friction_in_bias_pass: true,
+            coulomb_friction: true,
+            can_sleep: false,
+        }
+    }
+}
+
+/// What counts as agreement between the simulation and the rigid-body analytic model.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AgreementFile {
+    /// Max |deck angle at sim unload − deck angle at the analytic zero crossing|, degrees. Default 0.02.
+    #[serde(default = "default_onset_angle_deg")]
+    pub onset_angle_deg: f64,
+    /// Max |ROS_sim − ROS_analytic(rigid body)| before the first onset, after `settle_s`. Default 1e-3.
+    #[serde(default = "default_ros_max_abs")]
+    pub ros_max_abs: f64,
+    /// Settling window after the start and after every jump of the deck velocity, in which ROS is not compared, s.
+    /// Default 0.5.
+    #[serde(default = "default_settle_s")]
+    pub settle_s: f64,
+}
+
+fn default_onset_angle_deg() -> f64 {
+    0.02
+}
+fn default_ros_max_abs() -> f64 {
+    1e-3
+}
+fn default_settle_s() -> f64 {
+    0.5
+}
+
+impl Default for AgreementFile {
+    fn default() -> Self {
+        AgreementFile {
+            onset_angle_deg: default_onset_angle_deg(),
+            ros_max_abs: default_ros_max_abs(),
+            settle_s: default_settle_s(),
+        }
+    }
+}
+
+/// A validated scenario, SI units.
+#[derive(Debug)]
+pub struct Scenario {
+    /// File stem, e.g. `tilt_ramp_tip`.
+    pub name: String,
+    pub file: PathBuf,
+    /// The file's text, for the recording.
+    pub text: String,
+    pub helicopter_urdf: PathBuf,
+    pub mu: f64,
+    pub duration_s: f64,
+    pub g_world: Vector3<f64>,
+    pub placement: Placement,
+    pub deck_motion: Box<dyn DeckMotion>,
+    pub solver: SolverSettings,
+    pub agreement: AgreementFile,
+}
+
+/// Reads, parses and validates a scenario file.
+pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
+    let text = std::fs::read_to_string(file).map_err(|source| HarnessError::Read {
+        file: file.to_path_buf(),
+        source,
+    })?;
+    let raw: ScenarioFile = toml::from_str(&text).map_err(|e| HarnessError::Scenario {
+        file: file.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    let bad = |key: &str, message: String| HarnessError::ScenarioValue {
+        file: file.to_path_buf(),
+        key: key.to_string(),
+        message,
+    };
+    let positive = |key: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(bad(key, format!("must be a finite number > 0 (got {v})")))
+        }
+    };
+    let finite = |key: &str, v: f64| {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(bad(key, format!("must be finite (got {v})")))
+        }
+    };
+    let mu = positive("mu", raw.mu)?;
+    let duration_s = positive("duration_s", raw.duration_s)?;
+    let g = positive("gravity_m_s2", raw.gravity_m_s2)?;
+    let [nx, ny] = raw.placement.n_deck_m;
+    let p_n_deck = Vector3::new(
+        finite("placement.n_deck_m", nx)?,
+        finite("placement.n_deck_m", ny)?,
+        0.0,
+    );
+    let heading = finite("placement.heading_deg", raw.placement.heading_deg)?.to_radians();
+    let placement = Placement { p_n_deck, heading };
+
+    let axis_of = |a: TiltAxisFile| match a {
+        // Roll > 0 starboard down: +rotation about the forward axis (−x of the x-aft deck frame).
+        TiltAxisFile::Roll => Unit::new_unchecked(-Vector3::x()),
+        // Pitch > 0 bow up: +rotation about the starboard axis.
+        TiltAxisFile::Pitch => Unit::new_unchecked(Vector3::y()),
+    };
+    let pivot_of = |key: &str, p: Option<[f64; 3]>| -> Result<Vector3<f64>, HarnessError> {
+        match p {
+            None => Ok(p_n_deck),
+            Some([x, y, z]) => Ok(Vector3::new(
+                finite(key, x)?,
+                finite(key, y)?,
+                finite(key, z)?,
+            )),
+        }
+    };
+    let deck_motion: Box<dyn DeckMotion> = match raw.deck_motion {
+        DeckMotionFile::TiltRamp {
+            axis,
+            hold_s,
+            rate_deg_s,
+            max_deg,
+            pivot_deck_m,
+        } => {
+            let hold_s = finite("deck_motion.hold_s", hold_s)?;
+            if hold_s < 0.0 {
+                return Err(bad(
+                    "deck_motion.hold_s",
+                    format!("must be ≥ 0 (got {hold_s})"),
+                ));
+            }
+            Box::new(SingleAxisRotation {
+                axis_deck: axis_of(axis),
+                pivot_deck: pivot_of("deck_motion.pivot_deck_m", pivot_deck_m)?,
+                profile: AngleProfile::Ramp {
+                    hold_s,
+                    rate: positive("deck_motion.rate_deg_s", rate_deg_s)?.to_radians(),
+                    max: positive("deck_motion.max_deg", max_deg)?.to_radians(),
+                },
+            })
+        }
+        DeckMotionFile::Harmonic {
+            axis,
+            amplitude_deg,
+            period_s,
+            pivot_deck_m,
+        } => Box::new(SingleAxisRotation {
+            axis_deck: axis_of(axis),
+            pivot_deck: pivot_of("deck_motion.pivot_deck_m", pivot_deck_m)?,
+            profile: AngleProfile::Harmonic {
+                amplitude: finite("deck_motion.amplitude_deg", amplitude_deg)?.to_radians(),
+                period_s: positive("deck_motion.period_s", period_s)?,
+            },
+        }),
+    };
+    let step_hz = positive("solver.step_hz", raw.solver.step_hz)?;
+    if raw.solver.iterations == 0 {
+        return Err(bad("solver.iterations", "must be ≥ 1 (got 0)".into()));
+    }
+    let solver = SolverSettings {
+        dt: 1.0 / step_hz,
+        num_solver_iterations: raw.solver.iterations,
+        contact_recycling: raw.solver.contact_recycling,
+        friction_in_bias_pass: raw.solver.friction_in_bias_pass,
+        coulomb_friction: raw.solver.coulomb_friction,
+        can_sleep: raw.solver.can_sleep,
+    };
+    let agreement = raw.agreement;
+    positive("agreement.onset_angle_deg", agreement.onset_angle_deg)?;
+    positive("agreement.ros_max_abs", agreement.ros_max_abs)?;
+    finite("agreement.settle_s", agreement.settle_s)?;
+
+    let base = file.parent().unwrap_or(Path::new("."));
+    let name = file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scenario".into());
+    Ok(Scenario {
+        name,
+        file: file.to_path_buf(),
+        text,
+        helicopter_urdf: base.join(&raw.helicopter),
+        mu,
+        duration_s,
+        g_world: Vector3::new(0.0, 0.0, -g),
+        placement,
+        deck_motion,
+        solver,
+        agreement,
+    })
+}

@@ -1,0 +1,216 @@
+//! `summary.json` (schema in the README) and the short table printed on stdout.
+
+use crate::comparison::Comparison;
+use crate::error::HarnessError;
+use crate::runner::Run;
+use crate::scenario::Scenario;
+use helistab_models::{DeckAttitude, HelicopterModel};
+use serde::Serialize;
+use std::path::Path;
+
+#[derive(Debug, Serialize)]
+pub struct Summary {
+    pub scenario: String,
+    pub scenario_file: String,
+    pub helicopter: String,
+    pub duration_s: f64,
+    pub steps: u64,
+    pub dt_s: f64,
+    /// false when the run stopped early; `failure` then says where and why.
+    pub completed: bool,
+    pub failure: Option<String>,
+    pub analytic: AnalyticSummary,
+    pub sim: SimSummary,
+    pub agreement: AgreementSummary,
+}
+
+#[derive(Debug, Serialize)]
+pub struct AnalyticSummary {
+    pub zero_crossings: Vec<ZeroCrossingJson>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ZeroCrossingJson {
+    pub mode: String,
+    pub model: &'static str,
+    pub t: f64,
+    pub deck_roll_deg: f64,
+    pub deck_pitch_deg: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct SimSummary {
+    pub onsets: Vec<OnsetJson>,
+    /// Solver settings that depart from the validated defaults, and why that matters.
+    pub warnings: Vec<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct OnsetJson {
+    pub kind: &'static str,
+    pub wheel: Option<&'static str>,
+    pub t: f64,
+    pub step: u64,
+    pub deck_roll_deg: f64,
+    pub deck_pitch_deg: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct AgreementSummary {
+    pub pass: bool,
+    pub modes: Vec<ModeJson>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ModeJson {
+    pub mode: String,
+    /// max |ROS_sim − ROS_analytic(rigid_body)| before the first onset.
+    pub ros_max_abs_diff: f64,
+    /// Sim onset time − analytic zero-crossing time, s.
+    pub onset_dt_s: Option<f64>,
+    /// Deck inclination at sim onset − at analytic zero crossing, degrees.
+    pub onset_dangle_deg: Option<f64>,
+    pub pass: bool,
+    pub reason: Option<&'static str>,
+}
+
+fn roll_pitch(a: &DeckAttitude) -> (f64, f64) {
+    (a.roll.to_degrees(), a.pitch.to_degrees())
+}
+
+pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comparison) -> Summary {
+    let zero_crossings = cmp
+        .zero_crossings
+        .iter()
+        .map(|z| {
+            let (r, p) = roll_pitch(&z.attitude);
+            ZeroCrossingJson {
+                mode: format!("tip_{}", z.axis.name()),
+                model: z.fidelity.name(),
+                t: z.t,
+                deck_roll_deg: r,
+                deck_pitch_deg: p,
+            }
+        })
+        .collect();
+    let onsets = cmp
+        .onsets
+        .iter()
+        .map(|o| {
+            let (r, p) = roll_pitch(&o.attitude);
+            OnsetJson {
+                kind: o.event.kind.name(),
+                wheel: Some(o.event.wheel.name()),
+                t: o.event.t,
+                step: o.event.step,
+                deck_roll_deg: r,
+                deck_pitch_deg: p,
+            }
+        })
+        .collect();
+    let modes = cmp
+        .modes
+        .iter()
+        .map(|m| ModeJson {
+            mode: format!("tip_{}", m.axis.name()),
+            ros_max_abs_diff: m.ros_max_abs_diff,
+            onset_dt_s: m.onset_dt,
+            onset_dangle_deg: m.onset_dangle.map(f64::to_degrees),
+            pass: m.pass,
+            reason: m.reason,
+        })
+        .collect();
+    Summary {
+        scenario: scenario.name.clone(),
+        scenario_file: scenario.file.display().to_string(),
+        helicopter: model.name.clone(),
+        duration_s: scenario.duration_s,
+        steps: run.samples.len() as u64,
+        dt_s: scenario.solver.dt,
+        completed: run.failure.is_none(),
+        failure: run.failure.as_ref().map(|e| e.to_string()),
+        analytic: AnalyticSummary { zero_crossings },
+        sim: SimSummary {
+            onsets,
+            warnings: scenario.solver.departures_from_default(),
+        },
+        agreement: AgreementSummary {
+            pass: cmp.pass(),
+            modes,
+        },
+    }
+}
+
+/// Writes `bytes` to `path` through a temporary file and a rename, so a reader never sees half a file.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HarnessError> {
+    let werr = |e: std::io::Error| HarnessError::Write {
+        file: path.to_path_buf(),
+        message: e.to_string(),
+    };
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(werr)?;
+    }
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, bytes).map_err(werr)?;
+    std::fs::rename(&tmp, path).map_err(werr)
+}
+
+pub fn write_json(summary: &Summary, path: &Path) -> Result<(), HarnessError> {
+    let text = serde_json::to_string_pretty(summary).expect("the summary serialises");
+    write_atomic(path, text.as_bytes())
+}
+
+/// The short human-readable comparison table.
+pub fn table(summary: &Summary) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "scenario {}  helicopter {}  steps {}  dt {:.6} s",
+        summary.scenario, summary.helicopter, summary.steps, summary.dt_s
+    );
+    if let Some(f) = &summary.failure {
+        let _ = writeln!(s, "RUN STOPPED EARLY: {f}");
+    }
+    let _ = writeln!(
+        s,
+        "{:<8} {:>11} {:>11} {:>11} {:>11} {:>12} {:>6}",
+        "mode", "analytic t", "roll (rb)", "sim t", "roll (sim)", "max|dROS|", "pass"
+    );
+    for m in &summary.agreement.modes {
+        let z = summary
+            .analytic
+            .zero_crossings
+            .iter()
+            .find(|z| z.mode == m.mode && z.model == "rigid_body");
+        let wheel = match m.mode.as_str() {
+            "tip_NS" => "P",
+            "tip_NP" => "S",
+            _ => "N",
+        };
+        let o = summary
+            .sim
+            .onsets
+            .iter()
+            .find(|o| o.kind == "unload" && o.wheel == Some(wheel));
+        let f = |v: Option<f64>, unit: &str| {
+            v.map(|x| format!("{x:.3}{unit}"))
+                .unwrap_or_else(|| "—".into())
+        };
+        let _ = writeln!(
+            s,
+            "{:<8} {:>11} {:>11} {:>11} {:>11} {:>12.2e} {:>6}",
+            m.mode,
+            f(z.map(|z| z.t), " s"),
+            f(z.map(|z| z.deck_roll_deg), "°"),
+            f(o.map(|o| o.t), " s"),
+            f(o.map(|o| o.deck_roll_deg), "°"),
+            m.ros_max_abs_diff,
+            if m.pass { "yes" } else { "NO" }
+        );
+    }
+    for w in &summary.sim.warnings {
+        let _ = writeln!(s, "warning: {w}");
+    }
+    s
+}

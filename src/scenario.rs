@@ -96,6 +96,8 @@ pub struct SolverFile {
     pub coulomb_friction: bool,
     #[serde(default)]
     pub can_sleep: bool,
+    #[serde(default = "one")]
+    pub frictionless_settle_steps: u32,
 }
 
 fn default_step_hz() -> f64 {
@@ -107,6 +109,9 @@ fn default_iterations() -> usize {
 fn yes() -> bool {
     true
 }
+fn one() -> u32 {
+    1
+}
 
 impl Default for SolverFile {
     fn default() -> Self {
@@ -117,6 +122,7 @@ impl Default for SolverFile {
             friction_in_bias_pass: true,
             coulomb_friction: true,
             can_sleep: false,
+            frictionless_settle_steps: 1,
         }
     }
 }
@@ -282,6 +288,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         friction_in_bias_pass: raw.solver.friction_in_bias_pass,
         coulomb_friction: raw.solver.coulomb_friction,
         can_sleep: raw.solver.can_sleep,
+        frictionless_settle_steps: raw.solver.frictionless_settle_steps,
     };
     let agreement = raw.agreement;
     positive("agreement.onset_angle_deg", agreement.onset_angle_deg)?;

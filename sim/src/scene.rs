@@ -7,6 +7,8 @@
 //!   `set_next_kinematic_position` before every step to the pose at the end of that step, so the contacts see the
 //!   deck's velocity (teleporting it would not).
 //! - Friction: both colliders carry μ with the `Min` combine rule, so the μ that acts is exactly the scenario's.
+//!   During the first `frictionless_settle_steps` steps μ is 0, so that the normal impulses are warm before
+//!   friction acts (see [`SolverSettings`]); slip is measured from the end of those steps.
 //! - External forces are reset every step (rapier keeps them across steps otherwise) and applied at their world
 //!   points.
 
@@ -53,6 +55,9 @@ pub struct Scene {
     wheel_radii: [f64; 3],
     /// Contact points at the start, deck frame (for slip).
     p_contact0_deck: [Vector3<f64>; 3],
+    /// Friction coefficient of the wheel contacts.
+    mu: f64,
+    settle_steps: u32,
     step: u64,
     t: f64,
 }
@@ -151,6 +156,8 @@ impl Scene {
             wheel_centres_body,
             wheel_radii,
             p_contact0_deck: [Vector3::zeros(); 3],
+            mu,
+            settle_steps: settings.frictionless_settle_steps,
             step: 0,
             t: 0.0,
         };
@@ -158,6 +165,13 @@ impl Scene {
             scene.p_contact0_deck[i] = scene.contact_point_deck(i);
         }
         scene
+    }
+
+    /// Sets the friction coefficient of every wheel contact.
+    fn set_friction(&mut self, mu: f64) {
+        for h in self.wheel_colliders.iter().chain(std::iter::once(&self.deck_collider)) {
+            self.colliders[*h].set_friction(mu);
+        }
     }
 
     pub fn dt(&self) -> f64 {
@@ -172,6 +186,15 @@ impl Scene {
     /// Advances one step: the deck moves to `deck_next` (its state at `time() + dt`) and `forces` act on the
     /// helicopter during the step.
     pub fn step(&mut self, deck_next: &DeckState, forces: &[PointForceWorld]) -> StepReadout {
+        // Frictionless settling steps (see `SolverSettings::frictionless_settle_steps`).
+        if self.step == 0 && self.settle_steps > 0 {
+            self.set_friction(0.0);
+        } else if self.step == self.settle_steps as u64 && self.settle_steps > 0 {
+            self.set_friction(self.mu);
+            for i in 0..3 {
+                self.p_contact0_deck[i] = self.contact_point_deck(i);
+            }
+        }
         self.bodies[self.deck]
             .set_next_kinematic_position(iso_to_rapier(&deck_next.iso_world_deck));
         {

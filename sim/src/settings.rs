@@ -20,6 +20,14 @@ pub struct SolverSettings {
     /// Coulomb friction (a cone, per contact point, tangent impulses written). rapier's default `Simplified`
     /// model leaves the per-point tangent impulses at 0, so friction cannot be measured. On here.
     pub coulomb_friction: bool,
+    /// Steps at the start with μ = 0 (default 1). rapier's solver starts the first step with no warm-start
+    /// impulses; solving the three normal contacts one after the other then leaves a self-balancing set of friction
+    /// forces (0.63·N at the nose, 0.49·N at the mains on a level deck, measured with `friction_in_bias_pass` on)
+    /// that warm starting keeps for the rest of the run, so the nose is one small load away from slipping. One
+    /// frictionless step lets the normal impulses converge first; friction then stays below 3e-4·N. On a deck
+    /// already moving at t = 0 the helicopter may slide during that step by a_h·dt²/2 (≈ 4e-5 m at 5 m/s² and
+    /// 240 Hz); slip is measured from the end of the settling steps.
+    pub frictionless_settle_steps: u32,
     /// Let the helicopter sleep (rapier's default: true). A sleeping body reads stale impulses. Off here.
     pub can_sleep: bool,
 }
@@ -33,6 +41,7 @@ impl Default for SolverSettings {
             friction_in_bias_pass: true,
             coulomb_friction: true,
             can_sleep: false,
+            frictionless_settle_steps: 1,
         }
     }
 }
@@ -56,6 +65,9 @@ impl SolverSettings {
                 "coulomb_friction = false: per-wheel friction forces are not measured (read as 0)"
                     .into(),
             );
+        }
+        if self.frictionless_settle_steps == 0 {
+            out.push("frictionless_settle_steps = 0 locks in spurious friction from the first step (early slip)".into());
         }
         if self.can_sleep != d.can_sleep {
             out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());

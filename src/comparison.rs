@@ -40,6 +40,10 @@ pub struct ModeAgreement {
     pub axis: TipAxis,
     /// max |ROS_sim − ROS_analytic(rigid body)| between `settle_s` and the first onset of any kind.
     pub ros_max_abs_diff: f64,
+    /// The analytic rigid-body zero crossing compared, s (when it is the first analytic failure).
+    pub analytic_t: Option<f64>,
+    /// The simulated unload of the lifting wheel compared, s (when it is the first simulated unload).
+    pub sim_t: Option<f64>,
     /// Sim unload time − analytic rigid-body zero crossing, s (None unless both happened).
     pub onset_dt: Option<f64>,
     /// Deck inclination at sim unload − at the analytic crossing, rad.
@@ -152,6 +156,8 @@ pub fn compare(
         modes.push(ModeAgreement {
             axis,
             ros_max_abs_diff,
+            analytic_t,
+            sim_t,
             onset_dt,
             onset_dangle,
             pass: reason.is_none(),

@@ -181,6 +181,34 @@ pub struct Scenario {
     pub agreement: AgreementFile,
 }
 
+/// The toml error as one line: `line L, column C: key `K`: message`. The key is the dotted path of the table
+/// and the key on the offending line (the parser's span points at it).
+fn one_line(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim().replace('\n', " ");
+    let Some(span) = e.span() else { return message };
+    let before = &text[..span.start.min(text.len())];
+    let line_no = before.matches('\n').count() + 1;
+    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
+    let table = text
+        .lines()
+        .take(line_no)
+        .map(str::trim)
+        .filter(|l| l.starts_with('['))
+        .last()
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    let key = if line.starts_with('[') {
+        table.clone().unwrap_or_default()
+    } else {
+        let k = line.split('=').next().unwrap_or("").trim();
+        match &table {
+            Some(t) => format!("{t}.{k}"),
+            None => k.to_string(),
+        }
+    };
+    format!("line {line_no}, column {col}: key `{key}`: {message}")
+}
+
 /// Reads, parses and validates a scenario file.
 pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     let text = std::fs::read_to_string(file).map_err(|source| HarnessError::Read {
@@ -189,7 +217,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     })?;
     let raw: ScenarioFile = toml::from_str(&text).map_err(|e| HarnessError::Scenario {
         file: file.to_path_buf(),
-        message: e.to_string(),
+        message: one_line(&text, &e),
     })?;
     let bad = |key: &str, message: String| HarnessError::ScenarioValue {
         file: file.to_path_buf(),

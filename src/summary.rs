@@ -66,6 +66,10 @@ pub struct ModeJson {
     pub mode: String,
     /// max |ROS_sim − ROS_analytic(rigid_body)| before the first onset.
     pub ros_max_abs_diff: f64,
+    /// The compared analytic zero crossing (rigid body) and simulated unload, s; null when that side did not
+    /// fail first in this mode.
+    pub analytic_onset_t: Option<f64>,
+    pub sim_onset_t: Option<f64>,
     /// Sim onset time − analytic zero-crossing time, s.
     pub onset_dt_s: Option<f64>,
     /// Deck inclination at sim onset − at analytic zero crossing, degrees.
@@ -114,6 +118,8 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         .map(|m| ModeJson {
             mode: format!("tip_{}", m.axis.name()),
             ros_max_abs_diff: m.ros_max_abs_diff,
+            analytic_onset_t: m.analytic_t,
+            sim_onset_t: m.sim_t,
             onset_dt_s: m.onset_dt,
             onset_dangle_deg: m.onset_dangle.map(f64::to_degrees),
             pass: m.pass,
@@ -182,17 +188,12 @@ pub fn table(summary: &Summary) -> String {
             .analytic
             .zero_crossings
             .iter()
-            .find(|z| z.mode == m.mode && z.model == "rigid_body");
-        let wheel = match m.mode.as_str() {
-            "tip_NS" => "P",
-            "tip_NP" => "S",
-            _ => "N",
-        };
+            .find(|z| Some(z.t) == m.analytic_onset_t);
         let o = summary
             .sim
             .onsets
             .iter()
-            .find(|o| o.kind == "unload" && o.wheel == Some(wheel));
+            .find(|o| o.kind == "unload" && Some(o.t) == m.sim_onset_t);
         let f = |v: Option<f64>, unit: &str| {
             v.map(|x| format!("{x:.3}{unit}"))
                 .unwrap_or_else(|| "—".into())
@@ -201,9 +202,9 @@ pub fn table(summary: &Summary) -> String {
             s,
             "{:<8} {:>11} {:>11} {:>11} {:>11} {:>12.2e} {:>6}",
             m.mode,
-            f(z.map(|z| z.t), " s"),
+            f(m.analytic_onset_t, " s"),
             f(z.map(|z| z.deck_roll_deg), "°"),
-            f(o.map(|o| o.t), " s"),
+            f(m.sim_onset_t, " s"),
             f(o.map(|o| o.deck_roll_deg), "°"),
             m.ros_max_abs_diff,
             if m.pass { "yes" } else { "NO" }

@@ -2,7 +2,7 @@
 //!
 //! | symbol | meaning (paper, section 4.1.1) | here |
 //! |---|---|---|
-//! | FR  | perpendicular distance from N to the line P–S | `fr()`, m |
+//! | FR  | distance from N to the line P–S (x of the P–S midpoint; equal for the symmetric tricycle) | `fr()`, m |
 //! | LY  | half the distance P–S | `ly()`, m |
 //! | L   | distance N–P (= N–S) | `l()`, m |
 //! | CGX | CoG distance aft of N | `p_cog_body.x`, m |

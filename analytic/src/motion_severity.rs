@@ -12,7 +12,8 @@
 //! O_f,NS = (FR/L)·cos θ_h − (LY/L)·sin θ_h,
 //!
 //! which differs from the printed Eq. (5) in the sign of the sin θ_h term: the paper's x points forward, ours aft.
-//! For NP, θ_h → −θ_h and CGY → −CGY, as the paper says.
+//! For NP, mirror in y: CGY → −CGY, as the paper says, and a_y → −a_y, which with θ_h measured from +y is
+//! θ_h → π − θ_h (the paper's "opposite sign for θ_h" belongs to its own angle convention).
 
 use crate::geometry::Geometry;
 use crate::tipping::TipAxis;

@@ -168,8 +168,9 @@ fn level_deck_reference_body() {
     let geometry = Geometry::tricycle(fr, ly, cgx, cgy, cgz).unwrap();
     let load = LoadState::motion_only(m, Vector3::new(0.0, 0.0, -g));
     let r = normal_reactions(&geometry, &load).unwrap();
-    let r_n = m * g * (1.0 - cgx / fr); // 9810 N
-    let r_ps = m * g * cgx / (2.0 * fr); // 19620 N
+    // R_N = 9810 N, R_P = R_S = 19620 N.
+    let r_n = m * g * (1.0 - cgx / fr);
+    let r_ps = m * g * cgx / (2.0 * fr);
     // Exact arithmetic on short decimals through a 3×3 inverse: a few ulp of m·g.
     let eps = 1e-12 * m * g;
     assert_relative_eq!(r.get(Wheel::N), r_n, epsilon = eps);

@@ -137,13 +137,21 @@ fn check_three_ways(geometry: &Geometry, load: &LoadState) -> Result<(), TestCas
 
         // Each force / moment term is that load's own contribution (linearity of Eq. 1): ROS with only that load
         // minus ROS with deck motion only.
-        let base = ros_direct(geometry, &LoadState::motion_only(load.mass, load.f_specific_body), axis)
-            .unwrap();
+        let base = ros_direct(
+            geometry,
+            &LoadState::motion_only(load.mass, load.f_specific_body),
+            axis,
+        )
+        .unwrap();
         // Motion alone is the motion term: same two-term arithmetic, round-off of the O(1..100) term.
         prop_assert!((base - (1.0 + terms.motion)).abs() <= 1e-12 * base.abs().max(1.0));
         for (i, f) in load.forces.iter().enumerate() {
             let one = [*f];
-            let only = LoadState { forces: &one, moments_body: &[], ..*load };
+            let only = LoadState {
+                forces: &one,
+                moments_body: &[],
+                ..*load
+            };
             let d = ros_direct(geometry, &only, axis).unwrap() - base;
             // Difference of two O(ROS) numbers: round-off relative to the larger of them.
             let tol_i = 1e-12 * (1.0 + base.abs() + d.abs());
@@ -156,7 +164,11 @@ fn check_three_ways(geometry: &Geometry, load: &LoadState) -> Result<(), TestCas
         }
         for (j, m) in load.moments_body.iter().enumerate() {
             let one = [*m];
-            let only = LoadState { forces: &[], moments_body: &one, ..*load };
+            let only = LoadState {
+                forces: &[],
+                moments_body: &one,
+                ..*load
+            };
             let d = ros_direct(geometry, &only, axis).unwrap() - base;
             // As for the force terms.
             let tol_j = 1e-12 * (1.0 + base.abs() + d.abs());

@@ -31,10 +31,26 @@ fn reference_body_loads_as_specified() {
     let eps = 1e-12;
     assert_relative_eq!(m.mass, 5000.0, epsilon = eps);
     assert_relative_eq!(m.p_cog_body, Vector3::new(4.0, 0.0, 1.6), epsilon = eps);
-    assert_relative_eq!(m.inertia_cog_body, Matrix3::from_diagonal(&Vector3::new(8000.0, 35000.0, 32000.0)), epsilon = 1e-8);
-    assert_relative_eq!(m.wheel(Wheel::N).p_contact_body, Vector3::zeros(), epsilon = eps);
-    assert_relative_eq!(m.wheel(Wheel::P).p_contact_body, Vector3::new(5.0, -1.22, 0.0), epsilon = eps);
-    assert_relative_eq!(m.wheel(Wheel::S).p_contact_body, Vector3::new(5.0, 1.22, 0.0), epsilon = eps);
+    assert_relative_eq!(
+        m.inertia_cog_body,
+        Matrix3::from_diagonal(&Vector3::new(8000.0, 35000.0, 32000.0)),
+        epsilon = 1e-8
+    );
+    assert_relative_eq!(
+        m.wheel(Wheel::N).p_contact_body,
+        Vector3::zeros(),
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        m.wheel(Wheel::P).p_contact_body,
+        Vector3::new(5.0, -1.22, 0.0),
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        m.wheel(Wheel::S).p_contact_body,
+        Vector3::new(5.0, 1.22, 0.0),
+        epsilon = eps
+    );
     assert_eq!(m.wheel(Wheel::P).link, "port_wheel");
     assert_eq!(m.wheel(Wheel::S).link, "starboard_wheel");
     assert_relative_eq!(m.geometry().fr(), 5.0, epsilon = eps);
@@ -58,7 +74,11 @@ fn rotated_inertial_frame_gives_the_same_body_inertia() {
     std::fs::write(&path, text).unwrap();
     let m = load_urdf(&path).unwrap();
     // π/2 in f64 and one rotation of a 35000 kg·m² tensor: error ~1e-11 kg·m².
-    assert_relative_eq!(m.inertia_cog_body, Matrix3::from_diagonal(&Vector3::new(8000.0, 35000.0, 32000.0)), epsilon = 1e-8);
+    assert_relative_eq!(
+        m.inertia_cog_body,
+        Matrix3::from_diagonal(&Vector3::new(8000.0, 35000.0, 32000.0)),
+        epsilon = 1e-8
+    );
 }
 
 #[test]
@@ -71,7 +91,10 @@ fn missing_file_names_the_file() {
 #[test]
 fn malformed_xml_names_the_file() {
     let (msg, path, _d) = load_err("<robot name=\"x\"><link name=\"a\"></robot>");
-    assert!(msg.contains(&path.display().to_string()) && msg.contains("malformed URDF"), "{msg}");
+    assert!(
+        msg.contains(&path.display().to_string()) && msg.contains("malformed URDF"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -81,7 +104,10 @@ fn missing_inertial_is_a_zero_mass_fuselage() {
     let end = text.find("</inertial>").unwrap() + "</inertial>".len();
     let (msg, path, _d) = load_err(&format!("{}{}", &text[..start], &text[end..]));
     assert!(msg.contains(&path.display().to_string()), "{msg}");
-    assert!(msg.contains("link \"fuselage\" <inertial><mass value>") && msg.contains("got 0"), "{msg}");
+    assert!(
+        msg.contains("link \"fuselage\" <inertial><mass value>") && msg.contains("got 0"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -91,21 +117,34 @@ fn negative_mass_is_named() {
         "<link name=\"nose_wheel\"><inertial><mass value=\"-3\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>",
     );
     let (msg, _, _d) = load_err(&text);
-    assert!(msg.contains("link \"nose_wheel\" <inertial><mass value>") && msg.contains("-3"), "{msg}");
+    assert!(
+        msg.contains("link \"nose_wheel\" <inertial><mass value>") && msg.contains("-3"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn non_positive_definite_inertia_is_named() {
     let text = reference_text().replace("ixx=\"8000\"", "ixx=\"-8000\"");
     let (msg, _, _d) = load_err(&text);
-    assert!(msg.contains("link \"fuselage\" <inertial><inertia>") && msg.contains("ixx=-8000"), "{msg}");
+    assert!(
+        msg.contains("link \"fuselage\" <inertial><inertia>") && msg.contains("ixx=-8000"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn joint_to_missing_link_is_named() {
-    let text = reference_text().replace("<child link=\"port_wheel\"/>", "<child link=\"port_whel\"/>");
+    let text = reference_text().replace(
+        "<child link=\"port_wheel\"/>",
+        "<child link=\"port_whel\"/>",
+    );
     let (msg, _, _d) = load_err(&text);
-    assert!(msg.contains("joint \"port_gear\" <child link>") && msg.contains("\"port_whel\" does not exist"), "{msg}");
+    assert!(
+        msg.contains("joint \"port_gear\" <child link>")
+            && msg.contains("\"port_whel\" does not exist"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -127,12 +166,18 @@ fn four_wheels_are_rejected() {
          <origin xyz=\"-8 0 0.05\"/></joint></robot>",
     );
     let (msg, _, _d) = load_err(&text);
-    assert!(msg.contains("expected exactly 3 wheels, found 4") && msg.contains("tail_wheel"), "{msg}");
+    assert!(
+        msg.contains("expected exactly 3 wheels, found 4") && msg.contains("tail_wheel"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn wheels_not_in_one_plane_are_rejected() {
-    let text = reference_text().replace("<origin xyz=\"4.0 0 0.05\" rpy=\"0 0 0\"/>", "<origin xyz=\"4.0 0 0.15\" rpy=\"0 0 0\"/>");
+    let text = reference_text().replace(
+        "<origin xyz=\"4.0 0 0.05\" rpy=\"0 0 0\"/>",
+        "<origin xyz=\"4.0 0 0.15\" rpy=\"0 0 0\"/>",
+    );
     let (msg, _, _d) = load_err(&text);
     assert!(msg.contains("one horizontal plane"), "{msg}");
 }

@@ -169,7 +169,11 @@ impl Scene {
 
     /// Sets the friction coefficient of every wheel contact.
     fn set_friction(&mut self, mu: f64) {
-        for h in self.wheel_colliders.iter().chain(std::iter::once(&self.deck_collider)) {
+        for h in self
+            .wheel_colliders
+            .iter()
+            .chain(std::iter::once(&self.deck_collider))
+        {
             self.colliders[*h].set_friction(mu);
         }
     }

@@ -2,17 +2,22 @@
 //! (foundation issue). Each `fact_*` test fails if the problem its setting avoids comes back; where a test also
 //! shows the rapier default misbehaving, that half documents why the setting exists.
 
-use helistab_analytic::references::static_roll_tip_angle_ns;
 use helistab_analytic::reactions::normal_reactions;
-use helistab_analytic::{LoadState, STANDARD_GRAVITY};
-use helistab_models::{load_urdf, AngleProfile, DeckMotion, HelicopterModel, Placement, SingleAxisRotation};
-use helistab_sim::{OnsetDetector, OnsetKind, PointForceWorld, Scene, SolverSettings, StepReadout};
+use helistab_analytic::references::static_roll_tip_angle_ns;
 use helistab_analytic::Wheel;
+use helistab_analytic::{LoadState, STANDARD_GRAVITY};
+use helistab_models::{
+    load_urdf, AngleProfile, DeckMotion, HelicopterModel, Placement, SingleAxisRotation,
+};
+use helistab_sim::{OnsetDetector, OnsetKind, PointForceWorld, Scene, SolverSettings, StepReadout};
 use nalgebra::{Unit, Vector3};
 use std::path::Path;
 
 fn reference() -> HelicopterModel {
-    load_urdf(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.urdf")).unwrap()
+    load_urdf(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.urdf"),
+    )
+    .unwrap()
 }
 
 fn g_world() -> Vector3<f64> {
@@ -21,11 +26,19 @@ fn g_world() -> Vector3<f64> {
 
 /// Starboard-down roll about the deck's longitudinal axis through N.
 fn roll(profile: AngleProfile) -> SingleAxisRotation {
-    SingleAxisRotation { axis_deck: Unit::new_unchecked(-Vector3::x()), pivot_deck: Vector3::zeros(), profile }
+    SingleAxisRotation {
+        axis_deck: Unit::new_unchecked(-Vector3::x()),
+        pivot_deck: Vector3::zeros(),
+        profile,
+    }
 }
 
 fn still() -> SingleAxisRotation {
-    roll(AngleProfile::Ramp { hold_s: 1e9, rate: 1.0, max: 1.0 })
+    roll(AngleProfile::Ramp {
+        hold_s: 1e9,
+        rate: 1.0,
+        max: 1.0,
+    })
 }
 
 /// Runs `steps` steps; `forces(k)` gives the external forces of step k (1-based).
@@ -37,8 +50,17 @@ fn run(
     steps: u64,
     forces: impl Fn(u64) -> Vec<PointForceWorld>,
 ) -> Vec<StepReadout> {
-    let mut scene = Scene::new(model, &Placement::default(), &motion.state(0.0), mu, &settings, g_world());
-    (1..=steps).map(|k| scene.step(&motion.state(k as f64 * settings.dt), &forces(k))).collect()
+    let mut scene = Scene::new(
+        model,
+        &Placement::default(),
+        &motion.state(0.0),
+        mu,
+        &settings,
+        g_world(),
+    );
+    (1..=steps)
+        .map(|k| scene.step(&motion.state(k as f64 * settings.dt), &forces(k)))
+        .collect()
 }
 
 fn weight(model: &HelicopterModel) -> f64 {
@@ -54,13 +76,25 @@ fn level_statics(model: &HelicopterModel) -> [f64; 3] {
 #[test]
 fn level_deck_wheel_loads_match_statics() {
     let model = reference();
-    let r = run(&model, &still(), 0.65, SolverSettings::default(), 480, |_| vec![]);
+    let r = run(
+        &model,
+        &still(),
+        0.65,
+        SolverSettings::default(),
+        480,
+        |_| vec![],
+    );
     let last = r.last().unwrap();
     let expected = level_statics(&model);
     for i in 0..3 {
         // 1e-4 relative (sim issue): the contact transient of the first step has died out after 2 s.
         let rel = (last.wheels[i].normal - expected[i]).abs() / expected[i];
-        assert!(rel < 1e-4, "wheel {i}: {} N vs statics {} N (rel {rel:.2e})", last.wheels[i].normal, expected[i]);
+        assert!(
+            rel < 1e-4,
+            "wheel {i}: {} N vs statics {} N (rel {rel:.2e})",
+            last.wheels[i].normal,
+            expected[i]
+        );
     }
 }
 
@@ -69,11 +103,18 @@ fn level_deck_wheel_loads_match_statics() {
 fn fact8_contact_impulse_is_per_step() {
     let model = reference();
     for (hz, iters) in [(120.0, 8), (240.0, 4), (480.0, 2)] {
-        let s = SolverSettings { dt: 1.0 / hz, num_solver_iterations: iters, ..SolverSettings::default() };
+        let s = SolverSettings {
+            dt: 1.0 / hz,
+            num_solver_iterations: iters,
+            ..SolverSettings::default()
+        };
         let r = run(&model, &still(), 0.65, s, (2.0 * hz) as u64, |_| vec![]);
         let total: f64 = r.last().unwrap().wheels.iter().map(|w| w.normal).sum();
         // 1e-4: the settled contacts carry the weight; a per-substep impulse would read 1/iterations of it.
-        assert!((total / weight(&model) - 1.0).abs() < 1e-4, "{hz} Hz × {iters}: Σ normal = {total} N");
+        assert!(
+            (total / weight(&model) - 1.0).abs() < 1e-4,
+            "{hz} Hz × {iters}: Σ normal = {total} N"
+        );
     }
 }
 
@@ -86,15 +127,32 @@ fn fact2_no_locked_in_friction_on_a_level_deck() {
     let model = reference();
     let max_ratio = |s: SolverSettings| {
         let r = run(&model, &still(), 0.65, s, 240, |_| vec![]);
-        r.last().unwrap().wheels.iter().map(|w| w.friction_deck.norm() / w.normal).fold(0.0, f64::max)
+        r.last()
+            .unwrap()
+            .wheels
+            .iter()
+            .map(|w| w.friction_deck.norm() / w.normal)
+            .fold(0.0, f64::max)
     };
     let ours = max_ratio(SolverSettings::default());
     // 1e-3·N: friction balances nothing on a level still deck (measured 2e-4·N).
     assert!(ours < 1e-3, "friction {ours:.2e}·N on a level deck");
-    let rapier_default = max_ratio(SolverSettings { friction_in_bias_pass: false, ..SolverSettings::default() });
-    assert!(rapier_default > 0.3, "the default was measured to lock in |F_t| ≈ 0.65·N; now {rapier_default:.3}·N");
-    let no_settle = max_ratio(SolverSettings { frictionless_settle_steps: 0, ..SolverSettings::default() });
-    assert!(no_settle > 0.3, "friction from step 1 was measured to lock in 0.63·N; now {no_settle:.3}·N");
+    let rapier_default = max_ratio(SolverSettings {
+        friction_in_bias_pass: false,
+        ..SolverSettings::default()
+    });
+    assert!(
+        rapier_default > 0.3,
+        "the default was measured to lock in |F_t| ≈ 0.65·N; now {rapier_default:.3}·N"
+    );
+    let no_settle = max_ratio(SolverSettings {
+        frictionless_settle_steps: 0,
+        ..SolverSettings::default()
+    });
+    assert!(
+        no_settle > 0.3,
+        "friction from step 1 was measured to lock in 0.63·N; now {no_settle:.3}·N"
+    );
 }
 
 /// Fact 4: per-point tangent impulses are written only with Coulomb friction. On a deck tilted 5° the measured
@@ -103,28 +161,65 @@ fn fact2_no_locked_in_friction_on_a_level_deck() {
 fn fact4_coulomb_friction_is_measured() {
     let model = reference();
     let phi = 5f64.to_radians();
-    let tilted = roll(AngleProfile::Ramp { hold_s: 0.0, rate: phi / 1.0, max: phi });
-    let r = run(&model, &tilted, 0.65, SolverSettings::default(), 720, |_| vec![]);
+    let tilted = roll(AngleProfile::Ramp {
+        hold_s: 0.0,
+        rate: phi / 1.0,
+        max: phi,
+    });
+    let r = run(
+        &model,
+        &tilted,
+        0.65,
+        SolverSettings::default(),
+        720,
+        |_| vec![],
+    );
     let last = r.last().unwrap();
     let fy: f64 = last.wheels.iter().map(|w| w.friction_deck.y).sum();
     // Deck frame y = starboard; the weight's in-plane part points downhill (+y), friction uphill (−y).
     let expected = -weight(&model) * phi.sin();
     // 1e-3 relative: 2 s after the 1 s tilt the helicopter is at rest on the deck.
-    assert!((fy / expected - 1.0).abs() < 1e-3, "Σ friction_y = {fy} N, expected {expected} N");
-    let simplified = SolverSettings { coulomb_friction: false, ..SolverSettings::default() };
+    assert!(
+        (fy / expected - 1.0).abs() < 1e-3,
+        "Σ friction_y = {fy} N, expected {expected} N"
+    );
+    let simplified = SolverSettings {
+        coulomb_friction: false,
+        ..SolverSettings::default()
+    };
     let r = run(&model, &tilted, 0.65, simplified, 720, |_| vec![]);
-    let fy: f64 = r.last().unwrap().wheels.iter().map(|w| w.friction_deck.y).sum();
-    assert!(fy.abs() < 1e-9 * weight(&model), "Simplified friction was measured to leave tangent impulses at 0");
+    let fy: f64 = r
+        .last()
+        .unwrap()
+        .wheels
+        .iter()
+        .map(|w| w.friction_deck.y)
+        .sum();
+    assert!(
+        fy.abs() < 1e-9 * weight(&model),
+        "Simplified friction was measured to leave tangent impulses at 0"
+    );
 }
 
 /// Fact 5: a sleeping body reads stale impulses; the helicopter never sleeps and keeps carrying its weight.
 #[test]
 fn fact5_helicopter_never_sleeps() {
     let model = reference();
-    let r = run(&model, &still(), 0.65, SolverSettings::default(), 2400, |_| vec![]);
+    let r = run(
+        &model,
+        &still(),
+        0.65,
+        SolverSettings::default(),
+        2400,
+        |_| vec![],
+    );
     for s in r.iter().skip(240).step_by(240) {
         let total: f64 = s.wheels.iter().map(|w| w.normal).sum();
-        assert!((total / weight(&model) - 1.0).abs() < 1e-4, "t = {} s: Σ normal = {total} N", s.t);
+        assert!(
+            (total / weight(&model) - 1.0).abs() < 1e-4,
+            "t = {} s: Σ normal = {total} N",
+            s.t
+        );
     }
 }
 
@@ -137,12 +232,25 @@ fn fact7_external_forces_are_reset_every_step() {
         force_world: Vector3::new(0.0, 0.0, 0.3 * weight(&model)),
         p_world: model.p_cog_body,
     };
-    let r = run(&model, &still(), 0.65, SolverSettings::default(), 480, |k| if k == 240 { vec![lift] } else { vec![] });
+    let r = run(
+        &model,
+        &still(),
+        0.65,
+        SolverSettings::default(),
+        480,
+        |k| if k == 240 { vec![lift] } else { vec![] },
+    );
     let total: f64 = r.last().unwrap().wheels.iter().map(|w| w.normal).sum();
     // 1e-3: one step of lift is a small disturbance that has died out after 1 s.
-    assert!((total / weight(&model) - 1.0).abs() < 1e-3, "Σ normal = {total} N after a one-step lift");
+    assert!(
+        (total / weight(&model) - 1.0).abs() < 1e-3,
+        "Σ normal = {total} N after a one-step lift"
+    );
     let during: f64 = r[239].wheels.iter().map(|w| w.normal).sum();
-    assert!(during < 0.8 * weight(&model), "the lift acted in its step: Σ normal = {during} N");
+    assert!(
+        during < 0.8 * weight(&model),
+        "the lift acted in its step: Σ normal = {during} N"
+    );
 }
 
 /// Fact 6: the deck is moved with `set_next_kinematic_position`, so contacts see its velocity: on a deck rolling
@@ -153,10 +261,23 @@ fn fact6_kinematic_deck_carries_the_helicopter() {
     let deck = SingleAxisRotation {
         axis_deck: Unit::new_unchecked(-Vector3::x()),
         pivot_deck: Vector3::new(0.0, 0.0, -10.0),
-        profile: AngleProfile::Harmonic { amplitude: 10f64.to_radians(), period_s: 8.0 },
+        profile: AngleProfile::Harmonic {
+            amplitude: 10f64.to_radians(),
+            period_s: 8.0,
+        },
     };
-    let r = run(&model, &deck, 0.65, SolverSettings::default(), 1920, |_| vec![]);
-    let max_slip = r.iter().flat_map(|s| s.wheels.iter().map(|w| w.slip_deck.norm())).fold(0.0, f64::max);
+    let r = run(
+        &model,
+        &deck,
+        0.65,
+        SolverSettings::default(),
+        1920,
+        |_| vec![],
+    );
+    let max_slip = r
+        .iter()
+        .flat_map(|s| s.wheels.iter().map(|w| w.slip_deck.norm()))
+        .fold(0.0, f64::max);
     // Below the slip-onset threshold of 1 mm. The 1.4e-4 m measured is not sliding but soft-contact compliance: the
     // differential penetration of the wheels (≈ 2e-4 m under load) turns the body relative to the deck.
     assert!(max_slip < 1e-3, "max slip {max_slip} m on a ±10° roll");
@@ -168,7 +289,11 @@ fn fact6_kinematic_deck_carries_the_helicopter() {
 fn fact1_fact3_tilt_ramp_unload_angle() {
     let model = reference();
     let rate = 0.5f64.to_radians();
-    let ramp = roll(AngleProfile::Ramp { hold_s: 0.0, rate, max: 40f64.to_radians() });
+    let ramp = roll(AngleProfile::Ramp {
+        hold_s: 0.0,
+        rate,
+        max: 40f64.to_radians(),
+    });
     let phi_tip = static_roll_tip_angle_ns(model.geometry());
     let settings = SolverSettings::default();
     let steps = ((phi_tip / rate + 1.0) / settings.dt) as u64;
@@ -178,11 +303,19 @@ fn fact1_fact3_tilt_ramp_unload_angle() {
     for s in &r {
         det.update(s, &mut events);
     }
-    let unload = events.iter().find(|e| e.kind == OnsetKind::Unload && e.wheel == Wheel::P).expect("P unloads");
+    let unload = events
+        .iter()
+        .find(|e| e.kind == OnsetKind::Unload && e.wheel == Wheel::P)
+        .expect("P unloads");
     let phi_sim = rate * unload.t;
     let err_deg = (phi_sim - phi_tip).to_degrees();
     // 0.01°: fact 3's measured accuracy at substeps ≤ 1/960 s.
-    assert!(err_deg.abs() < 0.01, "unload at {:.4}° vs analytic {:.4}°", phi_sim.to_degrees(), phi_tip.to_degrees());
+    assert!(
+        err_deg.abs() < 0.01,
+        "unload at {:.4}° vs analytic {:.4}°",
+        phi_sim.to_degrees(),
+        phi_tip.to_degrees()
+    );
 
     // Up to 10° of roll (t = 20 s) the loads follow statics with our settings and not with recycling.
     let k10 = (10f64.to_radians() / rate / settings.dt) as usize;
@@ -191,16 +324,26 @@ fn fact1_fact3_tilt_ramp_unload_angle() {
         for s in &rs[240..=k10] {
             let phi = rate * s.t_mid;
             let f = STANDARD_GRAVITY * Vector3::new(0.0, phi.sin(), -phi.cos());
-            let exp = normal_reactions(model.geometry(), &LoadState::motion_only(model.mass, f)).unwrap().f_r;
-            worst = (0..3).map(|i| (s.wheels[i].normal - exp[i]).abs()).fold(worst, f64::max);
+            let exp = normal_reactions(model.geometry(), &LoadState::motion_only(model.mass, f))
+                .unwrap()
+                .f_r;
+            worst = (0..3)
+                .map(|i| (s.wheels[i].normal - exp[i]).abs())
+                .fold(worst, f64::max);
         }
         worst / weight(&model)
     };
     let ours = check(&r);
     assert!(ours < 1e-3, "max wheel-load error at 10° = {ours:.2e}·m·g");
-    let recycled = SolverSettings { contact_recycling: true, ..settings };
+    let recycled = SolverSettings {
+        contact_recycling: true,
+        ..settings
+    };
     let r = run(&model, &ramp, 0.65, recycled, k10 as u64 + 1, |_| vec![]);
     let theirs = check(&r);
     eprintln!("max wheel-load error to 10°: ours {ours:.2e}·m·g, with recycling {theirs:.2e}·m·g");
-    assert!(theirs > 0.05, "recycling was measured to misread loads by up to 0.5·m·g at 10°; now {theirs:.2e}·m·g");
+    assert!(
+        theirs > 0.05,
+        "recycling was measured to misread loads by up to 0.5·m·g at 10°; now {theirs:.2e}·m·g"
+    );
 }

@@ -1,0 +1,129 @@
+//! Bad input through the command line: exit code 2 and one message naming the file, the key or element, and the
+//! value. Nothing is written for a run that never started.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn repo(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
+}
+
+/// Runs `helistab run FILE --out <tmp>`; returns (exit code, stderr, out dir).
+fn run(scenario: &Path) -> (i32, String, tempfile::TempDir) {
+    let out = tempfile::tempdir().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("run")
+        .arg(scenario)
+        .arg("--out")
+        .arg(out.path().join("o"))
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+        out,
+    )
+}
+
+/// Writes a scenario next to a copy of the reference URDF and returns its path.
+fn scenario_with(dir: &Path, text: &str) -> PathBuf {
+    std::fs::create_dir_all(dir.join("helicopters")).unwrap();
+    std::fs::copy(
+        repo("scenarios/helicopters/reference.urdf"),
+        dir.join("helicopters/reference.urdf"),
+    )
+    .unwrap();
+    let path = dir.join("case.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn reference_scenario() -> String {
+    std::fs::read_to_string(repo("scenarios/reference/tilt_ramp_tip.toml"))
+        .unwrap()
+        .replace(
+            "../helicopters/reference.urdf",
+            "helicopters/reference.urdf",
+        )
+}
+
+fn assert_bad_input(text: &str, expect: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = scenario_with(dir.path(), text);
+    let (code, stderr, out) = run(&path);
+    assert_eq!(code, 2, "exit code; stderr: {stderr}");
+    assert_eq!(stderr.lines().count(), 1, "one message: {stderr}");
+    assert!(
+        stderr.contains(&path.display().to_string()),
+        "names the file: {stderr}"
+    );
+    for e in expect {
+        assert!(stderr.contains(e), "mentions {e:?}: {stderr}");
+    }
+    assert!(!out.path().join("o").exists(), "nothing written");
+}
+
+#[test]
+fn missing_scenario_file() {
+    let (code, stderr, _d) = run(Path::new("/nonexistent/scenario.toml"));
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("/nonexistent/scenario.toml") && stderr.contains("cannot read"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn unknown_key_names_line_and_key() {
+    let text = reference_scenario().replace("mu = 0.65", "mu = 0.65\nfriction_cone = 4");
+    assert_bad_input(&text, &["line 7", "unknown field `friction_cone`"]);
+}
+
+#[test]
+fn wrong_type_names_the_key() {
+    let text = reference_scenario().replace("mu = 0.65", "mu = \"high\"");
+    assert_bad_input(&text, &["line 6", "mu", "invalid type"]);
+}
+
+#[test]
+fn out_of_range_value_names_key_and_value() {
+    let text = reference_scenario().replace("mu = 0.65", "mu = -0.2");
+    assert_bad_input(&text, &["key `mu`", "-0.2"]);
+}
+
+#[test]
+fn unknown_deck_motion_key_is_rejected() {
+    let text = reference_scenario().replace("hold_s = 2.0", "hold_s = 2.0\nhold_for = 3.0");
+    assert_bad_input(&text, &["unknown field `hold_for`"]);
+}
+
+#[test]
+fn missing_urdf_names_the_urdf() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = reference_scenario().replace("helicopters/reference.urdf", "helicopters/nope.urdf");
+    let path = scenario_with(dir.path(), &text);
+    let (code, stderr, _o) = run(&path);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("nope.urdf") && stderr.contains("cannot read"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn urdf_with_two_wheels_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = scenario_with(dir.path(), &reference_scenario());
+    let urdf = dir.path().join("helicopters/reference.urdf");
+    let text = std::fs::read_to_string(&urdf)
+        .unwrap()
+        .replace("<sphere radius=\"0.05\"/>", "<box size=\"0.1 0.1 0.1\"/>");
+    // All three become boxes: zero wheels.
+    std::fs::write(&urdf, text).unwrap();
+    let (code, stderr, _o) = run(&path);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("reference.urdf") && stderr.contains("expected exactly 3 wheels, found 0"),
+        "{stderr}"
+    );
+}

@@ -127,3 +127,27 @@ fn urdf_with_two_wheels_is_bad_input() {
         "{stderr}"
     );
 }
+
+/// A run that fails part way (here: g = 5000 m/s² pushes the soft contacts ~0.14 m into the deck, beyond the
+/// health bound of 0.05 m) exits 1, says where it stopped, and still writes what it computed.
+#[test]
+fn a_run_that_fails_part_way_flushes_its_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = reference_scenario().replace("mu = 0.65", "mu = 0.65\ngravity_m_s2 = 5000.0");
+    let path = scenario_with(dir.path(), &text);
+    let (code, stderr, out) = run(&path);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("run stopped at t =") && stderr.contains("penetrates the deck"),
+        "{stderr}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.path().join("o/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["completed"], false);
+    assert!(summary["failure"].as_str().unwrap().contains("penetrates"));
+    assert!(std::fs::read(out.path().join("o/recording.rrd"))
+        .unwrap()
+        .starts_with(b"RRF2"));
+    assert!(out.path().join("o/timeseries.csv").exists());
+}

@@ -29,4 +29,8 @@ pub enum StateError {
     Mass { mass: f64 },
     #[error("load state contains a non-finite value ({what})")]
     NotFinite { what: &'static str },
+    #[error("friction coefficient μ must be > 0 and finite (got {mu})")]
+    Friction { mu: f64 },
+    #[error("wheel {wheel} is unloaded (F_R = {f_r} N): the helicopter has tipped, sliding is undefined")]
+    WheelUnloaded { wheel: &'static str, f_r: f64 },
 }

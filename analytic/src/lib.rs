@@ -26,6 +26,10 @@
 //! | [`reactions`] | normal reactions at N, P, S |
 //! | [`motion_severity`] | MMS, a_h, a_z, θ_h (Eq. 2), orientation factor (Eq. 5) and f_grav (Eq. 8) |
 //! | [`tipping`] | tipping ROS about NS, NP, PS three independent ways (Eq. 1, 9, 16) |
+//! | [`sliding`] | the in-plane loads and friction capacities the sliding modes share |
+//! | [`sliding_pivot`] | the paper's rotational sliding about each wheel, both senses |
+//! | [`sliding_translation`] | the paper's translational sliding |
+//! | [`sliding_exact`] | the exact sliding ROS (least friction utilisation), its critical centre and certificate |
 //! | [`references`] | closed-form reference solutions used by the tests of every crate |
 
 pub mod error;
@@ -35,6 +39,10 @@ pub mod loads;
 pub mod motion_severity;
 pub mod reactions;
 pub mod references;
+pub mod sliding;
+pub mod sliding_exact;
+pub mod sliding_pivot;
+pub mod sliding_translation;
 pub mod tipping;
 
 pub use error::{GeometryError, StateError};

@@ -58,6 +58,8 @@ pub struct Geometry {
     /// Inverse of the 3×3 matrix that maps the normal reactions (N, P, S) onto
     /// (Σ F_R, Σ y·F_R, Σ x·F_R); precomputed so that [`crate::reactions`] does not solve anything.
     reaction_map_inv: Matrix3<f64>,
+    /// The three tipping axes (NS, NP, PS), precomputed.
+    axes: [AxisGeometry; 3],
 }
 
 impl Geometry {
@@ -116,11 +118,15 @@ impl Geometry {
         let reaction_map_inv = map
             .try_inverse()
             .ok_or(GeometryError::CollinearWheels { area_m2: area })?;
-        let geometry = Geometry {
+        let mut geometry = Geometry {
             p_wheels_body,
             p_cog_body,
             reaction_map_inv,
+            axes: [AxisGeometry::default(); 3],
         };
+        for axis in crate::tipping::TipAxis::ALL {
+            geometry.axes[axis.index()] = geometry.compute_axis(axis);
+        }
         let fr = geometry.fr();
         if fr <= 0.0 {
             return Err(GeometryError::NoseNotAhead { fr_m: fr });
@@ -179,6 +185,10 @@ impl Geometry {
 
     /// The geometry of one tipping axis: see [`AxisGeometry`].
     pub fn axis(&self, axis: crate::tipping::TipAxis) -> AxisGeometry {
+        self.axes[axis.index()]
+    }
+
+    fn compute_axis(&self, axis: crate::tipping::TipAxis) -> AxisGeometry {
         let (a, b) = axis.pivots();
         let c = axis.lifting_wheel();
         let p_a = self.p_wheels_body[a.index()];
@@ -205,7 +215,7 @@ impl Geometry {
 }
 
 /// One tipping axis through two wheel contact points.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AxisGeometry {
     /// A point on the axis (the first pivot wheel), body frame, m.
     pub p_on_axis_body: Vector3<f64>,

@@ -30,11 +30,13 @@
 //! | [`sliding_pivot`] | the paper's rotational sliding about each wheel, both senses |
 //! | [`sliding_translation`] | the paper's translational sliding |
 //! | [`sliding_exact`] | the exact sliding ROS (least friction utilisation), its critical centre and certificate |
+//! | [`limits`] | critical MMS for tipping (closed form) and sliding (bracketed root), the tipping load scale |
 //! | [`references`] | closed-form reference solutions used by the tests of every crate |
 
 pub mod error;
 pub mod geometry;
 pub mod kinematics;
+pub mod limits;
 pub mod loads;
 pub mod motion_severity;
 pub mod reactions;

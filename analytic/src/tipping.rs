@@ -89,12 +89,23 @@ pub fn ros_direct(geometry: &Geometry, load: &LoadState, axis: TipAxis) -> Resul
     Ok(ros_direct_unchecked(&geometry.axis(axis), geometry, load))
 }
 
-/// Eq. (1) about all three axes.
+/// Eq. (1) about all three axes: the hot path. The total applied force F and moment M_N about N are summed once;
+/// about a point A of an axis, M_A = M_N − r_NA × F.
 pub fn ros_all(geometry: &Geometry, load: &LoadState) -> Result<TipRos, StateError> {
     load.validate()?;
+    let f_total = load.total_force();
+    let m_n = load.moment_about(geometry, &Vector3::zeros());
+    let weight_normal = load.mass * load.f_specific_body.z;
     let mut out = TipRos::default();
     for axis in TipAxis::ALL {
-        out.ros[axis.index()] = ros_direct_unchecked(&geometry.axis(axis), geometry, load);
+        let ax = geometry.axis(axis);
+        let m_a = m_n - ax.p_on_axis_body.cross(&f_total);
+        let r_ag = geometry.p_cog_body() - ax.p_on_axis_body;
+        // Moment of the deck-normal part m·f_z·z about A: r_AG × (0, 0, m·f_z).
+        let normal_part = Vector3::new(r_ag.y * weight_normal, -r_ag.x * weight_normal, 0.0);
+        let m_d = ax.e_body.dot(&(m_a - normal_part));
+        let m_r = -weight_normal * ax.d_cog;
+        out.ros[axis.index()] = 1.0 + m_d / m_r;
     }
     Ok(out)
 }

@@ -5,7 +5,7 @@
 //! and (c) must equal the printed symmetric-tricycle forms of Eq. (16), written out here by hand.
 
 use helistab_analytic::reactions::normal_reactions;
-use helistab_analytic::tipping::{ros_direct, ros_from_reactions, ros_terms, TipAxis};
+use helistab_analytic::tipping::{ros_all, ros_direct, ros_from_reactions, ros_terms, TipAxis};
 use helistab_analytic::{Geometry, LoadState, PointForce, Wheel};
 use nalgebra::{Vector2, Vector3};
 use proptest::prelude::*;
@@ -96,8 +96,15 @@ prop_compose! {
 /// The three-ways check on one geometry/load, shared by the symmetric and the asymmetric property tests.
 fn check_three_ways(geometry: &Geometry, load: &LoadState) -> Result<(), TestCaseError> {
     let reactions = normal_reactions(geometry, load).unwrap();
+    let all = ros_all(geometry, load).unwrap();
     for axis in TipAxis::ALL {
         let direct = ros_direct(geometry, load, axis).unwrap();
+        // The hot path (moments shifted from N instead of summed about the axis) agrees to round-off.
+        prop_assert!(
+            (all.get(axis) - direct).abs() <= 1e-12 * direct.abs().max(1.0),
+            "ros_all {} vs {direct}",
+            all.get(axis)
+        );
         let mut force_terms = vec![f64::NAN; load.forces.len()];
         let mut moment_terms = vec![f64::NAN; load.moments_body.len()];
         let terms = ros_terms(geometry, load, axis, &mut force_terms, &mut moment_terms).unwrap();

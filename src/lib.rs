@@ -12,6 +12,7 @@ pub mod comparison;
 pub mod error;
 pub mod quasi_static;
 pub mod recording;
+pub mod ros_command;
 pub mod run_command;
 pub mod runner;
 pub mod scenario;

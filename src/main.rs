@@ -32,11 +32,30 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Evaluate load states with the analytic model: a JSON array of cases in, a JSON array of results out.
+    Ros {
+        /// Cases file (JSON); `-` reads stdin.
+        #[arg(long)]
+        cases: PathBuf,
+    },
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Ros { cases } => match helistab::ros_command::evaluate_file(&cases) {
+            Ok(results) => {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&results).expect("serialises")
+                );
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(e.exit_code() as u8)
+            }
+        },
         Command::Run {
             scenario,
             out,

@@ -160,6 +160,27 @@ proptest! {
         prop_assert!(exact.equilibrium_residual <= 1e-9 * scale, "residual {} of {scale}", exact.equilibrium_residual);
         prop_assert!(exact.duality_gap.abs() <= 1e-9 * exact.u_star.max(1.0), "gap {}", exact.duality_gap);
 
+        // All six equilibrium equations with the returned reactions and friction, summed here from r × F.
+        let mut f_sum = case.mass * case.f_specific_body;
+        let mut m_sum = case.geometry.p_cog_body().cross(&(case.mass * case.f_specific_body));
+        for f in &case.forces {
+            f_sum += f.force_body;
+            m_sum += f.p_body.cross(&f.force_body);
+        }
+        for m in &case.moments {
+            m_sum += m;
+        }
+        for w in Wheel::ALL {
+            let fr = exact.friction_body[w.index()];
+            let deck_force = Vector3::new(fr.x, fr.y, r.get(w));
+            f_sum += deck_force;
+            m_sum += case.geometry.p_wheel_body(w).cross(&deck_force);
+        }
+        let load_scale = case.mass * G * 10.0;
+        // 1e-9 of m·g·10 m: the friction's own residual bound above plus round-off of the sums.
+        prop_assert!(f_sum.norm() <= 1e-9 * load_scale && m_sum.norm() <= 1e-9 * load_scale * 10.0,
+            "six equations: force {f_sum:?}, moment {m_sum:?}");
+
         // The paper's modes are particular dual points: ROS_paper ≥ ROS_exact (1e-12: round-off).
         let pivots = ros_slide_pivot(&case.geometry, &load, case.mu).unwrap();
         let trans = ros_slide_translation(&case.geometry, &load, case.mu).unwrap();

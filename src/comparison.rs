@@ -1,33 +1,36 @@
-//! Comparing the simulation with the analytic model: the analytic ROS zero crossings, the simulated onsets and,
-//! per mode, how far apart they are.
+//! Comparing the simulation with the analytic model, mode by mode (see [`crate::modes`]).
 //!
-//! A tipping mode's simulated onset is the unload of its lifting wheel (P for N–S, S for N–P, N for P–S); its
-//! analytic onset is the rigid-body model's first zero crossing. Zero crossings are bracketed on the step samples
-//! and then refined by bisection on the analytic model itself (a smooth function of time), so they carry no step
-//! quantisation.
+//! For every mode: the analytic ROS's first zero crossing in each inertia model, and the simulation's onset — the
+//! first zero crossing of the ROS computed from the measured wheel forces. For a tipping mode that is exactly the
+//! unload of its lifting wheel (F_RC = 0 ⇔ ROS = 0, Eq. 16); for a sliding mode it is the moment the measured
+//! friction reaches the available friction, which comes before any slip can be seen (the 1 mm `slip` event lags it
+//! by the time the helicopter needs to slide 1 mm). Analytic crossings are bracketed on the step samples and
+//! refined by bisection on the analytic model itself (a smooth function of time); sim crossings are interpolated
+//! linearly between the two samples around them.
 //!
-//! Only the first failure on each side is compared: the first analytic zero crossing (rigid-body model) and the
-//! first simulated unload. What follows a failure is no longer quasi-static (the helicopter is rolling over) and
-//! is reported, not compared. ROS is compared up to the first simulated onset of any kind, leaving out a settling
-//! window (`settle_s`) after the start and after every jump of the deck velocity, where the contacts ring.
+//! Only the first failure is compared: crossings later than `settle_s` after the first crossing of any mode (on
+//! either side) belong to a helicopter that is already rolling over or sliding, which is no longer quasi-static;
+//! they are reported, not compared. ROS is compared up to the first simulated onset, leaving out a settling window
+//! (`settle_s`) after the start and after every jump of the deck velocity, where the contacts ring.
 
+use crate::modes::Mode;
 use crate::quasi_static::QuasiStatic;
-use crate::runner::Run;
+use crate::runner::{Run, Sample};
 use crate::scenario::AgreementFile;
-use helistab_analytic::{Fidelity, TipAxis};
+use helistab_analytic::Fidelity;
 use helistab_models::{DeckAttitude, DeckMotion};
-use helistab_sim::{OnsetEvent, OnsetKind};
+use helistab_sim::OnsetEvent;
 
 /// First time a mode's ROS crosses zero in one analytic model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ZeroCrossing {
-    pub axis: TipAxis,
+    pub mode: Mode,
     pub fidelity: Fidelity,
     pub t: f64,
     pub attitude: DeckAttitude,
 }
 
-/// A simulated onset with the deck attitude at its time.
+/// A simulated onset event (unload, lift-off, slip) with the deck attitude at its time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Onset {
     pub event: OnsetEvent,
@@ -37,26 +40,26 @@ pub struct Onset {
 /// Agreement of one mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeAgreement {
-    pub axis: TipAxis,
-    /// max |ROS_sim − ROS_analytic(rigid body)| between `settle_s` and the first onset of any kind.
+    pub mode: Mode,
+    /// max |ROS_sim − ROS_analytic(rigid body)| between the settling windows and the first onset.
     pub ros_max_abs_diff: f64,
-    /// The analytic rigid-body zero crossing compared, s (when it is the first analytic failure).
+    /// The compared analytic rigid-body crossing, s.
     pub analytic_t: Option<f64>,
-    /// The simulated unload of the lifting wheel compared, s (when it is the first simulated unload).
+    /// The compared sim crossing (ROS from measured forces), s.
     pub sim_t: Option<f64>,
-    /// Sim unload time − analytic rigid-body zero crossing, s (None unless both happened).
+    /// Sim − analytic crossing time, s.
     pub onset_dt: Option<f64>,
-    /// Deck inclination at sim unload − at the analytic crossing, rad.
+    /// Deck inclination at the sim crossing − at the analytic crossing, rad.
     pub onset_dangle: Option<f64>,
     pub pass: bool,
-    /// Why it failed, when it did.
     pub reason: Option<&'static str>,
 }
 
-/// The full comparison of one run.
 #[derive(Debug, Clone)]
 pub struct Comparison {
     pub zero_crossings: Vec<ZeroCrossing>,
+    /// Zero crossings of the sim-derived ROS, per mode (first only).
+    pub sim_crossings: Vec<ZeroCrossing>,
     pub onsets: Vec<Onset>,
     pub modes: Vec<ModeAgreement>,
 }
@@ -80,16 +83,27 @@ pub fn compare(
     tol: &AgreementFile,
 ) -> Comparison {
     let mut zero_crossings = Vec::new();
+    let mut sim_crossings = Vec::new();
     for fidelity in Fidelity::ALL {
-        for axis in TipAxis::ALL {
-            if let Some(t) = first_zero_crossing(run, analytic, axis, fidelity) {
+        for mode in Mode::ALL {
+            if let Some(t) = first_analytic_crossing(run, analytic, mode, fidelity) {
                 zero_crossings.push(ZeroCrossing {
-                    axis,
+                    mode,
                     fidelity,
                     t,
                     attitude: motion.state(t).attitude(),
                 });
             }
+        }
+    }
+    for mode in Mode::ALL {
+        if let Some(t) = first_crossing_of(&run.samples, |s| s.ros_sim.get(mode)) {
+            sim_crossings.push(ZeroCrossing {
+                mode,
+                fidelity: Fidelity::RigidBody,
+                t,
+                attitude: motion.state(t).attitude(),
+            });
         }
     }
     let onsets: Vec<Onset> = run
@@ -100,8 +114,21 @@ pub fn compare(
             attitude: motion.state(e.t).attitude(),
         })
         .collect();
-    let t_first_onset = run.onsets.iter().map(|e| e.t).fold(f64::INFINITY, f64::min);
-    // Settling windows: after the start and after every jump of the deck velocity.
+
+    // The first failure on either side; what comes later than settle_s after it is not compared.
+    let t_first = zero_crossings
+        .iter()
+        .filter(|z| z.fidelity == Fidelity::RigidBody)
+        .chain(sim_crossings.iter())
+        .map(|z| z.t)
+        .fold(f64::INFINITY, f64::min);
+    let t_cut = t_first + tol.settle_s;
+    let t_first_onset = run
+        .onsets
+        .iter()
+        .map(|e| e.t)
+        .chain(sim_crossings.iter().map(|z| z.t))
+        .fold(f64::INFINITY, f64::min);
     let mut transients = motion.velocity_jumps();
     transients.push(0.0);
     let settled = |t: f64| {
@@ -109,31 +136,29 @@ pub fn compare(
             .iter()
             .all(|&tj| !(t >= tj && t < tj + tol.settle_s))
     };
-    // The first failure on each side: only it is compared (what follows a failure is not quasi-static).
-    let first_analytic = zero_crossings
-        .iter()
-        .filter(|z| z.fidelity == Fidelity::RigidBody)
-        .min_by(|a, b| a.t.total_cmp(&b.t));
-    let first_unload = run
-        .onsets
-        .iter()
-        .filter(|e| e.kind == OnsetKind::Unload)
-        .min_by(|a, b| a.t.total_cmp(&b.t));
 
     let mut modes = Vec::new();
-    for axis in TipAxis::ALL {
+    for mode in Mode::ALL {
         let ros_max_abs_diff = run
             .samples
             .iter()
             .filter(|s| settled(s.sim.t_mid) && s.sim.t < t_first_onset)
-            .map(|s| {
-                (s.ros_sim.get(axis) - s.analytic.ros[Fidelity::RigidBody as usize].get(axis)).abs()
+            .filter_map(|s| {
+                Some(
+                    (s.ros_sim.get(mode)?
+                        - s.analytic.ros[Fidelity::RigidBody as usize].get(mode)?)
+                    .abs(),
+                )
             })
             .fold(0.0, f64::max);
-        let analytic_t = first_analytic.filter(|z| z.axis == axis).map(|z| z.t);
-        let sim_t = first_unload
-            .filter(|e| e.wheel == axis.lifting_wheel())
-            .map(|e| e.t);
+        let analytic_t = zero_crossings
+            .iter()
+            .find(|z| z.mode == mode && z.fidelity == Fidelity::RigidBody && z.t <= t_cut)
+            .map(|z| z.t);
+        let sim_t = sim_crossings
+            .iter()
+            .find(|z| z.mode == mode && z.t <= t_cut)
+            .map(|z| z.t);
         let (onset_dt, onset_dangle) = match (sim_t, analytic_t) {
             (Some(ts), Some(ta)) => (
                 Some(ts - ta),
@@ -150,11 +175,13 @@ pub fn compare(
             Some("one of sim and analytic reaches the onset and the other does not")
         } else if onset_dangle.is_some_and(|d| d.abs() > tol.onset_angle_deg.to_radians()) {
             Some("onset deck angles differ beyond agreement.onset_angle_deg")
+        } else if onset_dt.is_some_and(|d| d.abs() > tol.onset_time_s) {
+            Some("onset times differ beyond agreement.onset_time_s")
         } else {
             None
         };
         modes.push(ModeAgreement {
-            axis,
+            mode,
             ros_max_abs_diff,
             analytic_t,
             sim_t,
@@ -166,37 +193,60 @@ pub fn compare(
     }
     Comparison {
         zero_crossings,
+        sim_crossings,
         onsets,
         modes,
     }
 }
 
+/// First crossing from > 0 to ≤ 0 of a sampled ROS (at the step midpoints), linearly interpolated. Undefined
+/// samples break the bracket: going from defined to undefined is not a crossing.
+fn first_crossing_of(samples: &[Sample], ros: impl Fn(&Sample) -> Option<f64>) -> Option<f64> {
+    let mut prev: Option<(f64, f64)> = None;
+    for s in samples {
+        let t = s.sim.t_mid;
+        match ros(s) {
+            Some(v) if v <= 0.0 => {
+                return Some(match prev {
+                    Some((t0, v0)) => t0 + v0 * (t - t0) / (v0 - v),
+                    None => t,
+                });
+            }
+            Some(v) => prev = Some((t, v)),
+            None => prev = None,
+        }
+    }
+    None
+}
+
 /// First zero crossing of the analytic ROS: bracketed on the samples, refined by bisection to 1e-9 s.
-fn first_zero_crossing(
+fn first_analytic_crossing(
     run: &Run,
     analytic: &QuasiStatic,
-    axis: TipAxis,
+    mode: Mode,
     fidelity: Fidelity,
 ) -> Option<f64> {
-    let ros = |t: f64| analytic.at(t).ros[fidelity as usize].get(axis);
+    let ros = |t: f64| analytic.at(t).ros[fidelity as usize].get(mode);
     let mut prev: Option<f64> = None;
     for s in &run.samples {
         let t = s.sim.t_mid;
-        let value = s.analytic.ros[fidelity as usize].get(axis);
-        if value <= 0.0 {
-            let Some(mut lo) = prev else { return Some(t) };
-            let mut hi = t;
-            while hi - lo > 1e-9 {
-                let mid = 0.5 * (lo + hi);
-                if ros(mid) > 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
+        match s.analytic.ros[fidelity as usize].get(mode) {
+            Some(v) if v <= 0.0 => {
+                let Some(mut lo) = prev else { return Some(t) };
+                let mut hi = t;
+                while hi - lo > 1e-9 {
+                    let mid = 0.5 * (lo + hi);
+                    if ros(mid).is_some_and(|v| v > 0.0) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
                 }
+                return Some(0.5 * (lo + hi));
             }
-            return Some(0.5 * (lo + hi));
+            Some(_) => prev = Some(t),
+            None => prev = None,
         }
-        prev = Some(t);
     }
     None
 }

@@ -10,6 +10,7 @@
 
 pub mod comparison;
 pub mod error;
+pub mod modes;
 pub mod quasi_static;
 pub mod recording;
 pub mod ros_command;

@@ -1,8 +1,8 @@
 //! The analytic side of the lockstep: the quasi-static ROS of a helicopter fixed to the deck, evaluated from the
 //! deck motion alone at any time (point-mass and rigid-body models).
 
-use helistab_analytic::tipping::ros_all;
-use helistab_analytic::{Fidelity, LoadState, MotionSeverity, TipRos};
+use crate::modes::{self, ModeRos};
+use helistab_analytic::{Fidelity, LoadState, MotionSeverity};
 use helistab_models::{DeckAttitude, DeckMotion, HelicopterModel, Placement};
 use nalgebra::{Isometry3, Vector3};
 
@@ -12,7 +12,7 @@ pub struct QuasiStaticSample {
     pub attitude: DeckAttitude,
     pub severity: MotionSeverity,
     /// Indexed by `Fidelity as usize`: point mass, rigid body.
-    pub ros: [TipRos; 2],
+    pub ros: [ModeRos; 2],
 }
 
 /// The analytic model of one scenario.
@@ -21,6 +21,7 @@ pub struct QuasiStatic<'a> {
     pub motion: &'a dyn DeckMotion,
     pub iso_deck_body: Isometry3<f64>,
     pub g_world: Vector3<f64>,
+    pub mu: f64,
 }
 
 impl<'a> QuasiStatic<'a> {
@@ -29,23 +30,24 @@ impl<'a> QuasiStatic<'a> {
         placement: &Placement,
         motion: &'a dyn DeckMotion,
         g_world: Vector3<f64>,
+        mu: f64,
     ) -> Self {
         QuasiStatic {
             model,
             motion,
             iso_deck_body: placement.iso_deck_body(),
             g_world,
+            mu,
         }
     }
 
-    /// The analytic ROS at time `t`, both fidelity levels. A state with no ROS (a_z ≤ 0) gives −∞, which counts
-    /// as "tipped" and never as a NaN.
+    /// The analytic ROS of every mode at time `t`, both fidelity levels (`None` where a mode is undefined).
     pub fn at(&self, t: f64) -> QuasiStaticSample {
         let deck = self.motion.state(t);
         let kin = deck.kinematics_at(&self.iso_deck_body, &self.model.p_cog_body, self.g_world);
         let f_specific_body = kin.f_specific_body();
         let inertial = [kin.inertial_moment_body(&self.model.inertia_cog_body)];
-        let mut ros = [TipRos::default(); 2];
+        let mut ros = [ModeRos::default(); 2];
         for fidelity in Fidelity::ALL {
             let moments: &[Vector3<f64>] = match fidelity {
                 Fidelity::PointMass => &[],
@@ -57,9 +59,7 @@ impl<'a> QuasiStatic<'a> {
                 forces: &[],
                 moments_body: moments,
             };
-            ros[fidelity as usize] = ros_all(self.model.geometry(), &load).unwrap_or(TipRos {
-                ros: [f64::NEG_INFINITY; 3],
-            });
+            ros[fidelity as usize] = modes::analytic(self.model.geometry(), &load, self.mu);
         }
         QuasiStaticSample {
             attitude: deck.attitude(),

@@ -8,9 +8,10 @@
 
 use crate::comparison::Comparison;
 use crate::error::HarnessError;
+use crate::modes::Mode;
 use crate::runner::Run;
 use crate::scenario::Scenario;
-use helistab_analytic::{Fidelity, TipAxis};
+use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use rerun::archetypes::{
@@ -163,20 +164,25 @@ fn log_all(
     )?;
 
     // Plots.
-    for axis in TipAxis::ALL {
-        let base = format!("plots/ros_{}", axis.name());
-        let series: [(&str, [u8; 3], Box<dyn Fn(&crate::runner::Sample) -> f64>); 3] = [
+    for mode in Mode::ALL {
+        let base = format!("plots/ros_{}", mode.name());
+        type Series<'s> = (
+            &'s str,
+            [u8; 3],
+            Box<dyn Fn(&crate::runner::Sample) -> Option<f64>>,
+        );
+        let series: [Series; 3] = [
             (
                 "analytic_rigid_body",
                 [40, 120, 230],
-                Box::new(move |s| s.analytic.ros[Fidelity::RigidBody as usize].get(axis)),
+                Box::new(move |s| s.analytic.ros[Fidelity::RigidBody as usize].get(mode)),
             ),
             (
                 "analytic_point_mass",
                 [150, 150, 150],
-                Box::new(move |s| s.analytic.ros[Fidelity::PointMass as usize].get(axis)),
+                Box::new(move |s| s.analytic.ros[Fidelity::PointMass as usize].get(mode)),
             ),
-            ("sim", [230, 60, 40], Box::new(move |s| s.ros_sim.get(axis))),
+            ("sim", [230, 60, 40], Box::new(move |s| s.ros_sim.get(mode))),
         ];
         for (name, color, f) in series {
             let path = format!("{base}/{name}");
@@ -184,11 +190,8 @@ fn log_all(
                 path.as_str(),
                 &SeriesLines::new().with_names([name]).with_colors([color]),
             )?;
-            let values: Vec<f64> = samples
-                .iter()
-                .map(|s| f(s))
-                .map(|v| if v.is_finite() { v } else { f64::NAN })
-                .collect();
+            // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
+            let values: Vec<f64> = samples.iter().map(|s| f(s).unwrap_or(f64::NAN)).collect();
             rec.send_columns(
                 path.as_str(),
                 times(),
@@ -226,8 +229,8 @@ fn log_all(
         rec.log(
             "events/analytic",
             &TextLog::new(format!(
-                "analytic ROS tip_{} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
-                z.axis.name(),
+                "analytic ROS {} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                z.mode.name(),
                 z.fidelity.name(),
                 z.t,
                 z.attitude.roll.to_degrees(),

@@ -36,6 +36,7 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
         &scenario.placement,
         scenario.deck_motion.as_ref(),
         scenario.g_world,
+        scenario.mu,
     );
     let comparison = compare(
         &run,

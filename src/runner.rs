@@ -2,12 +2,13 @@
 //! the step's averaged contact forces belong to (the step midpoint), so the two are compared like for like.
 
 use crate::error::HarnessError;
+use crate::modes::{self, ModeRos};
 use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
 use crate::scenario::Scenario;
-use helistab_analytic::tipping::ros_from_reactions;
-use helistab_analytic::{Reactions, TipAxis, TipRos};
+use helistab_analytic::Reactions;
 use helistab_models::HelicopterModel;
 use helistab_sim::{OnsetDetector, OnsetEvent, Scene, StepReadout};
+use nalgebra::Vector2;
 
 /// Penetration beyond which the contact model is no longer trusted, m.
 const MAX_PENETRATION_M: f64 = 0.05;
@@ -20,8 +21,8 @@ pub struct Sample {
     pub sim: StepReadout,
     /// The analytic model at `sim.t_mid`.
     pub analytic: QuasiStaticSample,
-    /// ROS from the measured wheel loads (Eq. 16 and its P–S analogue), with the modelled a_z.
-    pub ros_sim: TipRos,
+    /// ROS of every mode from the measured wheel forces (see [`crate::modes`]), with the modelled a_z.
+    pub ros_sim: ModeRos,
 }
 
 /// Everything a run computed, complete or not.
@@ -35,7 +36,14 @@ pub struct Run {
 /// Runs the scenario to its end (or to the first failure).
 pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
     let motion = scenario.deck_motion.as_ref();
-    let analytic = QuasiStatic::new(model, &scenario.placement, motion, scenario.g_world);
+    let analytic = QuasiStatic::new(
+        model,
+        &scenario.placement,
+        motion,
+        scenario.g_world,
+        scenario.mu,
+    );
+    let iso_deck_body = scenario.placement.iso_deck_body();
     let mut scene = Scene::new(
         model,
         &scenario.placement,
@@ -67,17 +75,21 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
         let measured = Reactions {
             f_r: readout.wheels.map(|w| w.normal),
         };
-        let mut ros_sim = TipRos::default();
-        for axis in TipAxis::ALL {
-            ros_sim.ros[axis.index()] = ros_from_reactions(
-                model.geometry(),
-                &measured,
-                model.mass,
-                a.severity.a_z,
-                axis,
-            )
-            .unwrap_or(f64::NEG_INFINITY);
-        }
+        // Friction in the body frame: the deck frame turned by the heading (the helicopter's small motion relative
+        // to the deck before any onset is below the slip threshold).
+        let q_body_deck = iso_deck_body.rotation.inverse();
+        let friction_body = readout.wheels.map(|w| {
+            let f = q_body_deck * w.friction_deck;
+            Vector2::new(f.x, f.y)
+        });
+        let ros_sim = modes::measured(
+            model.geometry(),
+            &measured,
+            &friction_body,
+            model.mass,
+            a.severity.a_z,
+            scenario.mu,
+        );
         detector.update(&readout, &mut run.onsets);
         run.samples.push(Sample {
             sim: readout,

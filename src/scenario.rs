@@ -134,6 +134,9 @@ pub struct AgreementFile {
     /// Max |deck angle at sim unload − deck angle at the analytic zero crossing|, degrees. Default 0.02.
     #[serde(default = "default_onset_angle_deg")]
     pub onset_angle_deg: f64,
+    /// Max |sim onset time − analytic crossing time|, s. Default: not checked (∞).
+    #[serde(default = "default_onset_time_s")]
+    pub onset_time_s: f64,
     /// Max |ROS_sim − ROS_analytic(rigid body)| before the first onset, after `settle_s`. Default 1e-3.
     #[serde(default = "default_ros_max_abs")]
     pub ros_max_abs: f64,
@@ -146,6 +149,9 @@ pub struct AgreementFile {
 fn default_onset_angle_deg() -> f64 {
     0.02
 }
+fn default_onset_time_s() -> f64 {
+    f64::INFINITY
+}
 fn default_ros_max_abs() -> f64 {
     1e-3
 }
@@ -157,6 +163,7 @@ impl Default for AgreementFile {
     fn default() -> Self {
         AgreementFile {
             onset_angle_deg: default_onset_angle_deg(),
+            onset_time_s: default_onset_time_s(),
             ros_max_abs: default_ros_max_abs(),
             settle_s: default_settle_s(),
         }
@@ -321,6 +328,12 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     let agreement = raw.agreement;
     positive("agreement.onset_angle_deg", agreement.onset_angle_deg)?;
     positive("agreement.ros_max_abs", agreement.ros_max_abs)?;
+    if !(agreement.onset_time_s > 0.0) {
+        return Err(bad(
+            "agreement.onset_time_s",
+            format!("must be > 0 (got {})", agreement.onset_time_s),
+        ));
+    }
     finite("agreement.settle_s", agreement.settle_s)?;
 
     let base = file.parent().unwrap_or(Path::new("."));

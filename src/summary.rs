@@ -41,6 +41,8 @@ pub struct ZeroCrossingJson {
 #[derive(Debug, Serialize)]
 pub struct SimSummary {
     pub onsets: Vec<OnsetJson>,
+    /// First zero crossing of each mode's ROS computed from the measured wheel forces.
+    pub zero_crossings: Vec<ZeroCrossingJson>,
     /// Solver settings that depart from the validated defaults, and why that matters.
     pub warnings: Vec<String>,
 }
@@ -83,13 +85,31 @@ fn roll_pitch(a: &DeckAttitude) -> (f64, f64) {
 }
 
 pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comparison) -> Summary {
+    let crossing_json = |z: &crate::comparison::ZeroCrossing| {
+        let (r, p) = roll_pitch(&z.attitude);
+        ZeroCrossingJson {
+            mode: z.mode.name().to_string(),
+            model: z.fidelity.name(),
+            t: z.t,
+            deck_roll_deg: r,
+            deck_pitch_deg: p,
+        }
+    };
+    let sim_crossings = cmp
+        .sim_crossings
+        .iter()
+        .map(|z| ZeroCrossingJson {
+            model: "sim",
+            ..crossing_json(z)
+        })
+        .collect();
     let zero_crossings = cmp
         .zero_crossings
         .iter()
         .map(|z| {
             let (r, p) = roll_pitch(&z.attitude);
             ZeroCrossingJson {
-                mode: format!("tip_{}", z.axis.name()),
+                mode: z.mode.name().to_string(),
                 model: z.fidelity.name(),
                 t: z.t,
                 deck_roll_deg: r,
@@ -116,7 +136,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         .modes
         .iter()
         .map(|m| ModeJson {
-            mode: format!("tip_{}", m.axis.name()),
+            mode: m.mode.name().to_string(),
             ros_max_abs_diff: m.ros_max_abs_diff,
             analytic_onset_t: m.analytic_t,
             sim_onset_t: m.sim_t,
@@ -138,6 +158,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         analytic: AnalyticSummary { zero_crossings },
         sim: SimSummary {
             onsets,
+            zero_crossings: sim_crossings,
             warnings: scenario.solver.departures_from_default(),
         },
         agreement: AgreementSummary {
@@ -180,32 +201,29 @@ pub fn table(summary: &Summary) -> String {
     }
     let _ = writeln!(
         s,
-        "{:<8} {:>11} {:>11} {:>11} {:>11} {:>12} {:>6}",
-        "mode", "analytic t", "roll (rb)", "sim t", "roll (sim)", "max|dROS|", "pass"
+        "{:<12} {:>11} {:>10} {:>11} {:>10} {:>12} {:>6}",
+        "mode", "analytic t", "tilt", "sim t", "tilt", "max|dROS|", "pass"
     );
     for m in &summary.agreement.modes {
-        let z = summary
-            .analytic
-            .zero_crossings
-            .iter()
-            .find(|z| Some(z.t) == m.analytic_onset_t);
-        let o = summary
-            .sim
-            .onsets
-            .iter()
-            .find(|o| o.kind == "unload" && Some(o.t) == m.sim_onset_t);
+        let angle = |t: Option<f64>, list: &[ZeroCrossingJson]| {
+            t.and_then(|t| list.iter().find(|z| z.mode == m.mode && z.t == t))
+                .map(|z| z.deck_roll_deg.hypot(z.deck_pitch_deg))
+        };
         let f = |v: Option<f64>, unit: &str| {
             v.map(|x| format!("{x:.3}{unit}"))
                 .unwrap_or_else(|| "—".into())
         };
         let _ = writeln!(
             s,
-            "{:<8} {:>11} {:>11} {:>11} {:>11} {:>12.2e} {:>6}",
+            "{:<12} {:>11} {:>10} {:>11} {:>10} {:>12.2e} {:>6}",
             m.mode,
             f(m.analytic_onset_t, " s"),
-            f(z.map(|z| z.deck_roll_deg), "°"),
+            f(
+                angle(m.analytic_onset_t, &summary.analytic.zero_crossings),
+                "°"
+            ),
             f(m.sim_onset_t, " s"),
-            f(o.map(|o| o.deck_roll_deg), "°"),
+            f(angle(m.sim_onset_t, &summary.sim.zero_crossings), "°"),
             m.ros_max_abs_diff,
             if m.pass { "yes" } else { "NO" }
         );

@@ -1,9 +1,10 @@
 //! `timeseries.csv`: one row per step (columns documented in the README).
 
 use crate::error::HarnessError;
+use crate::modes::Mode;
 use crate::runner::Run;
 use crate::summary::write_atomic;
-use helistab_analytic::{Fidelity, TipAxis};
+use helistab_analytic::Fidelity;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -11,8 +12,8 @@ pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
     let mut s = String::with_capacity(run.samples.len() * 400);
     s.push_str("step,t_s,t_mid_s,deck_roll_deg,deck_pitch_deg,mms,a_z_m_s2");
     for fid in ["point_mass", "rigid_body", "sim"] {
-        for axis in TipAxis::ALL {
-            let _ = write!(s, ",ros_tip_{}_{}", axis.name(), fid);
+        for mode in Mode::ALL {
+            let _ = write!(s, ",ros_{}_{}", mode.name(), fid);
         }
     }
     for w in ["N", "P", "S"] {
@@ -40,8 +41,14 @@ pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
             &a.ros[Fidelity::RigidBody as usize],
             &smp.ros_sim,
         ] {
-            for axis in TipAxis::ALL {
-                let _ = write!(s, ",{:.9}", ros.get(axis));
+            for mode in Mode::ALL {
+                // An undefined ROS (sliding after a wheel unloaded) is an empty field.
+                match ros.get(mode) {
+                    Some(v) => {
+                        let _ = write!(s, ",{v:.9}");
+                    }
+                    None => s.push(','),
+                }
             }
         }
         for w in &smp.sim.wheels {

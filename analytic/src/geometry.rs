@@ -144,12 +144,14 @@ impl Geometry {
     }
 
     /// Contact point of a wheel, body frame, m (z = 0).
+    #[inline]
     pub fn p_wheel_body(&self, wheel: Wheel) -> Vector3<f64> {
         let p = self.p_wheels_body[wheel.index()];
         Vector3::new(p.x, p.y, 0.0)
     }
 
     /// CoG, body frame, m.
+    #[inline]
     pub fn p_cog_body(&self) -> Vector3<f64> {
         self.p_cog_body
     }
@@ -188,6 +190,12 @@ impl Geometry {
         self.axes[axis.index()]
     }
 
+    /// As [`Geometry::axis`], by reference (the hot path).
+    #[inline]
+    pub fn axis_ref(&self, axis: crate::tipping::TipAxis) -> &AxisGeometry {
+        &self.axes[axis.index()]
+    }
+
     fn compute_axis(&self, axis: crate::tipping::TipAxis) -> AxisGeometry {
         let (a, b) = axis.pivots();
         let c = axis.lifting_wheel();
@@ -210,6 +218,7 @@ impl Geometry {
             n_body,
             d_lifting_wheel: n.dot(&(p_c - p_a)),
             d_cog: n.dot(&(cog_h - p_a)),
+            e_over_d_cog: e_body / n.dot(&(cog_h - p_a)),
         }
     }
 }
@@ -228,6 +237,8 @@ pub struct AxisGeometry {
     pub d_lifting_wheel: f64,
     /// Distance of the CoG's deck projection from the axis, m (> 0 for a helicopter that can stand).
     pub d_cog: f64,
+    /// e / d_cog, 1/m: the hot path's one factor per axis.
+    pub e_over_d_cog: Vector3<f64>,
 }
 
 fn cross2(a: Vector2<f64>, b: Vector2<f64>) -> f64 {

@@ -42,11 +42,13 @@ impl<'a> LoadState<'a> {
     }
 
     /// a_z: the specific force component pressing the helicopter onto the deck, m/s² (paper: a_z, z down).
+    #[inline]
     pub fn a_z(&self) -> f64 {
         -self.f_specific_body.z
     }
 
     /// Checks the state has a ROS: finite, m > 0 and a_z > 0.
+    #[inline]
     pub fn validate(&self) -> Result<(), StateError> {
         if !(self.mass.is_finite() && self.mass > 0.0) {
             return Err(StateError::Mass { mass: self.mass });
@@ -77,6 +79,7 @@ impl<'a> LoadState<'a> {
 
     /// Total moment about `p_about_body` of the weight/inertia m·f at the CoG, of every point force and of every
     /// pure moment, body frame, N·m.
+    #[inline]
     pub fn moment_about(&self, geometry: &Geometry, p_about_body: &Vector3<f64>) -> Vector3<f64> {
         let mut m =
             (geometry.p_cog_body() - p_about_body).cross(&(self.mass * self.f_specific_body));
@@ -90,6 +93,7 @@ impl<'a> LoadState<'a> {
     }
 
     /// Total applied force (m·f plus every point force), body frame, N.
+    #[inline]
     pub fn total_force(&self) -> Vector3<f64> {
         let mut f = self.mass * self.f_specific_body;
         for pf in self.forces {

@@ -194,22 +194,19 @@ fn newton(
 ) -> Vector2<f64> {
     let mut z = Vector2::zeros();
     let mut d = d_of(&z);
-    for (k, (zk, _, q)) in kinks
-        .iter()
-        .enumerate()
-        .filter_map(|(k, x)| x.map(|x| (k, x)))
-    {
-        // Leave a non-optimal kink along its steepest descent ray: d = C_k⁻¹·q/|q| (the directional derivative
-        // there is c_k·|C_k d|·(1 − |q|) < 0), to the ray's minimum.
-        let Some(inv) = c_i[k].try_inverse() else {
-            continue;
-        };
-        let dir = inv * (q / q.norm());
-        let trial = ray_minimum(d_of, &zk, &dir);
-        let dt = d_of(&trial);
-        if dt.is_finite() && dt < d {
-            z = trial;
-            d = dt;
+    // Leave the lowest non-optimal kink along its steepest descent ray: d = C_k⁻¹·q/|q| (the directional
+    // derivative there is c_k·|C_k d|·(1 − |q|) < 0), to the ray's minimum. It seeds Newton next to the minimum.
+    let lowest = (0..3)
+        .filter_map(|k| kinks[k].map(|x| (k, x)))
+        .min_by(|a, b| a.1 .1.total_cmp(&b.1 .1));
+    if let Some((k, (zk, _, q))) = lowest {
+        if let Some(inv) = c_i[k].try_inverse() {
+            let trial = ray_minimum(d_of, &zk, &(inv * (q / q.norm())));
+            let dt = d_of(&trial);
+            if dt.is_finite() && dt < d {
+                z = trial;
+                d = dt;
+            }
         }
     }
     let grad_hess = |z: &Vector2<f64>| {
@@ -270,33 +267,39 @@ fn ray_minimum(
     dir: &Vector2<f64>,
 ) -> Vector2<f64> {
     let at = |s: f64| d_of(&(z0 + dir * s));
-    let (mut lo, mut hi) = (0.0, 1e-9 * (1.0 + z0.norm()) / dir.norm().max(1e-300));
+    // Bracket: grow the step by 4× from 1e-6 of the scale until D stops decreasing.
+    let (mut lo, mut hi) = (0.0, 1e-6 * (1.0 + z0.norm()) / dir.norm().max(1e-300));
     let mut d_hi = at(hi);
-    let mut d_prev = at(0.0);
-    for _ in 0..200 {
-        let next = hi * 2.0;
+    for _ in 0..60 {
+        let next = hi * 4.0;
         let d_next = at(next);
         if !(d_next < d_hi) {
             hi = next;
             break;
         }
-        lo = hi / 2.0;
-        d_prev = d_hi;
+        lo = hi / 4.0;
         hi = next;
         d_hi = d_next;
     }
-    let _ = d_prev;
+    // Golden section to ~1e-4 of the bracket, one new evaluation per iteration: a seed for Newton, which
+    // converges quadratically from there.
     let phi = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..100 {
-        let a = hi - phi * (hi - lo);
-        let b = lo + phi * (hi - lo);
-        if at(a) < at(b) {
+    let mut a = hi - phi * (hi - lo);
+    let mut b = lo + phi * (hi - lo);
+    let (mut fa, mut fb) = (at(a), at(b));
+    for _ in 0..20 {
+        if fa < fb {
             hi = b;
+            b = a;
+            fb = fa;
+            a = hi - phi * (hi - lo);
+            fa = at(a);
         } else {
             lo = a;
-        }
-        if hi - lo <= 1e-15 * (1.0 + hi) {
-            break;
+            a = b;
+            fa = fb;
+            b = lo + phi * (hi - lo);
+            fb = at(b);
         }
     }
     z0 + dir * (0.5 * (lo + hi))

@@ -20,7 +20,7 @@
 
 use crate::error::StateError;
 use crate::geometry::{AxisGeometry, Geometry, Wheel};
-use crate::loads::LoadState;
+use crate::loads::{LoadState, PointForce};
 use crate::motion_severity::{f_grav, orientation_factor, MotionSeverity};
 use crate::reactions::Reactions;
 use nalgebra::Vector3;
@@ -89,25 +89,88 @@ pub fn ros_direct(geometry: &Geometry, load: &LoadState, axis: TipAxis) -> Resul
     Ok(ros_direct_unchecked(&geometry.axis(axis), geometry, load))
 }
 
-/// Eq. (1) about all three axes: the hot path. The total applied force F and moment M_N about N are summed once;
-/// about a point A of an axis, M_A = M_N − r_NA × F.
+/// Eq. (1) about all three axes: the hot path.
+///
+/// Since M_R + M_D is the moment of *all* applied loads about the axis, e·M_A, and M_R = m·a_z·d_G, ROS =
+/// e·M_A / (m·a_z·d_G) — the balance of the lifting wheel's reaction (Eq. 16) without computing it. The total force
+/// F and moment M_N about N are summed once; about a point A of an axis, M_A = M_N − r_NA × F.
+///
+/// Only the mass and a_z are checked up front; a non-finite input shows in the result, which is checked instead of
+/// every input (NaN never leaves this function).
+#[inline]
 pub fn ros_all(geometry: &Geometry, load: &LoadState) -> Result<TipRos, StateError> {
-    load.validate()?;
-    let f_total = load.total_force();
-    let m_n = load.moment_about(geometry, &Vector3::zeros());
-    let weight_normal = load.mass * load.f_specific_body.z;
-    let mut out = TipRos::default();
-    for axis in TipAxis::ALL {
-        let ax = geometry.axis(axis);
-        let m_a = m_n - ax.p_on_axis_body.cross(&f_total);
-        let r_ag = geometry.p_cog_body() - ax.p_on_axis_body;
-        // Moment of the deck-normal part m·f_z·z about A: r_AG × (0, 0, m·f_z).
-        let normal_part = Vector3::new(r_ag.y * weight_normal, -r_ag.x * weight_normal, 0.0);
-        let m_d = ax.e_body.dot(&(m_a - normal_part));
-        let m_r = -weight_normal * ax.d_cog;
-        out.ros[axis.index()] = 1.0 + m_d / m_r;
+    if !(load.mass.is_finite() && load.mass > 0.0) {
+        return Err(StateError::Mass { mass: load.mass });
     }
-    Ok(out)
+    TipEvaluator::new(geometry, load.mass, load.forces, load.moments_body)
+        .ros(&load.f_specific_body)
+        .or_else(|e| load.validate().and(Err(e)))
+}
+
+/// All three tipping ROS for many specific forces with the same external loads (sweeps over deck motion, limit
+/// curves): the external forces' resultant and moment about N are summed once, so each evaluation is three dot
+/// products. Same formula as [`ros_all`].
+#[derive(Debug, Clone)]
+pub struct TipEvaluator<'g> {
+    geometry: &'g Geometry,
+    mass: f64,
+    f_ext_body: Vector3<f64>,
+    m_ext_n_body: Vector3<f64>,
+}
+
+impl<'g> TipEvaluator<'g> {
+    #[inline]
+    pub fn new(
+        geometry: &'g Geometry,
+        mass: f64,
+        forces: &[PointForce],
+        moments_body: &[Vector3<f64>],
+    ) -> Self {
+        let mut f_ext_body = Vector3::zeros();
+        let mut m_ext_n_body = Vector3::zeros();
+        for f in forces {
+            f_ext_body += f.force_body;
+            m_ext_n_body += f.p_body.cross(&f.force_body);
+        }
+        for m in moments_body {
+            m_ext_n_body += m;
+        }
+        TipEvaluator {
+            geometry,
+            mass,
+            f_ext_body,
+            m_ext_n_body,
+        }
+    }
+
+    /// The three tipping ROS for the specific force `f_specific_body` (m/s², body frame).
+    #[inline]
+    pub fn ros(&self, f_specific_body: &Vector3<f64>) -> Result<TipRos, StateError> {
+        let a_z = -f_specific_body.z;
+        if !(a_z > 0.0) {
+            return Err(if a_z.is_nan() {
+                StateError::NotFinite {
+                    what: "specific force",
+                }
+            } else {
+                StateError::NoNormalLoad { a_z }
+            });
+        }
+        let mf = f_specific_body * self.mass;
+        let f_total = self.f_ext_body + mf;
+        let m_n = self.m_ext_n_body + self.geometry.p_cog_body().cross(&mf);
+        let inv_weight = 1.0 / (self.mass * a_z);
+        let mut out = TipRos::default();
+        for axis in TipAxis::ALL {
+            let ax = self.geometry.axis_ref(axis);
+            let m_a = m_n - ax.p_on_axis_body.cross(&f_total);
+            out.ros[axis.index()] = ax.e_over_d_cog.dot(&m_a) * inv_weight;
+        }
+        if !out.ros.iter().all(|r| r.is_finite()) {
+            return Err(StateError::NotFinite { what: "load state" });
+        }
+        Ok(out)
+    }
 }
 
 fn ros_direct_unchecked(ax: &AxisGeometry, geometry: &Geometry, load: &LoadState) -> f64 {

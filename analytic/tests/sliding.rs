@@ -181,10 +181,12 @@ proptest! {
         prop_assert!(f_sum.norm() <= 1e-9 * load_scale && m_sum.norm() <= 1e-9 * load_scale * 10.0,
             "six equations: force {f_sum:?}, moment {m_sum:?}");
 
-        // The paper's modes are particular dual points: ROS_paper ≥ ROS_exact (1e-12: round-off).
+        // The paper's modes are particular dual points: ROS_paper ≥ ROS_exact (1e-12 relative to max(1, |ROS|):
+        // round-off; at a pivot optimum the two are the same number computed two ways).
         let pivots = ros_slide_pivot(&case.geometry, &load, case.mu).unwrap();
         let trans = ros_slide_translation(&case.geometry, &load, case.mu).unwrap();
-        prop_assert!(pivots.min() >= exact.ros - 1e-12 && trans >= exact.ros - 1e-12,
+        let eps = 1e-12 * exact.ros.abs().max(1.0);
+        prop_assert!(pivots.min() >= exact.ros - eps && trans >= exact.ros - eps,
             "paper {} / {trans} below exact {}", pivots.min(), exact.ros);
 
         // Weak duality on a grid of centres, written from the definition.

@@ -244,3 +244,21 @@ proptest! {
         check_three_ways(&geometry, &c.load())?;
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    /// The precomputed evaluator is the same formula as `ros_all` and agrees with `ros_direct` to round-off.
+    #[test]
+    fn evaluator_matches_direct(case in case()) {
+        let geometry = case.geometry();
+        let load = case.load();
+        let eval = helistab_analytic::tipping::TipEvaluator::new(&geometry, case.mass, &case.forces, &case.moments);
+        let fast = eval.ros(&case.f_specific_body).unwrap();
+        for axis in TipAxis::ALL {
+            let direct = ros_direct(&geometry, &load, axis).unwrap();
+            // Differently associated sums of the same terms: 1e-12 of the ROS scale.
+            prop_assert!((fast.get(axis) - direct).abs() <= 1e-12 * direct.abs().max(1.0));
+        }
+    }
+}

@@ -1,0 +1,121 @@
+//! The failure modes the harness compares, and their ROS from the analytic statics and from the simulation's
+//! measured wheel forces.
+//!
+//! | mode | ROS | from measured loads (sim) |
+//! |---|---|---|
+//! | `tip_NS`, `tip_NP`, `tip_PS` | tipping, Eq. (1) | Eq. (16) and its P–S analogue on the measured normal forces |
+//! | `slide_pivot` | the paper's sliding: the lowest of the six pivot modes and translation | the same definitions on the measured normal forces and friction resultant |
+//! | `slide_exact` | 1 − u*, the least friction utilisation | the same, with the measured normal forces and the in-plane loads the measured friction balances |
+//!
+//! The per-wheel split of friction on three rigid contacts is statically indeterminate and path-dependent: the
+//! simulation's split is one of many that balance the loads, so only its resultant (force and yaw moment) and the
+//! normal forces enter the sim-derived sliding ROS. A mode whose ROS is undefined (sliding once a wheel has
+//! unloaded; anything when a_z ≤ 0) is `None`, never NaN.
+
+use helistab_analytic::sliding::InPlaneLoad;
+use helistab_analytic::sliding_exact::{ros_slide_exact, ros_slide_exact_from};
+use helistab_analytic::sliding_pivot::{ros_slide_pivot, ros_slide_pivot_from};
+use helistab_analytic::sliding_translation::{ros_slide_translation, ros_slide_translation_from};
+use helistab_analytic::tipping::{ros_all, ros_from_reactions};
+use helistab_analytic::{Geometry, LoadState, Reactions, TipAxis, Wheel};
+use nalgebra::Vector2;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Mode {
+    Tip(TipAxis),
+    SlidePivot,
+    SlideExact,
+}
+
+impl Mode {
+    pub const ALL: [Mode; 5] = [
+        Mode::Tip(TipAxis::NS),
+        Mode::Tip(TipAxis::NP),
+        Mode::Tip(TipAxis::PS),
+        Mode::SlidePivot,
+        Mode::SlideExact,
+    ];
+
+    pub fn index(self) -> usize {
+        match self {
+            Mode::Tip(a) => a.index(),
+            Mode::SlidePivot => 3,
+            Mode::SlideExact => 4,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Tip(TipAxis::NS) => "tip_NS",
+            Mode::Tip(TipAxis::NP) => "tip_NP",
+            Mode::Tip(TipAxis::PS) => "tip_PS",
+            Mode::SlidePivot => "slide_pivot",
+            Mode::SlideExact => "slide_exact",
+        }
+    }
+}
+
+/// ROS per mode (`None`: undefined in this state).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ModeRos(pub [Option<f64>; 5]);
+
+impl ModeRos {
+    pub fn get(&self, mode: Mode) -> Option<f64> {
+        self.0[mode.index()]
+    }
+}
+
+/// Every mode from the analytic statics of a load state.
+pub fn analytic(geometry: &Geometry, load: &LoadState, mu: f64) -> ModeRos {
+    let mut out = ModeRos::default();
+    if let Ok(tip) = ros_all(geometry, load) {
+        for axis in TipAxis::ALL {
+            out.0[axis.index()] = Some(tip.get(axis));
+        }
+    }
+    if let (Ok(p), Ok(t)) = (
+        ros_slide_pivot(geometry, load, mu),
+        ros_slide_translation(geometry, load, mu),
+    ) {
+        out.0[Mode::SlidePivot.index()] = Some(p.min().min(t));
+    }
+    out.0[Mode::SlideExact.index()] = ros_slide_exact(geometry, load, mu).ok().map(|s| s.ros);
+    out
+}
+
+/// Every mode from measured wheel forces: normal forces and in-plane friction (body frame), with the modelled
+/// a_z for the tipping normalisation (as the paper does with load cells).
+pub fn measured(
+    geometry: &Geometry,
+    reactions: &Reactions,
+    friction_body: &[Vector2<f64>; 3],
+    mass: f64,
+    a_z: f64,
+    mu: f64,
+) -> ModeRos {
+    let mut out = ModeRos::default();
+    for axis in TipAxis::ALL {
+        out.0[axis.index()] = ros_from_reactions(geometry, reactions, mass, a_z, axis).ok();
+    }
+    // The applied in-plane loads are what the measured friction balances.
+    let mut in_plane = InPlaneLoad {
+        f_h_body: Vector2::zeros(),
+        m_z_n: 0.0,
+    };
+    for w in Wheel::ALL {
+        let p = geometry.p_wheel_body(w);
+        let f = friction_body[w.index()];
+        in_plane.f_h_body -= f;
+        in_plane.m_z_n -= p.x * f.y - p.y * f.x;
+    }
+    if let (Ok(p), Ok(t)) = (
+        ros_slide_pivot_from(geometry, &in_plane, reactions, mu),
+        ros_slide_translation_from(&in_plane, reactions, mu),
+    ) {
+        out.0[Mode::SlidePivot.index()] = Some(p.min().min(t));
+    }
+    out.0[Mode::SlideExact.index()] = ros_slide_exact_from(geometry, &in_plane, reactions, mu)
+        .ok()
+        .map(|s| s.ros);
+    out
+}

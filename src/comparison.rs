@@ -6,7 +6,9 @@
 //! friction reaches the available friction, which comes before any slip can be seen (the 1 mm `slip` event lags it
 //! by the time the helicopter needs to slide 1 mm). Analytic crossings are bracketed on the step samples and
 //! refined by bisection on the analytic model itself (a smooth function of time); sim crossings are interpolated
-//! linearly between the two samples around them.
+//! from the last two positive samples (the measured ROS is clipped at 0 with its wheel force). Crossings and onsets
+//! inside a settling window (`settle_s` after the start and after every jump of the deck velocity) are the contacts
+//! ringing, not failures: they are reported, not compared.
 //!
 //! Only the first failure is compared: crossings later than `settle_s` after the first crossing of any mode (on
 //! either side) belong to a helicopter that is already rolling over or sliding, which is no longer quasi-static;
@@ -19,7 +21,7 @@ use crate::runner::{Run, Sample};
 use crate::scenario::AgreementFile;
 use helistab_analytic::Fidelity;
 use helistab_models::{DeckAttitude, DeckMotion};
-use helistab_sim::OnsetEvent;
+use helistab_sim::{extrapolated_crossing, OnsetEvent};
 
 /// First time a mode's ROS crosses zero in one analytic model.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -82,11 +84,19 @@ pub fn compare(
     motion: &dyn DeckMotion,
     tol: &AgreementFile,
 ) -> Comparison {
+    // Settling windows: after the start and after every jump of the deck velocity.
+    let mut transients = motion.velocity_jumps();
+    transients.push(0.0);
+    let settled = |t: f64| {
+        transients
+            .iter()
+            .all(|&tj| !(t >= tj && t < tj + tol.settle_s))
+    };
     let mut zero_crossings = Vec::new();
     let mut sim_crossings = Vec::new();
     for fidelity in Fidelity::ALL {
         for mode in Mode::ALL {
-            if let Some(t) = first_analytic_crossing(run, analytic, mode, fidelity) {
+            if let Some(t) = first_analytic_crossing(run, analytic, mode, fidelity, &settled) {
                 zero_crossings.push(ZeroCrossing {
                     mode,
                     fidelity,
@@ -97,7 +107,9 @@ pub fn compare(
         }
     }
     for mode in Mode::ALL {
-        if let Some(t) = first_crossing_of(&run.samples, |s| s.ros_sim.get(mode)) {
+        if let Some(t) = first_crossing_of(&run.samples, |s| {
+            s.ros_sim.get(mode).filter(|_| settled(s.sim.t_mid))
+        }) {
             sim_crossings.push(ZeroCrossing {
                 mode,
                 fidelity: Fidelity::RigidBody,
@@ -123,19 +135,14 @@ pub fn compare(
         .map(|z| z.t)
         .fold(f64::INFINITY, f64::min);
     let t_cut = t_first + tol.settle_s;
+    // Onsets inside a settling window are the contacts ringing, not failures (they are still reported).
     let t_first_onset = run
         .onsets
         .iter()
         .map(|e| e.t)
+        .filter(|&t| settled(t))
         .chain(sim_crossings.iter().map(|z| z.t))
         .fold(f64::INFINITY, f64::min);
-    let mut transients = motion.velocity_jumps();
-    transients.push(0.0);
-    let settled = |t: f64| {
-        transients
-            .iter()
-            .all(|&tj| !(t >= tj && t < tj + tol.settle_s))
-    };
 
     let mut modes = Vec::new();
     for mode in Mode::ALL {
@@ -199,21 +206,23 @@ pub fn compare(
     }
 }
 
-/// First crossing from > 0 to ≤ 0 of a sampled ROS (at the step midpoints), linearly interpolated. Undefined
-/// samples break the bracket: going from defined to undefined is not a crossing.
+/// First crossing from > 0 to ≤ 0 of a sampled ROS (at the step midpoints), extrapolated from the last two
+/// positive samples as the unload detector does (the measured ROS is clipped at 0 with its wheel force).
+/// Undefined samples break the bracket: going from defined to undefined is not a crossing.
 fn first_crossing_of(samples: &[Sample], ros: impl Fn(&Sample) -> Option<f64>) -> Option<f64> {
-    let mut prev: Option<(f64, f64)> = None;
+    let mut last: [Option<(f64, f64)>; 2] = [None, None];
     for s in samples {
         let t = s.sim.t_mid;
         match ros(s) {
             Some(v) if v <= 0.0 => {
-                return Some(match prev {
-                    Some((t0, v0)) => t0 + v0 * (t - t0) / (v0 - v),
-                    None => t,
+                return Some(match last {
+                    [Some(a), Some(b)] => extrapolated_crossing(a, b, t),
+                    [_, Some((t1, _))] => t1,
+                    _ => t,
                 });
             }
-            Some(v) => prev = Some((t, v)),
-            None => prev = None,
+            Some(v) => last = [last[1], Some((t, v))],
+            None => last = [None, None],
         }
     }
     None
@@ -225,12 +234,16 @@ fn first_analytic_crossing(
     analytic: &QuasiStatic,
     mode: Mode,
     fidelity: Fidelity,
+    settled: &dyn Fn(f64) -> bool,
 ) -> Option<f64> {
     let ros = |t: f64| analytic.at(t).ros[fidelity as usize].get(mode);
     let mut prev: Option<f64> = None;
     for s in &run.samples {
         let t = s.sim.t_mid;
-        match s.analytic.ros[fidelity as usize].get(mode) {
+        match s.analytic.ros[fidelity as usize]
+            .get(mode)
+            .filter(|_| settled(t))
+        {
             Some(v) if v <= 0.0 => {
                 let Some(mut lo) = prev else { return Some(t) };
                 let mut hi = t;

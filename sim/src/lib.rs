@@ -16,7 +16,7 @@ pub mod readout;
 pub mod scene;
 pub mod settings;
 
-pub use onset::{OnsetDetector, OnsetEvent, OnsetKind};
+pub use onset::{extrapolated_crossing, OnsetDetector, OnsetEvent, OnsetKind};
 pub use readout::{StepReadout, WheelReading};
 pub use scene::{PointForceWorld, Scene};
 pub use settings::SolverSettings;

@@ -102,12 +102,22 @@ impl OnsetDetector {
     }
 
     fn unload_time(&self, i: usize, r: &StepReadout) -> f64 {
-        let [(t0, f0), (t1, f1)] = self.history[i];
-        let th = self.unload_threshold_n;
-        if self.n_readings < 2 || t1 <= t0 || f0 <= f1 {
+        if self.n_readings < 2 {
             return r.t_mid;
         }
-        let t_cross = t1 + (f1 - th) * (t1 - t0) / (f0 - f1);
-        t_cross.clamp(t1, r.t_mid)
+        let [(t0, f0), (t1, f1)] = self.history[i];
+        let th = self.unload_threshold_n;
+        extrapolated_crossing((t0, f0 - th), (t1, f1 - th), r.t_mid)
     }
+}
+
+/// Where a quantity that reads (t0, v0) then (t1, v1), both above 0, and is found ≤ 0 at `t_found` crossed 0: on
+/// the straight line through the two readings, clamped to [t1, t_found]. Readings at or below 0 are not used: a
+/// contact force (or a friction utilisation) is clipped there and would bias the crossing late.
+pub fn extrapolated_crossing((t0, v0): (f64, f64), (t1, v1): (f64, f64), t_found: f64) -> f64 {
+    if !(t1 > t0 && v0 > v1 && v1 > 0.0) {
+        // Not decreasing towards 0: no line to follow.
+        return t_found;
+    }
+    (t1 + v1 * (t1 - t0) / (v0 - v1)).clamp(t1, t_found)
 }

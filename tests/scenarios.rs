@@ -1,0 +1,158 @@
+//! The shipped reference scenarios beyond the foundation slice, each against a hand derivation.
+
+use helistab::run_command::{run_scenario, RunOptions};
+use helistab::summary::Summary;
+use std::path::{Path, PathBuf};
+
+fn repo(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
+}
+
+fn run(name: &str) -> Summary {
+    let out = tempfile::tempdir().unwrap();
+    let opts = RunOptions {
+        scenario: repo(&format!("scenarios/reference/{name}.toml")),
+        out_dir: Some(out.path().to_path_buf()),
+        no_rrd: true,
+        ..RunOptions::default()
+    };
+    let outcome = run_scenario(&opts).unwrap();
+    assert!(outcome.failure.is_none());
+    outcome.summary
+}
+
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    assert!(f(lo) * f(hi) < 0.0, "no sign change in the bracket");
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if f(lo) * f(mid) <= 0.0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    lo
+}
+
+fn crossing<'a>(
+    list: &'a [helistab::summary::ZeroCrossingJson],
+    mode: &str,
+    model: &str,
+) -> &'a helistab::summary::ZeroCrossingJson {
+    list.iter()
+        .find(|z| z.mode == mode && z.model == model)
+        .unwrap_or_else(|| panic!("{mode} {model} crosses"))
+}
+
+#[test]
+fn tilt_ramp_slide_slides_in_translation_at_atan_mu() {
+    let s = run("tilt_ramp_slide");
+    // Hand derivation: deck motion alone slides in pure translation when a_h/a_z = μ. The deck turns at
+    // ω = 0.5°/s about the x axis through N, so a_h = g·sin φ and a_z = g·cos φ − ω²·CGZ.
+    let (g, w, cgz, mu) = (
+        helistab_analytic::STANDARD_GRAVITY,
+        0.5f64.to_radians(),
+        1.6,
+        0.30,
+    );
+    let phi = bisect(|p| g * p.sin() - mu * (g * p.cos() - w * w * cgz), 0.2, 0.4).to_degrees();
+    let z = crossing(&s.analytic.zero_crossings, "slide_exact", "rigid_body");
+    // 1e-7°: the crossing is refined to 1e-9 s (5e-10° of roll).
+    assert!(
+        (z.deck_roll_deg - phi).abs() < 1e-7,
+        "{} vs {phi}",
+        z.deck_roll_deg
+    );
+    // The paper's sliding (translation is one of its modes) crosses at the same instant here.
+    assert!(
+        (crossing(&s.analytic.zero_crossings, "slide_pivot", "rigid_body").t - z.t).abs() < 1e-8
+    );
+    // The sim: the measured friction reaches μ·ΣF_R within 0.02° (the foundation's tolerance, same compliance lean).
+    let sim = crossing(&s.sim.zero_crossings, "slide_exact", "sim");
+    assert!(
+        (sim.deck_roll_deg - z.deck_roll_deg).abs() < 0.02,
+        "sim slides at {}°",
+        sim.deck_roll_deg
+    );
+    // The 1 mm slip follows the friction saturation (the helicopter must accelerate down the slope first), and
+    // nothing tips before the slide.
+    let slip = s
+        .sim
+        .onsets
+        .iter()
+        .filter(|o| o.kind == "slip")
+        .map(|o| o.t)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        slip > sim.t && slip < sim.t + 1.0,
+        "slip at {slip} s, friction saturates at {} s",
+        sim.t
+    );
+    assert!(!s
+        .sim
+        .onsets
+        .iter()
+        .any(|o| o.kind == "unload" && o.t < slip));
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}
+
+#[test]
+fn dynamic_roll_unload_matches_the_rigid_body_model_within_2ms() {
+    let s = run("dynamic_roll");
+    // Hand derivation of the N–S crossing. φ(t) = A·sin(Ωt) about the deck's forward axis through a pivot 10 m
+    // below N; the CoG is h = 11.6 m above the pivot. In the deck frame the CoG accelerates by (0, h·φ̈, −h·φ̇²),
+    // so the specific force is f = (0, g·sin φ − h·φ̈, −g·cos φ + h·φ̇²). The rigid-body model adds the moment
+    // −I·α; with α = −φ̈ about x (aft) and ω along a principal axis, that is +I_xx·φ̈ about x. Moments about the
+    // N–S axis (e = (FR, LY, 0)/L, CGY = 0) give ROS_NS = 0 where
+    //   m·LY·CGX·a_z = m·FR·CGZ·f_y − k·I_xx·FR·φ̈,  k = 1 (rigid body) or 0 (point mass).
+    let (g, a, om, h) = (
+        helistab_analytic::STANDARD_GRAVITY,
+        25f64.to_radians(),
+        std::f64::consts::TAU / 8.0,
+        11.6,
+    );
+    let (m, fr, ly, cgx, cgz, ixx) = (5000.0, 5.0, 1.22, 4.0, 1.6, 8000.0);
+    let residual = |t: f64, k: f64| {
+        let (phi, dphi, ddphi) = (
+            a * (om * t).sin(),
+            a * om * (om * t).cos(),
+            -a * om * om * (om * t).sin(),
+        );
+        let f_y = g * phi.sin() - h * ddphi;
+        let a_z = g * phi.cos() - h * dphi * dphi;
+        m * ly * cgx * a_z - m * fr * cgz * f_y + k * ixx * fr * ddphi
+    };
+    let t_rb = bisect(|t| residual(t, 1.0), 0.5, 1.5);
+    let t_pm = bisect(|t| residual(t, 0.0), 0.5, 1.5);
+    let z_rb = crossing(&s.analytic.zero_crossings, "tip_NS", "rigid_body");
+    let z_pm = crossing(&s.analytic.zero_crossings, "tip_NS", "point_mass");
+    // 1e-6 s: the harness refines crossings to 1e-9 s; the hand formula is exact.
+    assert!(
+        (z_rb.t - t_rb).abs() < 1e-6 && (z_pm.t - t_pm).abs() < 1e-6,
+        "{} vs {t_rb}, {} vs {t_pm}",
+        z_rb.t,
+        z_pm.t
+    );
+    // The port wheel's simulated unload within 2 ms of the rigid-body model (sim issue).
+    let unload = s
+        .sim
+        .onsets
+        .iter()
+        .find(|o| o.kind == "unload" && o.wheel == Some("P"))
+        .unwrap();
+    let dt_rb = unload.t - t_rb;
+    let dt_pm = unload.t - t_pm;
+    eprintln!(
+        "unload {:.5} s: rigid body {t_rb:.5} s ({:+.2} ms), point mass {t_pm:.5} s ({:+.2} ms)",
+        unload.t,
+        dt_rb * 1e3,
+        dt_pm * 1e3
+    );
+    assert!(
+        dt_rb.abs() < 0.002,
+        "sim unload {dt_rb:+.4} s from the rigid-body crossing"
+    );
+    // The paper's point-mass model is measurably further from the simulation than the rigid-body model.
+    assert!(dt_pm.abs() > 10.0 * dt_rb.abs());
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}

@@ -56,6 +56,20 @@ fn tipping(c: &mut Criterion) {
             black_box(evaluator.ros(&Vector3::new(0.3, 1.2 + ay, -9.81)).unwrap())
         })
     });
+    // Throughput over a batch of independent states (a sweep over deck motion): evaluations overlap in the CPU.
+    let states: Vec<Vector3<f64>> = (0..1024)
+        .map(|i| Vector3::new(0.3 - 1e-4 * i as f64, 1.2 + 1e-3 * i as f64, -9.81))
+        .collect();
+    group.throughput(Throughput::Elements(states.len() as u64));
+    group.bench_function("tip_evaluator_batch_1024", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for f in &states {
+                acc += evaluator.ros(black_box(f)).map(|r| r.ros[0]).unwrap_or(0.0);
+            }
+            black_box(acc)
+        })
+    });
     group.finish();
 }
 

@@ -219,6 +219,8 @@ impl Geometry {
             d_lifting_wheel: n.dot(&(p_c - p_a)),
             d_cog: n.dot(&(cog_h - p_a)),
             e_over_d_cog: e_body / n.dot(&(cog_h - p_a)),
+            e_cross_a_over_d_cog: e_body.cross(&Vector3::new(p_a.x, p_a.y, 0.0))
+                / n.dot(&(cog_h - p_a)),
         }
     }
 }
@@ -237,8 +239,10 @@ pub struct AxisGeometry {
     pub d_lifting_wheel: f64,
     /// Distance of the CoG's deck projection from the axis, m (> 0 for a helicopter that can stand).
     pub d_cog: f64,
-    /// e / d_cog, 1/m: the hot path's one factor per axis.
+    /// e / d_cog, 1/m, and (e × r_NA) / d_cog, –: the hot path's factors, since
+    /// e·(M_N − r_NA × F) = e·M_N − F·(e × r_NA).
     pub e_over_d_cog: Vector3<f64>,
+    pub e_cross_a_over_d_cog: Vector3<f64>,
 }
 
 fn cross2(a: Vector2<f64>, b: Vector2<f64>) -> f64 {

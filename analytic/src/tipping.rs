@@ -163,8 +163,8 @@ impl<'g> TipEvaluator<'g> {
         let mut out = TipRos::default();
         for axis in TipAxis::ALL {
             let ax = self.geometry.axis_ref(axis);
-            let m_a = m_n - ax.p_on_axis_body.cross(&f_total);
-            out.ros[axis.index()] = ax.e_over_d_cog.dot(&m_a) * inv_weight;
+            out.ros[axis.index()] =
+                (ax.e_over_d_cog.dot(&m_n) - ax.e_cross_a_over_d_cog.dot(&f_total)) * inv_weight;
         }
         if !out.ros.iter().all(|r| r.is_finite()) {
             return Err(StateError::NotFinite { what: "load state" });

@@ -46,18 +46,14 @@ impl<'a> QuasiStatic<'a> {
         let deck = self.motion.state(t);
         let kin = deck.kinematics_at(&self.iso_deck_body, &self.model.p_cog_body, self.g_world);
         let f_specific_body = kin.f_specific_body();
-        let inertial = [kin.inertial_moment_body(&self.model.inertia_cog_body)];
         let mut ros = [ModeRos::default(); 2];
         for fidelity in Fidelity::ALL {
-            let moments: &[Vector3<f64>] = match fidelity {
-                Fidelity::PointMass => &[],
-                Fidelity::RigidBody => &inertial,
-            };
+            let moments = [kin.fidelity_moment_body(fidelity, &self.model.inertia_cog_body)];
             let load = LoadState {
                 mass: self.model.mass,
                 f_specific_body,
                 forces: &[],
-                moments_body: moments,
+                moments_body: &moments,
             };
             ros[fidelity as usize] = modes::analytic(self.model.geometry(), &load, self.mu);
         }

@@ -76,4 +76,17 @@ impl DeckKinematics {
             .inverse_transform_vector(&self.alpha_world);
         -(inertia_cog_body * alpha_body + w_body.cross(&(inertia_cog_body * w_body)))
     }
+
+    /// The pure moment each fidelity level applies: zero for the point mass, the d'Alembert moment for the rigid
+    /// body (body frame, N·m). The difference between the two levels' ROS is that moment's term in Eq. (9).
+    pub fn fidelity_moment_body(
+        &self,
+        fidelity: Fidelity,
+        inertia_cog_body: &Matrix3<f64>,
+    ) -> Vector3<f64> {
+        match fidelity {
+            Fidelity::PointMass => Vector3::zeros(),
+            Fidelity::RigidBody => self.inertial_moment_body(inertia_cog_body),
+        }
+    }
 }

@@ -129,3 +129,47 @@ fn first_zero_finds_the_first_crossing() {
     assert!((x - std::f64::consts::FRAC_PI_2).abs() < 1e-11);
     assert_eq!(first_zero(|x: f64| Some(1.0 + x), 0.0, 1.0, 10), None);
 }
+
+#[test]
+fn critical_wind_speed_by_the_bracketed_root_finder() {
+    // Lift and drag are not linear in wind speed U: a beam wind from starboard (drag 0.5·ρ·A·C_d·U² to port at the
+    // centre of pressure) plus MPOG-like lift (L_U·U + R_0 at the hub) on a level deck. The critical U is found by
+    // `first_zero` and checked by evaluating the ROS there, and against a bisection written here.
+    let geometry = reference();
+    let ros_at = |u: f64| {
+        let forces = [
+            PointForce {
+                force_body: Vector3::new(0.0, -0.5 * 1.225 * 30.0 * 1.0 * u * u, 0.0),
+                p_body: Vector3::new(5.5, 0.0, 1.8),
+            },
+            PointForce {
+                force_body: Vector3::new(0.0, 0.0, 480.0 * u + 4900.0),
+                p_body: Vector3::new(4.0, 0.0, 3.5),
+            },
+        ];
+        let load = LoadState {
+            mass: MASS,
+            f_specific_body: Vector3::new(0.0, 0.0, -G),
+            forces: &forces,
+            moments_body: &[],
+        };
+        ros_direct(&geometry, &load, TipAxis::NP).ok()
+    };
+    let u_star = first_zero(ros_at, 0.0, 80.0, 80).expect("a beam wind tips it about N–P");
+    assert!(
+        ros_at(u_star).unwrap().abs() < 1e-9,
+        "ROS at U* = {:?}",
+        ros_at(u_star)
+    );
+    let (mut lo, mut hi) = (0.0, 80.0);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if ros_at(mid).unwrap() > 0.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    // 1e-9 m/s: both root finders converge to round-off of the bracket.
+    assert!((u_star - lo).abs() < 1e-9, "{u_star} vs {lo}");
+}

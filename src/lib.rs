@@ -19,5 +19,6 @@ pub mod runner;
 pub mod scenario;
 pub mod summary;
 pub mod timeseries;
+pub mod validate_command;
 
 pub use error::HarnessError;

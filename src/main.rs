@@ -32,6 +32,18 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run every scenario under DIR; write validation.json and validation.md; exit 1 if any misses its tolerances.
+    Validate {
+        /// Folder of scenarios (searched recursively; `helicopters/` and `trials/` are skipped).
+        #[arg(default_value = "scenarios")]
+        dir: PathBuf,
+        /// Parallel runs (default: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+        /// Report folder.
+        #[arg(long, default_value = "out/validate")]
+        out: PathBuf,
+    },
     /// Evaluate load states with the analytic model: a JSON array of cases in, a JSON array of results out.
     Ros {
         /// Cases file (JSON); `-` reads stdin.
@@ -43,6 +55,19 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Validate { dir, jobs, out } => {
+            match helistab::validate_command::validate(&dir, &out, jobs) {
+                Ok(v) => {
+                    print!("{}", helistab::validate_command::markdown(&v));
+                    println!("reports in {}", out.display());
+                    ExitCode::from(helistab::validate_command::exit_code(&v) as u8)
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(e.exit_code() as u8)
+                }
+            }
+        }
         Command::Ros { cases } => match helistab::ros_command::evaluate_file(&cases) {
             Ok(results) => {
                 println!(

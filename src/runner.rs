@@ -54,7 +54,7 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
     );
     let dt = scene.dt();
     let n_steps = (scenario.duration_s / dt).round() as u64;
-    let mut detector = OnsetDetector::default();
+    let mut detector = OnsetDetector::default().with_capsize(model.geometry());
     let mut run = Run {
         samples: Vec::with_capacity(n_steps as usize),
         onsets: Vec::new(),

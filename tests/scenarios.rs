@@ -165,12 +165,24 @@ fn pitch_ramp_lifts_the_nose_about_ps() {
     // −ω²·(4, 0, 1.6); so f = (g·sin θ + 4ω², 0, −g·cos θ + 1.6ω²). About P–S (1 m aft of the CoG) the nose
     // lifts when f_x·CGZ = a_z·(FR − CGX).
     let (g, w) = (helistab_analytic::STANDARD_GRAVITY, 0.5f64.to_radians());
-    let theta =
-        bisect(|t| (g * t.sin() + 4.0 * w * w) * 1.6 - (g * t.cos() - 1.6 * w * w) * 1.0, 0.4, 0.7).to_degrees();
+    let theta = bisect(
+        |t| (g * t.sin() + 4.0 * w * w) * 1.6 - (g * t.cos() - 1.6 * w * w) * 1.0,
+        0.4,
+        0.7,
+    )
+    .to_degrees();
     let z = crossing(&s.analytic.zero_crossings, "tip_PS", "rigid_body");
-    assert!((z.deck_pitch_deg - theta).abs() < 1e-7, "{} vs {theta}", z.deck_pitch_deg);
+    assert!(
+        (z.deck_pitch_deg - theta).abs() < 1e-7,
+        "{} vs {theta}",
+        z.deck_pitch_deg
+    );
     let sim = crossing(&s.sim.zero_crossings, "tip_PS", "sim");
     // 0.02°, as for the roll ramp.
-    assert!((sim.deck_pitch_deg - theta).abs() < 0.02, "sim nose lift at {}°", sim.deck_pitch_deg);
+    assert!(
+        (sim.deck_pitch_deg - theta).abs() < 0.02,
+        "sim nose lift at {}°",
+        sim.deck_pitch_deg
+    );
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }

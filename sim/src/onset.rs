@@ -7,15 +7,20 @@
 //!   the comparison with the analytic zero crossing.
 //! - **lift-off**: the sphere's lowest point rises more than `liftoff_gap_m` (1 mm) above the deck.
 //! - **slip**: the contact point has moved more than `slip_m` (1 mm) along the deck since the start.
+//! - **capsize**: the helicopter has turned, relative to the deck, about a tipping axis past that axis's static
+//!   tipping angle atan(d_G / CGZ) (the CoG is then over the axis: it falls on its own). The event names the wheel
+//!   that lifted. Only with [`OnsetDetector::with_capsize`].
 
 use crate::readout::StepReadout;
-use helistab_analytic::Wheel;
+use helistab_analytic::{Geometry, TipAxis, Wheel};
+use nalgebra::{UnitQuaternion, Vector3};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum OnsetKind {
     Unload,
     Liftoff,
     Slip,
+    Capsize,
 }
 
 impl OnsetKind {
@@ -24,6 +29,7 @@ impl OnsetKind {
             OnsetKind::Unload => "unload",
             OnsetKind::Liftoff => "liftoff",
             OnsetKind::Slip => "slip",
+            OnsetKind::Capsize => "capsize",
         }
     }
 }
@@ -49,6 +55,12 @@ pub struct OnsetDetector {
     history: [[(f64, f64); 2]; 3],
     seen: [[bool; 3]; 3],
     n_readings: u64,
+    /// Per tipping axis: its direction (body frame; a positive rotation presses the lifting wheel down), its static
+    /// tipping angle (rad) and its lifting wheel.
+    capsize_axes: Vec<(Vector3<f64>, f64, Wheel)>,
+    capsized: bool,
+    /// Body attitude relative to the deck at the first reading.
+    q_deck_body0: Option<UnitQuaternion<f64>>,
 }
 
 impl Default for OnsetDetector {
@@ -66,7 +78,26 @@ impl OnsetDetector {
             history: [[(0.0, 0.0); 2]; 3],
             seen: [[false; 3]; 3],
             n_readings: 0,
+            capsize_axes: Vec::new(),
+            capsized: false,
+            q_deck_body0: None,
         }
+    }
+
+    /// Also detect capsize about the three tipping axes of `geometry`.
+    pub fn with_capsize(mut self, geometry: &Geometry) -> Self {
+        self.capsize_axes = TipAxis::ALL
+            .iter()
+            .map(|&a| {
+                let ax = geometry.axis(a);
+                (
+                    ax.e_body,
+                    (ax.d_cog / geometry.cgz()).atan(),
+                    a.lifting_wheel(),
+                )
+            })
+            .collect();
+        self
     }
 
     /// Feeds one step; pushes any new onsets to `out`.
@@ -96,6 +127,24 @@ impl OnsetDetector {
             }
             if w.normal > self.unload_threshold_n {
                 self.history[i] = [self.history[i][1], (r.t_mid, w.normal)];
+            }
+        }
+        if !self.capsize_axes.is_empty() && !self.capsized {
+            let q = r.iso_deck_body().rotation;
+            let q0 = *self.q_deck_body0.get_or_insert(q);
+            let rotation_body = (q0.inverse() * q).scaled_axis();
+            for (e, angle, wheel) in &self.capsize_axes {
+                // Turning by −θ about e lifts the wheel: θ > the static tipping angle is past the point of no return.
+                if -rotation_body.dot(e) > *angle {
+                    self.capsized = true;
+                    out.push(OnsetEvent {
+                        kind: OnsetKind::Capsize,
+                        wheel: *wheel,
+                        t: r.t,
+                        step: r.step,
+                    });
+                    break;
+                }
             }
         }
         self.n_readings += 1;

@@ -14,6 +14,7 @@
 pub mod attitude;
 pub mod deck_motion;
 pub mod error;
+pub mod forces;
 pub mod helicopter;
 pub mod placement;
 pub mod urdf_loader;

@@ -9,6 +9,7 @@
 //! The binary (`src/main.rs`) only parses arguments and calls [`cli`]-level functions here.
 
 pub mod comparison;
+pub mod environment;
 pub mod error;
 pub mod modes;
 pub mod quasi_static;

@@ -1,9 +1,11 @@
 //! The analytic side of the lockstep: the quasi-static ROS of a helicopter fixed to the deck, evaluated from the
 //! deck motion alone at any time (point-mass and rigid-body models).
 
+use crate::environment::aero_loads;
 use crate::modes::{self, ModeRos};
-use helistab_analytic::{Fidelity, LoadState, MotionSeverity};
-use helistab_models::{DeckAttitude, DeckMotion, HelicopterModel, Placement};
+use crate::scenario::Scenario;
+use helistab_analytic::{Fidelity, LoadState, MotionSeverity, PointForce};
+use helistab_models::{DeckAttitude, DeckMotion, HelicopterModel};
 use nalgebra::{Isometry3, Vector3};
 
 /// One analytic evaluation.
@@ -18,6 +20,7 @@ pub struct QuasiStaticSample {
 /// The analytic model of one scenario.
 pub struct QuasiStatic<'a> {
     pub model: &'a HelicopterModel,
+    pub scenario: &'a Scenario,
     pub motion: &'a dyn DeckMotion,
     pub iso_deck_body: Isometry3<f64>,
     pub g_world: Vector3<f64>,
@@ -25,19 +28,14 @@ pub struct QuasiStatic<'a> {
 }
 
 impl<'a> QuasiStatic<'a> {
-    pub fn new(
-        model: &'a HelicopterModel,
-        placement: &Placement,
-        motion: &'a dyn DeckMotion,
-        g_world: Vector3<f64>,
-        mu: f64,
-    ) -> Self {
+    pub fn new(model: &'a HelicopterModel, scenario: &'a Scenario) -> Self {
         QuasiStatic {
             model,
-            motion,
-            iso_deck_body: placement.iso_deck_body(),
-            g_world,
-            mu,
+            scenario,
+            motion: scenario.deck_motion.as_ref(),
+            iso_deck_body: scenario.placement.iso_deck_body(),
+            g_world: scenario.g_world,
+            mu: scenario.mu,
         }
     }
 
@@ -46,13 +44,37 @@ impl<'a> QuasiStatic<'a> {
         let deck = self.motion.state(t);
         let kin = deck.kinematics_at(&self.iso_deck_body, &self.model.p_cog_body, self.g_world);
         let f_specific_body = kin.f_specific_body();
+        // The wind as seen by a helicopter riding with the deck: its CoG moves with the deck point under it.
+        let iso_world_body = deck.iso_world_deck * self.iso_deck_body;
+        let p_cog_world = iso_world_body * nalgebra::Point3::from(self.model.p_cog_body);
+        let v_cog_world = deck.v_o_world
+            + deck
+                .w_world
+                .cross(&(p_cog_world.coords - deck.iso_world_deck.translation.vector));
+        let aero = aero_loads(
+            self.model,
+            self.scenario,
+            t,
+            &kin.q_world_body,
+            &v_cog_world,
+        );
+        let no_forces = [PointForce {
+            force_body: Vector3::zeros(),
+            p_body: Vector3::zeros(),
+        }; 4];
+        let (forces, torque) = aero.map_or((no_forces, Vector3::zeros()), |a| {
+            (a.forces, a.moments_body[0])
+        });
         let mut ros = [ModeRos::default(); 2];
         for fidelity in Fidelity::ALL {
-            let moments = [kin.fidelity_moment_body(fidelity, &self.model.inertia_cog_body)];
+            let moments = [
+                kin.fidelity_moment_body(fidelity, &self.model.inertia_cog_body),
+                torque,
+            ];
             let load = LoadState {
                 mass: self.model.mass,
                 f_specific_body,
-                forces: &[],
+                forces: &forces,
                 moments_body: &moments,
             };
             ros[fidelity as usize] = modes::analytic(self.model.geometry(), &load, self.mu);

@@ -29,15 +29,12 @@ pub struct RunOutcome {
 
 pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
     let scenario = scenario::load(&opts.scenario)?;
-    let model = load_urdf(&scenario.helicopter_urdf)?;
+    let mut model = load_urdf(&scenario.helicopter_urdf)?;
+    if let Some(params) = &scenario.helicopter_params {
+        helistab_models::aero::load_aero(params, &mut model)?;
+    }
     let mut run = runner::run(&scenario, &model);
-    let analytic = QuasiStatic::new(
-        &model,
-        &scenario.placement,
-        scenario.deck_motion.as_ref(),
-        scenario.g_world,
-        scenario.mu,
-    );
+    let analytic = QuasiStatic::new(&model, &scenario);
     let comparison = compare(
         &run,
         &analytic,

@@ -1,14 +1,15 @@
 //! The lockstep runner: at every step the simulation advances and the analytic model is evaluated at the time
 //! the step's averaged contact forces belong to (the step midpoint), so the two are compared like for like.
 
+use crate::environment::aero_loads;
 use crate::error::HarnessError;
 use crate::modes::{self, ModeRos};
 use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
 use crate::scenario::Scenario;
 use helistab_analytic::Reactions;
 use helistab_models::HelicopterModel;
-use helistab_sim::{OnsetDetector, OnsetEvent, Scene, StepReadout};
-use nalgebra::Vector2;
+use helistab_sim::{OnsetDetector, OnsetEvent, PointForceWorld, Scene, StepReadout};
+use nalgebra::{Vector2, Vector3};
 
 /// Penetration beyond which the contact model is no longer trusted, m.
 const MAX_PENETRATION_M: f64 = 0.05;
@@ -36,13 +37,7 @@ pub struct Run {
 /// Runs the scenario to its end (or to the first failure).
 pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
     let motion = scenario.deck_motion.as_ref();
-    let analytic = QuasiStatic::new(
-        model,
-        &scenario.placement,
-        motion,
-        scenario.g_world,
-        scenario.mu,
-    );
+    let analytic = QuasiStatic::new(model, scenario);
     let iso_deck_body = scenario.placement.iso_deck_body();
     let mut scene = Scene::new(
         model,
@@ -62,7 +57,30 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
     };
     for k in 1..=n_steps {
         let deck_next = motion.state(k as f64 * dt);
-        let readout = scene.step(&deck_next, &[]);
+        // The environment's loads at the helicopter's actual state (its real heading and attitude).
+        let (iso_world_body, v_cog_world) = scene.body_state();
+        let t_mid = (k as f64 - 0.5) * dt;
+        let mut forces_world = [PointForceWorld {
+            force_world: Vector3::zeros(),
+            p_world: Vector3::zeros(),
+        }; 4];
+        let mut torque_world = Vector3::zeros();
+        if let Some(a) = aero_loads(
+            model,
+            scenario,
+            t_mid,
+            &iso_world_body.rotation,
+            &v_cog_world,
+        ) {
+            for (fw, f) in forces_world.iter_mut().zip(a.forces.iter()) {
+                *fw = PointForceWorld {
+                    force_world: iso_world_body.rotation * f.force_body,
+                    p_world: (iso_world_body * nalgebra::Point3::from(f.p_body)).coords,
+                };
+            }
+            torque_world = iso_world_body.rotation * a.moments_body[0];
+        }
+        let readout = scene.step(&deck_next, &forces_world, torque_world);
         if let Some(reason) = health(&readout) {
             run.failure = Some(HarnessError::RunFailed {
                 t: readout.t,

@@ -24,6 +24,14 @@ pub struct ScenarioFile {
     /// Gravitational acceleration, m/s² (default 9.80665).
     #[serde(default = "default_gravity")]
     pub gravity_m_s2: f64,
+    /// The type's aerodynamic parameters file, relative to the scenario file (needed for wind or turning rotors).
+    pub helicopter_params: Option<PathBuf>,
+    /// Air density ρ, kg/m³ (default 1.225).
+    #[serde(default = "default_rho")]
+    pub air_density_kg_m3: f64,
+    #[serde(default)]
+    pub rotors: RotorsFile,
+    pub wind: Option<WindFile>,
     #[serde(default)]
     pub placement: PlacementFile,
     pub deck_motion: DeckMotionFile,
@@ -35,6 +43,48 @@ pub struct ScenarioFile {
 
 fn default_gravity() -> f64 {
     helistab_analytic::STANDARD_GRAVITY
+}
+fn default_rho() -> f64 {
+    1.225
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RotorStateFile {
+    /// Rotors stopped: no lift, torque or control forces.
+    #[default]
+    Stationary,
+    /// Turning at minimum pitch on ground.
+    Mpog,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RotorsFile {
+    #[serde(default)]
+    pub state: RotorStateFile,
+    /// Cyclic inputs (–), constant over the run.
+    #[serde(default)]
+    pub cyclic_lon: f64,
+    #[serde(default)]
+    pub cyclic_lat: f64,
+}
+
+/// A steady or ramping wind: `speed_m_s` until `start_s`, then rising at `rate_m_s2` up to `max_m_s`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindFile {
+    /// Where the wind comes from, measured from the vessel's bow, > 0 to starboard, degrees.
+    pub from_deg: f64,
+    pub speed_m_s: f64,
+    #[serde(default)]
+    pub rate_m_s2: f64,
+    #[serde(default)]
+    pub start_s: f64,
+    pub max_m_s: Option<f64>,
+    /// Updraft angle θ_u, degrees.
+    #[serde(default)]
+    pub updraft_deg: f64,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -69,6 +119,8 @@ pub enum DeckMotionFile {
         /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
         pivot_deck_m: Option<[f64; 3]>,
     },
+    /// A fixed helideck.
+    Still,
     /// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
     Harmonic {
         axis: TiltAxisFile,
@@ -186,6 +238,10 @@ pub struct Scenario {
     pub deck_motion: Box<dyn DeckMotion>,
     pub solver: SolverSettings,
     pub agreement: AgreementFile,
+    pub helicopter_params: Option<PathBuf>,
+    pub air_density: f64,
+    pub rotors: helistab_models::aero::RotorState,
+    pub wind: Option<Box<dyn helistab_models::wind::WindSource>>,
 }
 
 /// The toml error as one line: `line L, column C: key `K`: message`. The key is the dotted path of the table
@@ -298,6 +354,11 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
                 },
             })
         }
+        DeckMotionFile::Still => Box::new(SingleAxisRotation {
+            axis_deck: Unit::new_unchecked(Vector3::x()),
+            pivot_deck: p_n_deck,
+            profile: AngleProfile::Still,
+        }),
         DeckMotionFile::Harmonic {
             axis,
             amplitude_deg,
@@ -336,6 +397,37 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     }
     finite("agreement.settle_s", agreement.settle_s)?;
 
+    let air_density = positive("air_density_kg_m3", raw.air_density_kg_m3)?;
+    let rotors = helistab_models::aero::RotorState {
+        mpog: raw.rotors.state == RotorStateFile::Mpog,
+        cyclic: (
+            finite("rotors.cyclic_lon", raw.rotors.cyclic_lon)?,
+            finite("rotors.cyclic_lat", raw.rotors.cyclic_lat)?,
+        ),
+    };
+    let wind: Option<Box<dyn helistab_models::wind::WindSource>> = match raw.wind {
+        None => None,
+        Some(w) => {
+            let speed0 = finite("wind.speed_m_s", w.speed_m_s)?;
+            if speed0 < 0.0 {
+                return Err(bad("wind.speed_m_s", format!("must be ≥ 0 (got {speed0})")));
+            }
+            Some(Box::new(helistab_models::wind::RampWind {
+                from: finite("wind.from_deg", w.from_deg)?.to_radians(),
+                speed0,
+                rate: finite("wind.rate_m_s2", w.rate_m_s2)?,
+                start_s: finite("wind.start_s", w.start_s)?,
+                max: finite("wind.max_m_s", w.max_m_s.unwrap_or(f64::MAX))?,
+                updraft: finite("wind.updraft_deg", w.updraft_deg)?.to_radians(),
+            }))
+        }
+    };
+    if (wind.is_some() || rotors.mpog) && raw.helicopter_params.is_none() {
+        return Err(bad(
+            "helicopter_params",
+            "is needed for `wind` or turning rotors (the force models' parameters)".into(),
+        ));
+    }
     let base = file.parent().unwrap_or(Path::new("."));
     let name = file
         .file_stem()
@@ -353,5 +445,9 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         deck_motion,
         solver,
         agreement,
+        helicopter_params: raw.helicopter_params.map(|p| base.join(p)),
+        air_density,
+        rotors,
+        wind,
     })
 }

@@ -186,3 +186,62 @@ fn pitch_ramp_lifts_the_nose_about_ps() {
     );
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }
+
+#[test]
+fn beam_wind_ramp_tips_to_port_at_the_hand_derived_wind_speed() {
+    let s = run("beam_wind_ramp");
+    // Hand derivation from r × F about the N–P axis (through N along (FR, −LY)), level still deck, wind from
+    // starboard at U = t − 2 s (body frame: air moving to port, β = 90°). From reference.urdf/.toml, body frame:
+    // CoP (5.0, 0, 1.8), hub (4.0, 0, 3.5) with the mast tilted 5° forward, n = (−sin γ, 0, cos γ); tail-rotor hub
+    // (13.0, 0, 2.5). Loads: weight m·g down at the CoG (4, 0, 1.6); lateral drag −½ρ·A_side·R_y·U² at the CoP;
+    // lift R_1 along n at the hub (U > U_L = 14 m/s, α_s = 0 abeam); rotor torque −Q·n (counter-clockwise rotor);
+    // tail-rotor force (0, Q·cos γ/9, 0) at its hub (9 m behind the mast). The starboard wheel unloads where their
+    // moment about the axis vanishes.
+    use nalgebra::Vector3;
+    let (g, m, rho, a_side, r_y, r_1, q) = (
+        helistab_analytic::STANDARD_GRAVITY,
+        5000.0,
+        1.225,
+        30.0,
+        1.0,
+        11767.98,
+        20000.0,
+    );
+    let gamma = 5f64.to_radians();
+    let n = Vector3::new(-gamma.sin(), 0.0, gamma.cos());
+    let axis = Vector3::new(5.0, -1.22, 0.0).normalize();
+    let moment = |u: f64| {
+        let loads = [
+            (Vector3::new(4.0, 0.0, 1.6), Vector3::new(0.0, 0.0, -m * g)),
+            (
+                Vector3::new(5.0, 0.0, 1.8),
+                Vector3::new(0.0, -0.5 * rho * a_side * r_y * u * u, 0.0),
+            ),
+            (Vector3::new(4.0, 0.0, 3.5), n * r_1),
+            (
+                Vector3::new(13.0, 0.0, 2.5),
+                Vector3::new(0.0, q * gamma.cos() / 9.0, 0.0),
+            ),
+        ];
+        let m_n: Vector3<f64> = loads.iter().map(|(r, f)| r.cross(f)).sum::<Vector3<f64>>() - n * q;
+        axis.dot(&m_n)
+    };
+    let u_tip = bisect(moment, 15.0, 60.0);
+    let z = crossing(&s.analytic.zero_crossings, "tip_NP", "rigid_body");
+    // 1e-6 s: the harness refines crossings to 1e-9 s; the hand sum is exact.
+    assert!(
+        (z.t - (2.0 + u_tip)).abs() < 1e-6,
+        "analytic tips at {} s, hand {} s",
+        z.t,
+        2.0 + u_tip
+    );
+    // The sim (forces at its actual attitude) unloads the starboard wheel within 20 ms (0.02 m/s of wind).
+    let sim = crossing(&s.sim.zero_crossings, "tip_NP", "sim");
+    assert!(
+        (sim.t - z.t).abs() < 0.02,
+        "sim {} s vs analytic {} s",
+        sim.t,
+        z.t
+    );
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}

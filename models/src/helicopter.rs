@@ -48,10 +48,32 @@ pub struct HelicopterModel {
     pub inertia_cog_body: Matrix3<f64>,
     pub wheels: [WheelDef; 3],
     pub visuals: Vec<VisualBox>,
+    /// The URDF's named massless frames (see [`RotorFrames`]), body frame.
+    pub frames: RotorFrames,
+    /// The aerodynamic model, when the type has a parameters file.
+    pub aero: Option<crate::aero::AeroModel>,
     geometry: Geometry,
 }
 
+/// The massless frames of a type's URDF that the force models use, body frame. Each is a link of that exact name
+/// with no inertia and no collision geometry.
+///
+/// | link | holds |
+/// |---|---|
+/// | `main_rotor_hub` | the hub (lift and control forces act there); its z axis is the mast, tilted forward by γ |
+/// | `centre_of_pressure` | the fuselage centre of pressure (drag acts there) |
+/// | `tail_rotor_hub` | the tail-rotor hub (the tail-rotor force acts there) |
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorFrames {
+    pub p_hub_body: Option<Vector3<f64>>,
+    /// Unit mast axis, body frame.
+    pub n_mast_body: Option<Vector3<f64>>,
+    pub p_cop_body: Option<Vector3<f64>>,
+    pub p_tail_rotor_body: Option<Vector3<f64>>,
+}
+
 impl HelicopterModel {
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn new(
         name: String,
         source: PathBuf,
@@ -60,6 +82,7 @@ impl HelicopterModel {
         inertia_cog_body: Matrix3<f64>,
         wheels: [WheelDef; 3],
         visuals: Vec<VisualBox>,
+        frames: RotorFrames,
         geometry: Geometry,
     ) -> Self {
         HelicopterModel {
@@ -70,6 +93,8 @@ impl HelicopterModel {
             inertia_cog_body,
             wheels,
             visuals,
+            frames,
+            aero: None,
             geometry,
         }
     }

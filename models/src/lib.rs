@@ -11,6 +11,7 @@
 //! - **urdf**: the URDF's own root-link frame, REP-103 (x forward, y left, z up), so that the files load unchanged in
 //!   any URDF consumer. `body = Rz(π)·(urdf − N_urdf)`.
 
+pub mod aero;
 pub mod attitude;
 pub mod deck_motion;
 pub mod error;
@@ -18,6 +19,7 @@ pub mod forces;
 pub mod helicopter;
 pub mod placement;
 pub mod urdf_loader;
+pub mod wind;
 
 pub use urdf_loader::load_urdf;
 

@@ -282,6 +282,31 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
     let geometry = Geometry::from_points(xy(&wheels[1]), xy(&wheels[2]), p_cog_body)
         .map_err(|e| err("wheels and <inertial> (geometry)".into(), e.to_string()))?;
 
+    // Named massless frames for the force models.
+    let mut frames = crate::helicopter::RotorFrames::default();
+    for link in &robot.links {
+        let named = ["main_rotor_hub", "centre_of_pressure", "tail_rotor_hub"];
+        if !named.contains(&link.name.as_str()) {
+            continue;
+        }
+        if link.inertial.mass.value != 0.0 || !link.collision.is_empty() {
+            return Err(err(
+                format!("link \"{}\"", link.name),
+                "a force-model frame must have no mass and no collision geometry".into(),
+            ));
+        }
+        let iso = iso_root_link[link.name.as_str()];
+        let p = to_body(iso.translation.vector);
+        match link.name.as_str() {
+            "main_rotor_hub" => {
+                frames.p_hub_body = Some(p);
+                frames.n_mast_body = Some(rz_pi * (iso.rotation * Vector3::z()));
+            }
+            "centre_of_pressure" => frames.p_cop_body = Some(p),
+            _ => frames.p_tail_rotor_body = Some(p),
+        }
+    }
+
     let mut visuals = Vec::new();
     for v in &fuselage.visual {
         if let urdf_rs::Geometry::Box { size } = &v.geometry {
@@ -301,6 +326,7 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
         inertia_cog_body,
         wheels,
         visuals,
+        frames,
         geometry,
     ))
 }

@@ -33,9 +33,7 @@ fn relative_wind_direction_convention() {
     for beta in [-2.0, -0.3, 0.0, 0.7, 3.0] {
         assert_relative_eq!(wind(7.0, beta).beta, beta, epsilon = EPS);
     }
-    // A world wind blowing towards +y_world (from port of a helicopter facing the bow, i.e. heading 0 with body
-    // x aft): turning the helicopter 90° to starboard (Rz(−90°)) brings it round to come from dead astern... check
-    // by the definition instead: the body sees the world air velocity rotated by the inverse attitude.
+    // The body sees the world air velocity rotated by the inverse attitude.
     let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -FRAC_PI_2);
     let w = RelativeWind::new(&Vector3::new(0.0, 5.0, 0.0), &Vector3::zeros(), &q);
     assert_relative_eq!(

@@ -181,3 +181,83 @@ fn wheels_not_in_one_plane_are_rejected() {
     let (msg, _, _d) = load_err(&text);
     assert!(msg.contains("one horizontal plane"), "{msg}");
 }
+
+fn params_err(text: &str) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, text).unwrap();
+    let mut m = load_urdf(&reference_path()).unwrap();
+    helistab_models::aero::load_aero(&path, &mut m)
+        .expect_err("must be rejected")
+        .to_string()
+}
+
+fn reference_params() -> String {
+    std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.toml"),
+    )
+    .unwrap()
+}
+
+#[test]
+fn reference_force_frames_and_parameters_load() {
+    let mut m = load_urdf(&reference_path()).unwrap();
+    // Body frame: hub 3.5 m above the CoG, mast tilted 5° forward (towards −x); CoP (5, 0, 1.8); tail hub (13, 0, 2.5).
+    assert_relative_eq!(
+        m.frames.p_hub_body.unwrap(),
+        Vector3::new(4.0, 0.0, 3.5),
+        epsilon = 1e-12
+    );
+    let g = 5f64.to_radians();
+    assert_relative_eq!(
+        m.frames.n_mast_body.unwrap(),
+        Vector3::new(-g.sin(), 0.0, g.cos()),
+        epsilon = 1e-12
+    );
+    assert_relative_eq!(
+        m.frames.p_cop_body.unwrap(),
+        Vector3::new(5.0, 0.0, 1.8),
+        epsilon = 1e-12
+    );
+    assert_relative_eq!(
+        m.frames.p_tail_rotor_body.unwrap(),
+        Vector3::new(13.0, 0.0, 2.5),
+        epsilon = 1e-12
+    );
+    // The frames leave the mass properties alone.
+    assert_relative_eq!(m.mass, 5000.0, epsilon = 1e-12);
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.toml");
+    helistab_models::aero::load_aero(&p, &mut m).unwrap();
+    let a = m.aero.unwrap();
+    assert_relative_eq!(a.lift.u_l(), 14.0, epsilon = 1e-6);
+}
+
+#[test]
+fn bad_parameters_are_named() {
+    let e = params_err(&reference_params().replace("a_side_m2 = 30.0", "a_side_m2 = -30.0"));
+    assert!(e.contains("drag.a_side_m2") && e.contains("-30"), "{e}");
+    let e = params_err(&reference_params().replace("r1_n = 11767.98", "r1_n = 1000.0"));
+    assert!(e.contains("lift_mpog") && e.contains("U_L"), "{e}");
+    let e = params_err(&reference_params().replace("rw_0 = 0.04", "rw_0 = 0.04\nrw_45 = 0.5"));
+    assert!(e.contains("p.toml") && e.contains("rw_45"), "{e}");
+}
+
+#[test]
+fn missing_force_frame_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = dir.path().join("no_cop.urdf");
+    std::fs::write(&urdf, reference_text().replace("<link name=\"centre_of_pressure\"/>", "").replace(
+        "<joint name=\"cop\" type=\"fixed\">\n    <parent link=\"fuselage\"/>\n    <child link=\"centre_of_pressure\"/>\n    <origin xyz=\"-1.0 0 1.8\" rpy=\"0 0 0\"/>\n  </joint>",
+        "",
+    ))
+    .unwrap();
+    let mut m = load_urdf(&urdf).unwrap();
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.toml");
+    let e = helistab_models::aero::load_aero(&p, &mut m)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("no_cop.urdf") && e.contains("centre_of_pressure"),
+        "{e}"
+    );
+}

@@ -8,6 +8,9 @@
     contact points N (0, 0), P (5.0, -1.22), S (5.0, +1.22) m, i.e. FR = 5.0 m, LY = 1.22 m.
   Wheels are the links whose collision geometry is only spheres (radius 0.05 m); their lowest points are the
   contact points, all at z = 0.
+  Massless frames for the force models (reference.toml): main_rotor_hub 3.5 m up above the CoG, its z axis the
+  mast, tilted 5 deg forward; centre_of_pressure 1.0 m aft of the CoG, 1.8 m up; tail_rotor_hub 9.0 m aft of the
+  CoG, 2.5 m up.
 -->
 <robot name="reference">
   <link name="fuselage">
@@ -53,5 +56,23 @@
     <parent link="fuselage"/>
     <child link="starboard_wheel"/>
     <origin xyz="-1.0 -1.22 0.05" rpy="0 0 0"/>
+  </joint>
+  <link name="main_rotor_hub"/>
+  <link name="centre_of_pressure"/>
+  <link name="tail_rotor_hub"/>
+  <joint name="mast" type="fixed">
+    <parent link="fuselage"/>
+    <child link="main_rotor_hub"/>
+    <origin xyz="0 0 3.5" rpy="0 0.08726646259971647 0"/>
+  </joint>
+  <joint name="cop" type="fixed">
+    <parent link="fuselage"/>
+    <child link="centre_of_pressure"/>
+    <origin xyz="-1.0 0 1.8" rpy="0 0 0"/>
+  </joint>
+  <joint name="tail_boom" type="fixed">
+    <parent link="fuselage"/>
+    <child link="tail_rotor_hub"/>
+    <origin xyz="-9.0 0 2.5" rpy="0 0 0"/>
   </joint>
 </robot>

@@ -187,9 +187,14 @@ impl Scene {
         self.t
     }
 
-    /// Advances one step: the deck moves to `deck_next` (its state at `time() + dt`) and `forces` act on the
-    /// helicopter during the step.
-    pub fn step(&mut self, deck_next: &DeckState, forces: &[PointForceWorld]) -> StepReadout {
+    /// Advances one step: the deck moves to `deck_next` (its state at `time() + dt`); `forces` and the pure
+    /// moment `torque_world` (N·m) act on the helicopter during the step.
+    pub fn step(
+        &mut self,
+        deck_next: &DeckState,
+        forces: &[PointForceWorld],
+        torque_world: Vector3<f64>,
+    ) -> StepReadout {
         // Frictionless settling steps (see `SolverSettings::frictionless_settle_steps`).
         if self.step == 0 && self.settle_steps > 0 {
             self.set_friction(0.0);
@@ -212,6 +217,7 @@ impl Scene {
                     false,
                 );
             }
+            heli.add_torque(vec_to_rapier(&torque_world), false);
         }
         self.pipeline.step(
             self.gravity,
@@ -303,6 +309,15 @@ impl Scene {
             w_world: vec_from_rapier(heli.angvel()),
             wheels,
         }
+    }
+
+    /// The helicopter's body pose (origin N) in the world frame and its CoG velocity (world, m/s), now.
+    pub fn body_state(&self) -> (Isometry3<f64>, Vector3<f64>) {
+        let heli = &self.bodies[self.heli];
+        (
+            iso_from_rapier(heli.position()),
+            vec_from_rapier(heli.linvel()),
+        )
     }
 
     /// The helicopter's CoG in the world frame, m.

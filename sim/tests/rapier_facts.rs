@@ -59,7 +59,13 @@ fn run(
         g_world(),
     );
     (1..=steps)
-        .map(|k| scene.step(&motion.state(k as f64 * settings.dt), &forces(k)))
+        .map(|k| {
+            scene.step(
+                &motion.state(k as f64 * settings.dt),
+                &forces(k),
+                Vector3::zeros(),
+            )
+        })
         .collect()
 }
 

@@ -10,6 +10,8 @@ pub enum AngleProfile {
     Ramp { hold_s: f64, rate: f64, max: f64 },
     /// `amplitude`·sin(2π·t/`period_s`), rad; already moving at t = 0.
     Harmonic { amplitude: f64, period_s: f64 },
+    /// No motion: a fixed helideck.
+    Still,
 }
 
 impl AngleProfile {
@@ -34,6 +36,7 @@ impl AngleProfile {
                 let (s, c) = (w * t).sin_cos();
                 (amplitude * s, amplitude * w * c, -amplitude * w * w * s)
             }
+            AngleProfile::Still => (0.0, 0.0, 0.0),
         }
     }
 }
@@ -54,7 +57,7 @@ impl AngleProfile {
     pub fn rate_jumps(&self) -> Vec<f64> {
         match *self {
             AngleProfile::Ramp { hold_s, rate, max } => vec![hold_s, hold_s + max / rate],
-            AngleProfile::Harmonic { .. } => Vec::new(),
+            AngleProfile::Harmonic { .. } | AngleProfile::Still => Vec::new(),
         }
     }
 }

@@ -1,0 +1,230 @@
+//! A type's aerodynamic parameters file (TOML) and the loads the force models give at one instant.
+//!
+//! The file says what a URDF cannot (section 5). Keys (SI; `_deg` where degrees):
+//!
+//! | key | unit | meaning |
+//! |---|---|---|
+//! | `[drag] a_side_m2` | m² | fuselage side area A_side (> 0) |
+//! | `[drag] rw_0`, `rw_90` | – | R_w(0°), R_w(90°) of Eq. (13) (≥ 0) |
+//! | `[drag] r_x`, `r_y` | – | optional longitudinal/lateral component coefficients (default rw_0, rw_90) |
+//! | `[lift_mpog] l_u_n_per_m_s` | N/(m/s) | L_U |
+//! | `[lift_mpog] l_alpha_n_per_m_s_deg` | N/(m/s·°) | L_α |
+//! | `[lift_mpog] r0_n`, `r1_n` | N | R_0, R_1 (U_L = (R_1 − R_0)/L_U must be > 0) |
+//! | `[rotor] torque_n_m` | N·m | main-rotor torque at MPOG (≥ 0) |
+//! | `[rotor] rotation` | – | `counter_clockwise` or `clockwise`, seen from above |
+//! | `[rotor] control_x_n`, `control_y_n` | N | F_CX, F_CY per unit cyclic input |
+//!
+//! The force points come from the URDF's frames (`main_rotor_hub`, `centre_of_pressure`, `tail_rotor_hub`).
+
+use crate::error::ModelError;
+use crate::forces::disc_incidence::disc_angle_of_attack;
+use crate::forces::fuselage_drag::FuselageDrag;
+use crate::forces::lift_mpog::LiftMpog;
+use crate::forces::relative_wind::RelativeWind;
+use crate::forces::rotor_controls::{RotorControls, RotorRotation};
+use crate::helicopter::HelicopterModel;
+use helistab_analytic::PointForce;
+use nalgebra::Vector3;
+use serde::Deserialize;
+use std::path::Path;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParamsFile {
+    drag: DragFile,
+    lift_mpog: LiftFile,
+    rotor: RotorFile,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DragFile {
+    a_side_m2: f64,
+    rw_0: f64,
+    rw_90: f64,
+    r_x: Option<f64>,
+    r_y: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LiftFile {
+    l_u_n_per_m_s: f64,
+    l_alpha_n_per_m_s_deg: f64,
+    r0_n: f64,
+    r1_n: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RotorFile {
+    torque_n_m: f64,
+    rotation: RotationFile,
+    control_x_n: f64,
+    control_y_n: f64,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum RotationFile {
+    CounterClockwise,
+    Clockwise,
+}
+
+/// The force models of a type, with their points of action (body frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroModel {
+    pub drag: FuselageDrag,
+    pub lift: LiftMpog,
+    pub rotor: RotorControls,
+    pub p_cop_body: Vector3<f64>,
+    pub p_hub_body: Vector3<f64>,
+    pub n_mast_body: Vector3<f64>,
+}
+
+/// What the rotors are doing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorState {
+    /// Rotors turning at minimum pitch on ground (lift, torque, tail rotor); false: stationary.
+    pub mpog: bool,
+    /// Cyclic inputs (longitudinal, lateral), –.
+    pub cyclic: (f64, f64),
+}
+
+/// The aerodynamic loads at one instant: drag at the centre of pressure, lift at the hub along the mast, the tail
+/// rotor's force, the cyclic control force at the hub, and the rotor torque. Body frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroLoads {
+    pub forces: [PointForce; 4],
+    pub moments_body: [Vector3<f64>; 1],
+    /// Lift, N, and the disc angle of attack α_s, rad (for reports).
+    pub lift: f64,
+    pub alpha_s: f64,
+}
+
+impl AeroModel {
+    /// The loads for the relative wind `wind`, air density `rho` (kg/m³) and rotor state.
+    pub fn loads(&self, wind: &RelativeWind, rho: f64, rotors: &RotorState) -> AeroLoads {
+        let drag = PointForce {
+            force_body: self.drag.components_body(wind, rho),
+            p_body: self.p_cop_body,
+        };
+        let alpha_s = disc_angle_of_attack(wind, &self.n_mast_body);
+        let (lift, tail, control, torque) = if rotors.mpog {
+            let lift = self.lift.lift(wind.speed, alpha_s);
+            (
+                lift,
+                self.rotor.tail_rotor_force_body(&self.n_mast_body),
+                self.rotor
+                    .control_force_body(rotors.cyclic.0, rotors.cyclic.1),
+                self.rotor.torque_body(&self.n_mast_body),
+            )
+        } else {
+            (0.0, Vector3::zeros(), Vector3::zeros(), Vector3::zeros())
+        };
+        AeroLoads {
+            forces: [
+                drag,
+                PointForce {
+                    force_body: self.n_mast_body * lift,
+                    p_body: self.p_hub_body,
+                },
+                PointForce {
+                    force_body: tail,
+                    p_body: self.rotor.p_tail_rotor_body,
+                },
+                PointForce {
+                    force_body: control,
+                    p_body: self.p_hub_body,
+                },
+            ],
+            moments_body: [torque],
+            lift,
+            alpha_s,
+        }
+    }
+}
+
+/// Reads a parameters file and attaches the force models to `model` (whose URDF must have the three frames).
+pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    let raw: ParamsFile = toml::from_str(&text).map_err(|e| ModelError::Parse {
+        file: path.to_path_buf(),
+        message: e.message().to_string(),
+    })?;
+    let bad = |key: &str, msg: String| ModelError::invalid(path, key, msg);
+    let non_negative = |key: &str, v: f64| {
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(bad(key, format!("must be ≥ 0 (got {v})")))
+        }
+    };
+    let a_side = non_negative("drag.a_side_m2", raw.drag.a_side_m2)?;
+    if a_side == 0.0 {
+        return Err(bad("drag.a_side_m2", "must be > 0 (got 0)".into()));
+    }
+    let mut drag = FuselageDrag::new(
+        a_side,
+        non_negative("drag.rw_0", raw.drag.rw_0)?,
+        non_negative("drag.rw_90", raw.drag.rw_90)?,
+    );
+    if let Some(r) = raw.drag.r_x {
+        drag.r_x = non_negative("drag.r_x", r)?;
+    }
+    if let Some(r) = raw.drag.r_y {
+        drag.r_y = non_negative("drag.r_y", r)?;
+    }
+    let l = &raw.lift_mpog;
+    let lift = LiftMpog::new(
+        l.l_u_n_per_m_s,
+        l.l_alpha_n_per_m_s_deg.to_degrees(),
+        l.r0_n,
+        l.r1_n,
+    )
+    .map_err(|m| bad("lift_mpog", m))?;
+    let f = &model.frames;
+    let missing = |name: &str| {
+        ModelError::invalid(
+            &model.source,
+            format!("link \"{name}\""),
+            format!("needed by the force models of {}", path.display()),
+        )
+    };
+    let p_hub_body = f.p_hub_body.ok_or_else(|| missing("main_rotor_hub"))?;
+    let n_mast_body = f.n_mast_body.ok_or_else(|| missing("main_rotor_hub"))?;
+    let p_cop_body = f.p_cop_body.ok_or_else(|| missing("centre_of_pressure"))?;
+    let p_tail_rotor_body = f
+        .p_tail_rotor_body
+        .ok_or_else(|| missing("tail_rotor_hub"))?;
+    if (p_tail_rotor_body.x - p_hub_body.x).abs() < 1e-3 {
+        return Err(ModelError::invalid(
+            &model.source,
+            "link \"tail_rotor_hub\"",
+            "must be aft of the main-rotor hub",
+        ));
+    }
+    let rotor = RotorControls {
+        torque: non_negative("rotor.torque_n_m", raw.rotor.torque_n_m)?,
+        rotation: match raw.rotor.rotation {
+            RotationFile::CounterClockwise => RotorRotation::CounterClockwise,
+            RotationFile::Clockwise => RotorRotation::Clockwise,
+        },
+        p_tail_rotor_body,
+        p_mast_body: p_hub_body,
+        k_x: raw.rotor.control_x_n,
+        k_y: raw.rotor.control_y_n,
+    };
+    model.aero = Some(AeroModel {
+        drag,
+        lift,
+        rotor,
+        p_cop_body,
+        p_hub_body,
+        n_mast_body,
+    });
+    Ok(())
+}

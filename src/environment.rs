@@ -1,0 +1,29 @@
+//! The environment's loads on the helicopter at one instant, shared by the analytic model (helicopter fixed to the
+//! deck) and the simulation (its actual state): the paper's force models fed with the relative wind.
+
+use crate::scenario::Scenario;
+use helistab_models::aero::AeroLoads;
+use helistab_models::forces::relative_wind::RelativeWind;
+use helistab_models::HelicopterModel;
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// Aerodynamic loads (body frame) at time `t` for a helicopter with attitude `q_world_body` whose CoG moves at
+/// `v_cog_world`; `None` when the scenario has no wind and the rotors are stationary (or no force models).
+pub fn aero_loads(
+    model: &HelicopterModel,
+    scenario: &Scenario,
+    t: f64,
+    q_world_body: &UnitQuaternion<f64>,
+    v_cog_world: &Vector3<f64>,
+) -> Option<AeroLoads> {
+    let aero = model.aero.as_ref()?;
+    if scenario.wind.is_none() && !scenario.rotors.mpog {
+        return None;
+    }
+    let v_air_world = scenario
+        .wind
+        .as_ref()
+        .map_or_else(Vector3::zeros, |w| w.v_air_world(t));
+    let wind = RelativeWind::new(&v_air_world, v_cog_world, q_world_body);
+    Some(aero.loads(&wind, scenario.air_density, &scenario.rotors))
+}

@@ -1,0 +1,52 @@
+//! Convergence study of the simulation on the reference tilt ramp: the port-wheel unload angle against the step and
+//! the solver iterations (substeps), compared with the analytic zero crossing. Writes a markdown table to stdout.
+//!
+//!   cargo run --release --example convergence > docs/convergence.md
+//!
+//! Also the dynamic roll (a deck that accelerates continuously), where the step itself matters.
+
+use helistab::{comparison, runner, scenario};
+use helistab_models::load_urdf;
+use std::path::Path;
+
+fn main() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    println!("# Convergence of the rapier scene\n");
+    println!("Regenerate with `cargo run --release --example convergence > docs/convergence.md`.\n");
+    for (name, mode, what) in [
+        ("tilt_ramp_tip", "tip_NS", "deck inclination at the sim onset − at the analytic crossing (°)"),
+        ("dynamic_roll", "tip_NS", "sim onset time − analytic crossing time (ms)"),
+    ] {
+        println!("## {name}: {what}\n");
+        let hz_list = [120.0, 240.0, 480.0, 960.0];
+        let iters = [1usize, 2, 4, 8];
+        print!("| step \\ iterations |");
+        for i in iters {
+            print!(" {i} |");
+        }
+        println!("\n|---|{}", "---|".repeat(iters.len()));
+        for hz in hz_list {
+            print!("| 1/{hz:.0} s |");
+            for it in iters {
+                let file = root.join(format!("scenarios/reference/{name}.toml"));
+                let mut sc = scenario::load(&file).expect("scenario loads");
+                sc.solver.dt = 1.0 / hz;
+                sc.solver.num_solver_iterations = it;
+                let model = load_urdf(&sc.helicopter_urdf).expect("model loads");
+                let run = runner::run(&sc, &model);
+                let analytic = helistab::quasi_static::QuasiStatic::new(&model, &sc);
+                let cmp = comparison::compare(&run, &analytic, sc.deck_motion.as_ref(), &sc.agreement);
+                let m = cmp.modes.iter().find(|m| m.mode.name() == mode).expect("mode");
+                let cell = match (name, m.onset_dangle, m.onset_dt) {
+                    ("tilt_ramp_tip", Some(d), _) => format!("{:+.4}", d.to_degrees()),
+                    (_, _, Some(dt)) => format!("{:+.2}", dt * 1e3),
+                    _ => "no onset".to_string(),
+                };
+                let cell = if run.failure.is_some() { "failed".to_string() } else { cell };
+                print!(" {cell} |");
+            }
+            println!();
+        }
+        println!();
+    }
+}

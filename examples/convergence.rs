@@ -12,10 +12,20 @@ use std::path::Path;
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     println!("# Convergence of the rapier scene\n");
-    println!("Regenerate with `cargo run --release --example convergence > docs/convergence.md`.\n");
+    println!(
+        "Regenerate with `cargo run --release --example convergence > docs/convergence.md`.\n"
+    );
     for (name, mode, what) in [
-        ("tilt_ramp_tip", "tip_NS", "deck inclination at the sim onset − at the analytic crossing (°)"),
-        ("dynamic_roll", "tip_NS", "sim onset time − analytic crossing time (ms)"),
+        (
+            "tilt_ramp_tip",
+            "tip_NS",
+            "deck inclination at the sim onset − at the analytic crossing (°)",
+        ),
+        (
+            "dynamic_roll",
+            "tip_NS",
+            "sim onset time − analytic crossing time (ms)",
+        ),
     ] {
         println!("## {name}: {what}\n");
         let hz_list = [120.0, 240.0, 480.0, 960.0];
@@ -35,14 +45,23 @@ fn main() {
                 let model = load_urdf(&sc.helicopter_urdf).expect("model loads");
                 let run = runner::run(&sc, &model);
                 let analytic = helistab::quasi_static::QuasiStatic::new(&model, &sc);
-                let cmp = comparison::compare(&run, &analytic, sc.deck_motion.as_ref(), &sc.agreement);
-                let m = cmp.modes.iter().find(|m| m.mode.name() == mode).expect("mode");
+                let cmp =
+                    comparison::compare(&run, &analytic, sc.deck_motion.as_ref(), &sc.agreement);
+                let m = cmp
+                    .modes
+                    .iter()
+                    .find(|m| m.mode.name() == mode)
+                    .expect("mode");
                 let cell = match (name, m.onset_dangle, m.onset_dt) {
                     ("tilt_ramp_tip", Some(d), _) => format!("{:+.4}", d.to_degrees()),
                     (_, _, Some(dt)) => format!("{:+.2}", dt * 1e3),
                     _ => "no onset".to_string(),
                 };
-                let cell = if run.failure.is_some() { "failed".to_string() } else { cell };
+                let cell = if run.failure.is_some() {
+                    "failed".to_string()
+                } else {
+                    cell
+                };
                 print!(" {cell} |");
             }
             println!();

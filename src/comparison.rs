@@ -210,17 +210,17 @@ pub fn compare(
 /// positive samples as the unload detector does (the measured ROS is clipped at 0 with its wheel force).
 /// Undefined samples break the bracket: going from defined to undefined is not a crossing.
 fn first_crossing_of(samples: &[Sample], ros: impl Fn(&Sample) -> Option<f64>) -> Option<f64> {
+    // A crossing needs a positive sample before it: a ROS already ≤ 0 when it becomes defined (after a settling
+    // window, say) is not dated to that instant.
     let mut last: [Option<(f64, f64)>; 2] = [None, None];
     for s in samples {
         let t = s.sim.t_mid;
         match ros(s) {
-            Some(v) if v <= 0.0 => {
-                return Some(match last {
-                    [Some(a), Some(b)] => extrapolated_crossing(a, b, t),
-                    [_, Some((t1, _))] => t1,
-                    _ => t,
-                });
-            }
+            Some(v) if v <= 0.0 => match last {
+                [Some(a), Some(b)] => return Some(extrapolated_crossing(a, b, t)),
+                [None, Some((t1, _))] => return Some(0.5 * (t1 + t)),
+                _ => {}
+            },
             Some(v) => last = [last[1], Some((t, v))],
             None => last = [None, None],
         }
@@ -245,7 +245,8 @@ fn first_analytic_crossing(
             .filter(|_| settled(t))
         {
             Some(v) if v <= 0.0 => {
-                let Some(mut lo) = prev else { return Some(t) };
+                // No positive sample before it: not a crossing (see `first_crossing_of`).
+                let Some(mut lo) = prev else { continue };
                 let mut hi = t;
                 while hi - lo > 1e-9 {
                     let mid = 0.5 * (lo + hi);

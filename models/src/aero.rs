@@ -204,7 +204,7 @@ pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelEr
         return Err(ModelError::invalid(
             &model.source,
             "link \"tail_rotor_hub\"",
-            "must be aft of the main-rotor hub",
+            "must not be level with the main-rotor hub along x (its side force needs a lever arm)",
         ));
     }
     let rotor = RotorControls {

@@ -10,7 +10,7 @@
 //!    rejected); no link may have a negative mass; every link with mass needs a positive-definite inertia, and the
 //!    total inertia about the CoG must be positive definite.
 //! 4. **Wheels** are the links whose collision geometry is made only of spheres (one or more `<collision>`, all
-//!    `<sphere>`). There must be exactly three. Each contact point is the lowest point of its sphere; the three must
+//!    `<sphere>`). There must be exactly three. Each contact point is the lowest point of its spheres; the three must
 //!    lie in one horizontal plane (within 1 mm), the deck. The nose wheel N is the one farthest forward; of the
 //!    other two, the port wheel P is the one on the left (+y_urdf), the starboard wheel S the other.
 //!
@@ -207,20 +207,29 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
         {
             continue;
         }
-        let c = &link.collision[0];
-        let urdf_rs::Geometry::Sphere { radius } = c.geometry else {
-            unreachable!()
-        };
-        if !(radius > 0.0 && radius.is_finite()) {
-            return Err(err(
-                format!("link \"{}\" <collision><sphere radius>", link.name),
-                format!("radius must be > 0 (got {radius})"),
-            ));
+        // The contact point is the lowest point of the link's spheres.
+        let mut lowest: Option<(Vector3<f64>, f64)> = None;
+        for c in &link.collision {
+            let urdf_rs::Geometry::Sphere { radius } = c.geometry else {
+                unreachable!()
+            };
+            if !(radius > 0.0 && radius.is_finite()) {
+                return Err(err(
+                    format!("link \"{}\" <collision><sphere radius>", link.name),
+                    format!("radius must be > 0 (got {radius})"),
+                ));
+            }
+            let centre =
+                iso_root_link[link.name.as_str()] * pose_to_iso(&c.origin) * Point3::origin();
+            let bottom = centre.coords - Vector3::new(0.0, 0.0, radius);
+            if lowest.is_none_or(|(b, _)| bottom.z < b.z) {
+                lowest = Some((bottom, radius));
+            }
         }
-        let centre = iso_root_link[link.name.as_str()] * pose_to_iso(&c.origin) * Point3::origin();
+        let (p_contact_urdf, radius) = lowest.expect("at least one sphere");
         candidates.push(Candidate {
             link: link.name.as_str(),
-            p_contact_urdf: centre.coords - Vector3::new(0.0, 0.0, radius),
+            p_contact_urdf,
             radius,
         });
     }

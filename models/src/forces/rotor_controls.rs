@@ -2,9 +2,11 @@
 //! forces (sections 5.3–5.4).
 //!
 //! - The main rotor's torque Q acts on the fuselage opposite to the rotor's rotation, about the mast axis.
-//! - With the pedals central the tail rotor's side force balances its yaw moment: F_TR = Q_z / l_TR, applied at the
-//!   tail-rotor hub, l_TR its moment arm about the mast (the horizontal distance hub to mast). The pair leaves a
-//!   lateral force and a roll moment, which load the undercarriage.
+//! - With the pedals central the tail rotor's side force cancels the torque's yaw about the body z axis (the deck
+//!   normal, the axis that matters for sliding): F_TR·l_TR = −Q_z, applied at the tail-rotor hub, l_TR the
+//!   longitudinal distance from the main-rotor hub. (About the tilted mast itself the balance would differ by
+//!   ≈ (r_z/r_x)·tan γ, 2 % for the reference type.) The pair leaves a lateral force and a roll moment, which load
+//!   the undercarriage.
 //! - Cyclic: the equivalent longitudinal and lateral forces at the main-rotor hub, linear in the inputs:
 //!   F_CX = k_x·c_lon, F_CY = k_y·c_lat (section 5.4), body axes (x aft, y starboard).
 
@@ -48,7 +50,8 @@ impl RotorControls {
         n_disc_body * (sign * self.torque)
     }
 
-    /// The tail-rotor force (body frame, N) whose yaw moment about the mast cancels the torque's, pedals central.
+    /// The tail-rotor force (body frame, N) whose yaw moment about the body z axis cancels the torque's, pedals
+    /// central.
     pub fn tail_rotor_force_body(&self, n_disc_body: &Vector3<f64>) -> Vector3<f64> {
         let q_z = self.torque_body(n_disc_body).z;
         let r = self.p_tail_rotor_body - self.p_mast_body;

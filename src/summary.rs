@@ -103,20 +103,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
             ..crossing_json(z)
         })
         .collect();
-    let zero_crossings = cmp
-        .zero_crossings
-        .iter()
-        .map(|z| {
-            let (r, p) = roll_pitch(&z.attitude);
-            ZeroCrossingJson {
-                mode: z.mode.name().to_string(),
-                model: z.fidelity.name(),
-                t: z.t,
-                deck_roll_deg: r,
-                deck_pitch_deg: p,
-            }
-        })
-        .collect();
+    let zero_crossings = cmp.zero_crossings.iter().map(crossing_json).collect();
     let onsets = cmp
         .onsets
         .iter()

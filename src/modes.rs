@@ -13,7 +13,7 @@
 //! unloaded; anything when a_z ≤ 0) is `None`, never NaN.
 
 use helistab_analytic::sliding::InPlaneLoad;
-use helistab_analytic::sliding_exact::{ros_slide_exact, ros_slide_exact_from};
+use helistab_analytic::sliding_exact::{ros_slide_exact, ros_slide_exact_from, Centre};
 use helistab_analytic::sliding_pivot::{ros_slide_pivot, ros_slide_pivot_from};
 use helistab_analytic::sliding_translation::{ros_slide_translation, ros_slide_translation_from};
 use helistab_analytic::tipping::{ros_all, ros_from_reactions};
@@ -55,13 +55,28 @@ impl Mode {
     }
 }
 
-/// ROS per mode (`None`: undefined in this state).
+/// ROS per mode (`None`: undefined in this state), and the exact sliding analysis's critical instantaneous centre
+/// (body frame x–y, m; `None` for translation or when sliding is undefined).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ModeRos(pub [Option<f64>; 5]);
+pub struct ModeRos {
+    pub values: [Option<f64>; 5],
+    pub slide_centre_body: Option<Vector2<f64>>,
+}
 
 impl ModeRos {
     pub fn get(&self, mode: Mode) -> Option<f64> {
-        self.0[mode.index()]
+        self.values[mode.index()]
+    }
+}
+
+fn centre_point(geometry: &Geometry, centre: &Centre) -> Option<Vector2<f64>> {
+    match centre {
+        Centre::Wheel(w) => {
+            let p = geometry.p_wheel_body(*w);
+            Some(Vector2::new(p.x, p.y))
+        }
+        Centre::Interior(c) => Some(*c),
+        Centre::Translation => None,
     }
 }
 
@@ -70,16 +85,19 @@ pub fn analytic(geometry: &Geometry, load: &LoadState, mu: f64) -> ModeRos {
     let mut out = ModeRos::default();
     if let Ok(tip) = ros_all(geometry, load) {
         for axis in TipAxis::ALL {
-            out.0[axis.index()] = Some(tip.get(axis));
+            out.values[axis.index()] = Some(tip.get(axis));
         }
     }
     if let (Ok(p), Ok(t)) = (
         ros_slide_pivot(geometry, load, mu),
         ros_slide_translation(geometry, load, mu),
     ) {
-        out.0[Mode::SlidePivot.index()] = Some(p.min().min(t));
+        out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    out.0[Mode::SlideExact.index()] = ros_slide_exact(geometry, load, mu).ok().map(|s| s.ros);
+    if let Ok(exact) = ros_slide_exact(geometry, load, mu) {
+        out.values[Mode::SlideExact.index()] = Some(exact.ros);
+        out.slide_centre_body = centre_point(geometry, &exact.centre);
+    }
     out
 }
 
@@ -95,7 +113,7 @@ pub fn measured(
 ) -> ModeRos {
     let mut out = ModeRos::default();
     for axis in TipAxis::ALL {
-        out.0[axis.index()] = ros_from_reactions(geometry, reactions, mass, a_z, axis).ok();
+        out.values[axis.index()] = ros_from_reactions(geometry, reactions, mass, a_z, axis).ok();
     }
     // The applied in-plane loads are what the measured friction balances.
     let mut in_plane = InPlaneLoad {
@@ -112,10 +130,11 @@ pub fn measured(
         ros_slide_pivot_from(geometry, &in_plane, reactions, mu),
         ros_slide_translation_from(&in_plane, reactions, mu),
     ) {
-        out.0[Mode::SlidePivot.index()] = Some(p.min().min(t));
+        out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    out.0[Mode::SlideExact.index()] = ros_slide_exact_from(geometry, &in_plane, reactions, mu)
-        .ok()
-        .map(|s| s.ros);
+    if let Ok(exact) = ros_slide_exact_from(geometry, &in_plane, reactions, mu) {
+        out.values[Mode::SlideExact.index()] = Some(exact.ros);
+        out.slide_centre_body = centre_point(geometry, &exact.centre);
+    }
     out
 }

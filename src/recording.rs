@@ -1,4 +1,5 @@
-//! The Rerun recording (`recording.rrd`, Rerun 0.36): the deck and the helicopter in 3D, wheel reaction arrows,
+//! The Rerun recording (`recording.rrd`, Rerun 0.36): the deck and the helicopter in 3D, wheel reaction and friction
+//! arrows, the aerodynamic forces at their points, the critical instantaneous centre of sliding on the deck,
 //! ROS plots (analytic vs sim), wheel loads and MMS, onset events as text log entries, the scenario as static text.
 //!
 //! Timelines `sim_time` (the step's end time, integer nanoseconds) and `step`. Everything temporal is sent in
@@ -15,7 +16,8 @@ use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use rerun::archetypes::{
-    Arrows3D, Boxes3D, Ellipsoids3D, Scalars, SeriesLines, TextDocument, TextLog, Transform3D,
+    Arrows3D, Boxes3D, Ellipsoids3D, Points3D, Scalars, SeriesLines, TextDocument, TextLog,
+    Transform3D,
 };
 use rerun::components::{FillMode, TextLogLevel};
 use rerun::datatypes::Quaternion;
@@ -161,6 +163,79 @@ fn log_all(
         Arrows3D::from_vectors(vectors)
             .with_origins(origins)
             .columns(std::iter::repeat_n(3usize, samples.len()))?,
+    )?;
+
+    // Friction alone (10 × the scale: it is small beside the normal forces), and the aerodynamic forces at their
+    // points (drag, lift, tail rotor, control), world frame.
+    let mut f_origins = Vec::with_capacity(3 * samples.len());
+    let mut f_vectors = Vec::with_capacity(3 * samples.len());
+    for s in samples {
+        let q = s.sim.iso_world_deck.rotation;
+        for w in &s.sim.wheels {
+            f_origins.push(f32x3(
+                &(s.sim.iso_world_deck * Point3::from(w.p_contact_deck)).coords,
+            ));
+            f_vectors.push(f32x3(&(q * w.friction_deck * (10.0 * ARROW_M_PER_N))));
+        }
+    }
+    rec.send_columns(
+        "world/friction",
+        times(),
+        Arrows3D::from_vectors(f_vectors)
+            .with_origins(f_origins)
+            .columns(std::iter::repeat_n(3usize, samples.len()))?,
+    )?;
+    if samples.iter().any(|s| {
+        s.aero_world
+            .iter()
+            .any(|f| f.force_world != Vector3::zeros())
+    }) {
+        let origins: Vec<[f32; 3]> = samples
+            .iter()
+            .flat_map(|s| s.aero_world.iter().map(|f| f32x3(&f.p_world)))
+            .collect();
+        let vectors: Vec<[f32; 3]> = samples
+            .iter()
+            .flat_map(|s| {
+                s.aero_world
+                    .iter()
+                    .map(|f| f32x3(&(f.force_world * ARROW_M_PER_N)))
+            })
+            .collect();
+        rec.log_static(
+            "world/aero",
+            &TextDocument::new(
+                "drag at the centre of pressure, lift at the hub, tail-rotor force, control force",
+            ),
+        )?;
+        rec.send_columns(
+            "world/aero/forces",
+            times(),
+            Arrows3D::from_vectors(vectors)
+                .with_origins(origins)
+                .columns(std::iter::repeat_n(4usize, samples.len()))?,
+        )?;
+    }
+    // The exact sliding analysis's critical instantaneous centre (rigid-body model), on the deck; none for a
+    // translation.
+    let iso_deck_body = scenario.placement.iso_deck_body();
+    let centres: Vec<Option<[f32; 3]>> = samples
+        .iter()
+        .map(|s| {
+            s.analytic.ros[Fidelity::RigidBody as usize]
+                .slide_centre_body
+                .map(|c| f32x3(&(iso_deck_body * Point3::new(c.x, c.y, 0.0)).coords))
+        })
+        .collect();
+    rec.log_static(
+        "world/deck/critical_centre",
+        &Points3D::update_fields().with_radii([0.15f32]),
+    )?;
+    rec.send_columns(
+        "world/deck/critical_centre",
+        times(),
+        Points3D::new(centres.iter().flatten().copied().collect::<Vec<_>>())
+            .columns(centres.iter().map(|c| usize::from(c.is_some())))?,
     )?;
 
     // Plots.

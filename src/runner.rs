@@ -24,6 +24,8 @@ pub struct Sample {
     pub analytic: QuasiStaticSample,
     /// ROS of every mode from the measured wheel forces (see [`crate::modes`]), with the modelled a_z.
     pub ros_sim: ModeRos,
+    /// The aerodynamic forces applied during the step (drag, lift, tail rotor, control), world frame.
+    pub aero_world: [PointForceWorld; 4],
 }
 
 /// Everything a run computed, complete or not.
@@ -113,6 +115,7 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
             sim: readout,
             analytic: a,
             ros_sim,
+            aero_world: forces_world,
         });
     }
     run

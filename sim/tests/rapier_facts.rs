@@ -260,7 +260,7 @@ fn fact7_external_forces_are_reset_every_step() {
 }
 
 /// Fact 6: the deck is moved with `set_next_kinematic_position`, so contacts see its velocity: on a deck rolling
-/// ±25° with an 8 s period about an axis 10 m below the surface, the helicopter rides without slipping (μ = 0.65).
+/// ±10° with an 8 s period about an axis 10 m below the surface, the helicopter rides without slipping (μ = 0.65).
 #[test]
 fn fact6_kinematic_deck_carries_the_helicopter() {
     let model = reference();

@@ -25,5 +25,6 @@ pub fn aero_loads(
         .as_ref()
         .map_or_else(Vector3::zeros, |w| w.v_air_world(t));
     let wind = RelativeWind::new(&v_air_world, v_cog_world, q_world_body);
-    Some(aero.loads(&wind, scenario.air_density, &scenario.rotors))
+    let gust = scenario.wind.as_ref().map_or(0.0, |w| w.gust_normalised(t));
+    Some(aero.loads(&wind, scenario.air_density, &scenario.rotors.at(t, gust)))
 }

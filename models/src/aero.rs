@@ -82,13 +82,25 @@ pub struct AeroModel {
     pub n_mast_body: Vector3<f64>,
 }
 
-/// What the rotors are doing.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// What the rotors are doing at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorState {
     /// Rotors turning at minimum pitch on ground (lift, torque, tail rotor); false: stationary.
     pub mpog: bool,
     /// Cyclic inputs (longitudinal, lateral), –.
     pub cyclic: (f64, f64),
+    /// Multiplies the Eq. (14)–(15) lift (1 + the fluctuation of `forces::lift_fluctuation`), –.
+    pub lift_factor: f64,
+}
+
+impl Default for RotorState {
+    fn default() -> Self {
+        RotorState {
+            mpog: false,
+            cyclic: (0.0, 0.0),
+            lift_factor: 1.0,
+        }
+    }
 }
 
 /// The aerodynamic loads at one instant: drag at the centre of pressure, lift at the hub along the mast, the tail
@@ -111,7 +123,7 @@ impl AeroModel {
         };
         let alpha_s = disc_angle_of_attack(wind, &self.n_mast_body);
         let (lift, tail, control, torque) = if rotors.mpog {
-            let lift = self.lift.lift(wind.speed, alpha_s);
+            let lift = self.lift.lift(wind.speed, alpha_s) * rotors.lift_factor;
             (
                 lift,
                 self.rotor.tail_rotor_force_body(&self.n_mast_body),

@@ -12,6 +12,13 @@ pub enum ModelError {
     },
     #[error("{}: malformed URDF: {message}", file.display())]
     Parse { file: PathBuf, message: String },
+    #[error("{}: line {line}, column `{column}`: {message}", file.display())]
+    Csv {
+        file: PathBuf,
+        line: u64,
+        column: String,
+        message: String,
+    },
     #[error("{}: {element}: {message}", file.display())]
     Invalid {
         file: PathBuf,

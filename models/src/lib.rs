@@ -13,18 +13,23 @@
 
 pub mod aero;
 pub mod attitude;
+pub mod csv_table;
 pub mod deck_motion;
 pub mod error;
 pub mod forces;
 pub mod helicopter;
 pub mod placement;
+pub mod signal;
+pub mod spectra;
 pub mod urdf_loader;
 pub mod wind;
 
 pub use urdf_loader::load_urdf;
 
 pub use attitude::DeckAttitude;
-pub use deck_motion::{AngleProfile, DeckMotion, DeckState, SingleAxisRotation};
+pub use deck_motion::{
+    AngleProfile, DeckMotion, DeckState, SingleAxisRotation, SixDof, VesselMotion,
+};
 pub use error::ModelError;
 pub use helicopter::{HelicopterModel, VisualBox, WheelDef};
 pub use placement::Placement;

@@ -1,9 +1,13 @@
 //! Deck motion sources: the pose, velocity and acceleration of the helideck at any time, exact (no numerical
 //! differentiation), so that the analytic model and the kinematic deck of the simulation see the same motion.
 
+pub mod mru_replay;
+pub mod sea_state;
 mod single_axis;
+mod vessel;
 
 pub use single_axis::{AngleProfile, SingleAxisRotation};
+pub use vessel::{attitude_kinematics, SixDof, VesselMotion};
 
 use crate::attitude::DeckAttitude;
 use helistab_analytic::DeckKinematics;

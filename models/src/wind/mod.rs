@@ -5,11 +5,28 @@
 //! (cos from, −sin from, 0) in the world frame (x towards the stern, y starboard); an updraft angle θ_u tilts it
 //! upwards.
 
+mod replay;
+mod turbulent;
+
+pub use replay::{load_wind_csv, ReplayedWind, WIND_COLUMNS};
+pub use turbulent::TurbulentWind;
+
 use nalgebra::Vector3;
 
 pub trait WindSource: Send + Sync + std::fmt::Debug {
     /// Air velocity, world frame, m/s.
     fn v_air_world(&self, t: f64) -> Vector3<f64>;
+
+    /// The gust at `t` as a multiple of its standard deviation (u′/σ_u; zero for a wind without turbulence), for
+    /// loads correlated with the gusts such as the lift fluctuation.
+    fn gust_normalised(&self, _t: f64) -> f64 {
+        0.0
+    }
+}
+
+/// The air velocity of a horizontal speed `u` (m/s) from direction `from` (rad) with updraft angle `updraft` (rad).
+pub fn air_velocity_world(u: f64, from: f64, updraft: f64) -> Vector3<f64> {
+    Vector3::new(u * from.cos(), -u * from.sin(), u * updraft.tan())
 }
 
 /// Constant direction, speed `speed0` until `start_s`, then rising at `rate` up to `max`, with updraft θ_u.
@@ -39,11 +56,6 @@ impl RampWind {
 
 impl WindSource for RampWind {
     fn v_air_world(&self, t: f64) -> Vector3<f64> {
-        let u = self.speed(t);
-        Vector3::new(
-            u * self.from.cos(),
-            -u * self.from.sin(),
-            u * self.updraft.tan(),
-        )
+        air_velocity_world(self.speed(t), self.from, self.updraft)
     }
 }

@@ -4,10 +4,21 @@
 //! the toml parser's messages name the line, the column and the key, and [`load`] prefixes the file name.
 //! Angles are degrees in the file (`_deg`) and radians everywhere after [`load`].
 
+mod check;
+mod deck_motion_file;
+mod rotors_file;
+mod wind_file;
+
+pub use deck_motion_file::{DeckMotionFile, DriftFile, HarmonicFile, TiltAxisFile};
+pub use rotors_file::{LiftFluctuationFile, RotorStateFile, Rotors, RotorsFile};
+pub use wind_file::WindFile;
+
 use crate::error::HarnessError;
-use helistab_models::{AngleProfile, DeckMotion, Placement, SingleAxisRotation};
+use check::Check;
+use helistab_models::DeckMotion;
+use helistab_models::Placement;
 use helistab_sim::SolverSettings;
-use nalgebra::{Unit, Vector3};
+use nalgebra::Vector3;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -48,45 +59,6 @@ fn default_rho() -> f64 {
     1.225
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RotorStateFile {
-    /// Rotors stopped: no lift, torque or control forces.
-    #[default]
-    Stationary,
-    /// Turning at minimum pitch on ground.
-    Mpog,
-}
-
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RotorsFile {
-    #[serde(default)]
-    pub state: RotorStateFile,
-    /// Cyclic inputs (–), constant over the run.
-    #[serde(default)]
-    pub cyclic_lon: f64,
-    #[serde(default)]
-    pub cyclic_lat: f64,
-}
-
-/// A steady or ramping wind: `speed_m_s` until `start_s`, then rising at `rate_m_s2` up to `max_m_s`.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct WindFile {
-    /// Where the wind comes from, measured from the vessel's bow, > 0 to starboard, degrees.
-    pub from_deg: f64,
-    pub speed_m_s: f64,
-    #[serde(default)]
-    pub rate_m_s2: f64,
-    #[serde(default)]
-    pub start_s: f64,
-    pub max_m_s: Option<f64>,
-    /// Updraft angle θ_u, degrees.
-    #[serde(default)]
-    pub updraft_deg: f64,
-}
-
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlacementFile {
@@ -96,38 +68,6 @@ pub struct PlacementFile {
     /// Nose relative to the vessel's bow, > 0 to starboard, degrees. Default 0.
     #[serde(default)]
     pub heading_deg: f64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TiltAxisFile {
-    /// Roll, > 0 starboard side down (rotation about the deck's longitudinal axis).
-    Roll,
-    /// Pitch, > 0 bow up (rotation about the deck's lateral axis).
-    Pitch,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum DeckMotionFile {
-    /// Still for `hold_s`, then tilting at `rate_deg_s` until `max_deg`, about an axis through `pivot_deck_m`.
-    TiltRamp {
-        axis: TiltAxisFile,
-        hold_s: f64,
-        rate_deg_s: f64,
-        max_deg: f64,
-        /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
-        pivot_deck_m: Option<[f64; 3]>,
-    },
-    /// A fixed helideck.
-    Still,
-    /// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
-    Harmonic {
-        axis: TiltAxisFile,
-        amplitude_deg: f64,
-        period_s: f64,
-        pivot_deck_m: Option<[f64; 3]>,
-    },
 }
 
 /// Solver settings; see `helistab_sim::SolverSettings` for what each trades.
@@ -240,7 +180,7 @@ pub struct Scenario {
     pub agreement: AgreementFile,
     pub helicopter_params: Option<PathBuf>,
     pub air_density: f64,
-    pub rotors: helistab_models::aero::RotorState,
+    pub rotors: Rotors,
     pub wind: Option<Box<dyn helistab_models::wind::WindSource>>,
 }
 
@@ -282,25 +222,10 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         file: file.to_path_buf(),
         message: one_line(&text, &e),
     })?;
-    let bad = |key: &str, message: String| HarnessError::ScenarioValue {
-        file: file.to_path_buf(),
-        key: key.to_string(),
-        message,
-    };
-    let positive = |key: &str, v: f64| {
-        if v.is_finite() && v > 0.0 {
-            Ok(v)
-        } else {
-            Err(bad(key, format!("must be a finite number > 0 (got {v})")))
-        }
-    };
-    let finite = |key: &str, v: f64| {
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(bad(key, format!("must be finite (got {v})")))
-        }
-    };
+    let c = Check { file };
+    let bad = |key: &str, message: String| c.bad(key, message);
+    let positive = |key: &str, v: f64| c.positive(key, v);
+    let finite = |key: &str, v: f64| c.finite(key, v);
     let mu = positive("mu", raw.mu)?;
     let duration_s = positive("duration_s", raw.duration_s)?;
     let g = positive("gravity_m_s2", raw.gravity_m_s2)?;
@@ -312,67 +237,15 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     );
     let heading = finite("placement.heading_deg", raw.placement.heading_deg)?.to_radians();
     let placement = Placement { p_n_deck, heading };
-
-    let axis_of = |a: TiltAxisFile| match a {
-        // Roll > 0 starboard down: +rotation about the forward axis (−x of the x-aft deck frame).
-        TiltAxisFile::Roll => Unit::new_unchecked(-Vector3::x()),
-        // Pitch > 0 bow up: +rotation about the starboard axis.
-        TiltAxisFile::Pitch => Unit::new_unchecked(Vector3::y()),
-    };
-    let pivot_of = |key: &str, p: Option<[f64; 3]>| -> Result<Vector3<f64>, HarnessError> {
-        match p {
-            None => Ok(p_n_deck),
-            Some([x, y, z]) => Ok(Vector3::new(
-                finite(key, x)?,
-                finite(key, y)?,
-                finite(key, z)?,
-            )),
+    let (deck_motion, deck_span) = raw.deck_motion.build(&c, p_n_deck)?;
+    if let Some(span) = deck_span {
+        if duration_s > span {
+            return Err(bad(
+                "duration_s",
+                format!("exceeds the deck-motion record, which covers {span} s (got {duration_s})"),
+            ));
         }
-    };
-    let deck_motion: Box<dyn DeckMotion> = match raw.deck_motion {
-        DeckMotionFile::TiltRamp {
-            axis,
-            hold_s,
-            rate_deg_s,
-            max_deg,
-            pivot_deck_m,
-        } => {
-            let hold_s = finite("deck_motion.hold_s", hold_s)?;
-            if hold_s < 0.0 {
-                return Err(bad(
-                    "deck_motion.hold_s",
-                    format!("must be ≥ 0 (got {hold_s})"),
-                ));
-            }
-            Box::new(SingleAxisRotation {
-                axis_deck: axis_of(axis),
-                pivot_deck: pivot_of("deck_motion.pivot_deck_m", pivot_deck_m)?,
-                profile: AngleProfile::Ramp {
-                    hold_s,
-                    rate: positive("deck_motion.rate_deg_s", rate_deg_s)?.to_radians(),
-                    max: positive("deck_motion.max_deg", max_deg)?.to_radians(),
-                },
-            })
-        }
-        DeckMotionFile::Still => Box::new(SingleAxisRotation {
-            axis_deck: Unit::new_unchecked(Vector3::x()),
-            pivot_deck: p_n_deck,
-            profile: AngleProfile::Still,
-        }),
-        DeckMotionFile::Harmonic {
-            axis,
-            amplitude_deg,
-            period_s,
-            pivot_deck_m,
-        } => Box::new(SingleAxisRotation {
-            axis_deck: axis_of(axis),
-            pivot_deck: pivot_of("deck_motion.pivot_deck_m", pivot_deck_m)?,
-            profile: AngleProfile::Harmonic {
-                amplitude: finite("deck_motion.amplitude_deg", amplitude_deg)?.to_radians(),
-                period_s: positive("deck_motion.period_s", period_s)?,
-            },
-        }),
-    };
+    }
     let step_hz = positive("solver.step_hz", raw.solver.step_hz)?;
     if raw.solver.iterations == 0 {
         return Err(bad("solver.iterations", "must be ≥ 1 (got 0)".into()));
@@ -398,28 +271,22 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     finite("agreement.settle_s", agreement.settle_s)?;
 
     let air_density = positive("air_density_kg_m3", raw.air_density_kg_m3)?;
-    let rotors = helistab_models::aero::RotorState {
-        mpog: raw.rotors.state == RotorStateFile::Mpog,
-        cyclic: (
-            finite("rotors.cyclic_lon", raw.rotors.cyclic_lon)?,
-            finite("rotors.cyclic_lat", raw.rotors.cyclic_lat)?,
-        ),
-    };
-    let wind: Option<Box<dyn helistab_models::wind::WindSource>> = match raw.wind {
+    let rotors = raw.rotors.build(&c)?;
+    let wind = match raw.wind {
         None => None,
         Some(w) => {
-            let speed0 = finite("wind.speed_m_s", w.speed_m_s)?;
-            if speed0 < 0.0 {
-                return Err(bad("wind.speed_m_s", format!("must be ≥ 0 (got {speed0})")));
+            let (source, span) = w.build(&c)?;
+            if let Some(span) = span {
+                if duration_s > span {
+                    return Err(bad(
+                        "duration_s",
+                        format!(
+                            "exceeds the wind record, which covers {span} s (got {duration_s})"
+                        ),
+                    ));
+                }
             }
-            Some(Box::new(helistab_models::wind::RampWind {
-                from: finite("wind.from_deg", w.from_deg)?.to_radians(),
-                speed0,
-                rate: finite("wind.rate_m_s2", w.rate_m_s2)?,
-                start_s: finite("wind.start_s", w.start_s)?,
-                max: finite("wind.max_m_s", w.max_m_s.unwrap_or(f64::MAX))?,
-                updraft: finite("wind.updraft_deg", w.updraft_deg)?.to_radians(),
-            }))
+            Some(source)
         }
     };
     if (wind.is_some() || rotors.mpog) && raw.helicopter_params.is_none() {
@@ -428,7 +295,6 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
             "is needed for `wind` or turning rotors (the force models' parameters)".into(),
         ));
     }
-    let base = file.parent().unwrap_or(Path::new("."));
     let name = file
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -437,7 +303,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         name,
         file: file.to_path_buf(),
         text,
-        helicopter_urdf: base.join(&raw.helicopter),
+        helicopter_urdf: c.relative(&raw.helicopter),
         mu,
         duration_s,
         g_world: Vector3::new(0.0, 0.0, -g),
@@ -445,7 +311,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         deck_motion,
         solver,
         agreement,
-        helicopter_params: raw.helicopter_params.map(|p| base.join(p)),
+        helicopter_params: raw.helicopter_params.map(|p| c.relative(&p)),
         air_density,
         rotors,
         wind,

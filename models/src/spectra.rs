@@ -1,0 +1,108 @@
+//! Spectra of the environment and their random-phase realisation.
+//!
+//! - Waves: JONSWAP (DNV-RP-C205 §3.5.5), with the normalising factor A_γ = 1 − 0.287·ln γ so that
+//!   m₀ = ∫S dω ≈ Hs²/16.
+//! - Wind: the Frøya spectrum of the longitudinal gust component (DNV-RP-C205 §2.3.4; Andersen & Løvseth, measured
+//!   over the sea off Norway). It is the one the offshore standards prescribe for wind over open water, which is
+//!   where a helideck is; Kaimal and von Kármán were fitted over land.
+//!
+//! A realisation is a sum of harmonics with seeded random phases (and frequencies jittered within their bins so
+//! the record does not repeat): smooth (C^∞) and identical for identical seeds.
+
+use crate::signal::{Harmonic, Harmonics};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// JONSWAP spectral density S(ω), m²·s/rad, of waves with significant height `hs_m`, peak period `tp_s` and peak
+/// enhancement `gamma` (3.3 typical of the North Sea).
+pub fn jonswap(omega: f64, hs_m: f64, tp_s: f64, gamma: f64) -> f64 {
+    if omega <= 0.0 {
+        return 0.0;
+    }
+    let wp = std::f64::consts::TAU / tp_s;
+    let r = omega / wp;
+    let s_pm = 5.0 / 16.0 * hs_m * hs_m * wp.powi(4) / omega.powi(5) * (-1.25 / r.powi(4)).exp();
+    let sigma = if omega <= wp { 0.07 } else { 0.09 };
+    let peak = gamma.powf((-0.5 * ((omega - wp) / (sigma * wp)).powi(2)).exp());
+    (1.0 - 0.287 * gamma.ln()) * s_pm * peak
+}
+
+/// The Frøya wind model (DNV-RP-C205 Eq. 2.3.4-…): 1-hour mean `u0` (m/s) at 10 m above the sea.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Froya {
+    pub u0: f64,
+}
+
+impl Froya {
+    /// Mean wind speed at height `z_m` above the sea, m/s: U₀·(1 + C·ln(z/10)), C = 0.0573·√(1 + 0.148·U₀).
+    pub fn mean_at(&self, z_m: f64) -> f64 {
+        let c = 0.0573 * (1.0 + 0.148 * self.u0).sqrt();
+        self.u0 * (1.0 + c * (z_m / 10.0).ln())
+    }
+
+    /// The model whose mean at height `z_m` is `u_z` (m/s): the inverse of [`Froya::mean_at`], by fixed-point
+    /// iteration (a contraction: the profile factor varies slowly with U₀).
+    pub fn with_mean_at(u_z: f64, z_m: f64) -> Self {
+        let mut m = Froya { u0: u_z };
+        for _ in 0..50 {
+            m.u0 = u_z * m.u0 / m.mean_at(z_m);
+        }
+        m
+    }
+
+    /// Longitudinal gust spectral density S(f) at height `z_m`, (m/s)²/Hz, f in Hz:
+    /// 320·(U₀/10)²·(z/10)^0.45 / (1 + f̃ⁿ)^(5/(3n)), f̃ = 172·f·(z/10)^(2/3)·(U₀/10)^(−3/4), n = 0.468.
+    pub fn spectrum(&self, f_hz: f64, z_m: f64) -> f64 {
+        const N: f64 = 0.468;
+        let zr = z_m / 10.0;
+        let ur = self.u0 / 10.0;
+        let ft = 172.0 * f_hz * zr.powf(2.0 / 3.0) * ur.powf(-0.75);
+        320.0 * ur * ur * zr.powf(0.45) / (1.0 + ft.powf(N)).powf(5.0 / (3.0 * N))
+    }
+}
+
+/// How the band is divided into bins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Spacing {
+    Linear,
+    Logarithmic,
+}
+
+/// A random-phase realisation of the one-sided spectral density `s(ω)` (units²·s/rad) over [ω_lo, ω_hi] (rad/s)
+/// with `n` components: one per bin, at a frequency drawn uniformly in the bin, amplitude √(2·S(ωᵢ)·Δωᵢ), phase
+/// uniform in [0, 2π). Its long-time mean square is Σ S(ωᵢ)·Δωᵢ ≈ ∫S dω over the band.
+pub fn realise(
+    s: impl Fn(f64) -> f64,
+    omega_lo: f64,
+    omega_hi: f64,
+    n: usize,
+    spacing: Spacing,
+    rng: &mut ChaCha8Rng,
+) -> Harmonics {
+    let edge = |i: usize| {
+        let x = i as f64 / n as f64;
+        match spacing {
+            Spacing::Linear => omega_lo + (omega_hi - omega_lo) * x,
+            Spacing::Logarithmic => omega_lo * (omega_hi / omega_lo).powf(x),
+        }
+    };
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let (a, b) = (edge(i), edge(i + 1));
+        let omega = a + (b - a) * rng.random::<f64>();
+        let phase = std::f64::consts::TAU * rng.random::<f64>();
+        out.push(Harmonic {
+            amplitude: (2.0 * s(omega) * (b - a)).sqrt(),
+            omega,
+            phase,
+        });
+    }
+    Harmonics(out)
+}
+
+/// The random stream for one purpose of one seed (the purposes are independent of each other).
+pub fn stream(seed: u64, purpose: u64) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(purpose);
+    rng
+}

@@ -1,0 +1,315 @@
+//! `[deck_motion]`: which deck-motion source a scenario uses, and its parameters.
+
+use super::check::Check;
+use crate::error::HarnessError;
+use helistab_models::deck_motion::mru_replay::load_mru_csv;
+use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
+use helistab_models::signal::{Drift, Harmonic, Harmonics, Signal, Sum, Zero};
+use helistab_models::{AngleProfile, DeckMotion, SingleAxisRotation, SixDof, VesselMotion};
+use nalgebra::{Unit, Vector3};
+use serde::Deserialize;
+use std::path::PathBuf;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TiltAxisFile {
+    /// Roll, > 0 starboard side down (rotation about the deck's longitudinal axis).
+    Roll,
+    /// Pitch, > 0 bow up (rotation about the deck's lateral axis).
+    Pitch,
+}
+
+/// One harmonic of a degree of freedom: `amplitude`·sin(2π t / `period_s` + `phase_deg`); amplitude in m for
+/// surge/sway/heave, degrees for roll/pitch/yaw.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HarmonicFile {
+    pub amplitude: f64,
+    pub period_s: f64,
+    #[serde(default)]
+    pub phase_deg: f64,
+}
+
+/// A heading drift (e.g. after a dynamic-positioning failure): from `start_s` the yaw rate blends in over `ramp_s`
+/// to `rate_deg_s`, and stops after `max_deg` (default: never).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriftFile {
+    pub start_s: f64,
+    pub rate_deg_s: f64,
+    #[serde(default = "default_ramp_s")]
+    pub ramp_s: f64,
+    pub max_deg: Option<f64>,
+}
+
+fn default_ramp_s() -> f64 {
+    10.0
+}
+
+fn default_components() -> usize {
+    200
+}
+fn default_gamma() -> f64 {
+    3.3
+}
+fn default_seed() -> u64 {
+    1
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum DeckMotionFile {
+    /// Still for `hold_s`, then tilting at `rate_deg_s` until `max_deg`, about an axis through `pivot_deck_m`.
+    TiltRamp {
+        axis: TiltAxisFile,
+        hold_s: f64,
+        rate_deg_s: f64,
+        max_deg: f64,
+        /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
+        pivot_deck_m: Option<[f64; 3]>,
+    },
+    /// A fixed helideck.
+    Still,
+    /// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
+    Harmonic {
+        axis: TiltAxisFile,
+        amplitude_deg: f64,
+        period_s: f64,
+        pivot_deck_m: Option<[f64; 3]>,
+    },
+    /// Six-DOF vessel motion: sums of harmonics per DOF about the motion centre `centre_deck_m`.
+    Vessel {
+        /// The vessel's centre of motion, deck frame (x aft, y starboard, z up), m.
+        centre_deck_m: [f64; 3],
+        #[serde(default)]
+        surge: Vec<HarmonicFile>,
+        #[serde(default)]
+        sway: Vec<HarmonicFile>,
+        #[serde(default)]
+        heave: Vec<HarmonicFile>,
+        #[serde(default)]
+        roll: Vec<HarmonicFile>,
+        #[serde(default)]
+        pitch: Vec<HarmonicFile>,
+        #[serde(default)]
+        yaw: Vec<HarmonicFile>,
+        yaw_drift: Option<DriftFile>,
+    },
+    /// A recorded MRU time series (CSV), the MRU at `mru_deck_m`.
+    MruCsv {
+        file: PathBuf,
+        /// The MRU's position, deck frame, m (its translations are those of this point).
+        mru_deck_m: [f64; 3],
+        yaw_drift: Option<DriftFile>,
+    },
+    /// A JONSWAP sea state through a vessel response table (CSV), seeded.
+    SeaState {
+        hs_m: f64,
+        tp_s: f64,
+        #[serde(default = "default_gamma")]
+        gamma: f64,
+        response_table: PathBuf,
+        /// The response table's reference point (the vessel's centre of motion), deck frame, m.
+        centre_deck_m: [f64; 3],
+        #[serde(default = "default_components")]
+        components: usize,
+        #[serde(default = "default_seed")]
+        seed: u64,
+        yaw_drift: Option<DriftFile>,
+    },
+}
+
+/// Roll > 0 starboard down: +rotation about the forward axis (−x of the x-aft deck frame); pitch > 0 bow up:
+/// +rotation about the starboard axis.
+fn axis_of(a: TiltAxisFile) -> Unit<Vector3<f64>> {
+    match a {
+        TiltAxisFile::Roll => Unit::new_unchecked(-Vector3::x()),
+        TiltAxisFile::Pitch => Unit::new_unchecked(Vector3::y()),
+    }
+}
+
+impl DriftFile {
+    pub(crate) fn build(&self, c: &Check, key: &str) -> Result<Drift, HarnessError> {
+        Ok(Drift {
+            start_s: c.finite(&format!("{key}.start_s"), self.start_s)?,
+            rate: c
+                .finite(&format!("{key}.rate_deg_s"), self.rate_deg_s)?
+                .to_radians(),
+            ramp_s: c.non_negative(&format!("{key}.ramp_s"), self.ramp_s)?,
+            max_change: match self.max_deg {
+                None => f64::INFINITY,
+                Some(m) => c.positive(&format!("{key}.max_deg"), m)?.to_radians(),
+            },
+        })
+    }
+}
+
+fn harmonics(
+    c: &Check,
+    key: &str,
+    list: &[HarmonicFile],
+    scale: f64,
+) -> Result<Box<dyn Signal>, HarnessError> {
+    if list.is_empty() {
+        return Ok(Box::new(Zero));
+    }
+    let mut out = Vec::with_capacity(list.len());
+    for (i, h) in list.iter().enumerate() {
+        let k = format!("deck_motion.{key}[{i}]");
+        out.push(Harmonic::with_period(
+            c.finite(&format!("{k}.amplitude"), h.amplitude)? * scale,
+            c.positive(&format!("{k}.period_s"), h.period_s)?,
+            c.finite(&format!("{k}.phase_deg"), h.phase_deg)?
+                .to_radians(),
+        ));
+    }
+    Ok(Box::new(Harmonics(out)))
+}
+
+/// Adds the drift (if any) to the yaw signal.
+fn with_drift(
+    c: &Check,
+    mut dof: SixDof,
+    drift: &Option<DriftFile>,
+) -> Result<SixDof, HarnessError> {
+    if let Some(d) = drift {
+        let d = d.build(c, "deck_motion.yaw_drift")?;
+        dof.yaw = Box::new(Sum(vec![dof.yaw, Box::new(d)]));
+    }
+    Ok(dof)
+}
+
+impl DeckMotionFile {
+    /// The source, with `p_n_deck` the default pivot; also the time span a recording covers (if it is one).
+    pub(crate) fn build(
+        self,
+        c: &Check,
+        p_n_deck: Vector3<f64>,
+    ) -> Result<(Box<dyn DeckMotion>, Option<f64>), HarnessError> {
+        let pivot = |p: Option<[f64; 3]>| match p {
+            None => Ok(p_n_deck),
+            Some(p) => c.point("deck_motion.pivot_deck_m", p),
+        };
+        let rad = 1f64.to_radians();
+        Ok(match self {
+            DeckMotionFile::TiltRamp {
+                axis,
+                hold_s,
+                rate_deg_s,
+                max_deg,
+                pivot_deck_m,
+            } => (
+                Box::new(SingleAxisRotation {
+                    axis_deck: axis_of(axis),
+                    pivot_deck: pivot(pivot_deck_m)?,
+                    profile: AngleProfile::Ramp {
+                        hold_s: c.non_negative("deck_motion.hold_s", hold_s)?,
+                        rate: c
+                            .positive("deck_motion.rate_deg_s", rate_deg_s)?
+                            .to_radians(),
+                        max: c.positive("deck_motion.max_deg", max_deg)?.to_radians(),
+                    },
+                }),
+                None,
+            ),
+            DeckMotionFile::Still => (
+                Box::new(SingleAxisRotation {
+                    axis_deck: Unit::new_unchecked(Vector3::x()),
+                    pivot_deck: p_n_deck,
+                    profile: AngleProfile::Still,
+                }),
+                None,
+            ),
+            DeckMotionFile::Harmonic {
+                axis,
+                amplitude_deg,
+                period_s,
+                pivot_deck_m,
+            } => (
+                Box::new(SingleAxisRotation {
+                    axis_deck: axis_of(axis),
+                    pivot_deck: pivot(pivot_deck_m)?,
+                    profile: AngleProfile::Harmonic {
+                        amplitude: c
+                            .finite("deck_motion.amplitude_deg", amplitude_deg)?
+                            .to_radians(),
+                        period_s: c.positive("deck_motion.period_s", period_s)?,
+                    },
+                }),
+                None,
+            ),
+            DeckMotionFile::Vessel {
+                centre_deck_m,
+                surge,
+                sway,
+                heave,
+                roll,
+                pitch,
+                yaw,
+                yaw_drift,
+            } => {
+                let dof = SixDof {
+                    surge: harmonics(c, "surge", &surge, 1.0)?,
+                    sway: harmonics(c, "sway", &sway, 1.0)?,
+                    heave: harmonics(c, "heave", &heave, 1.0)?,
+                    roll: harmonics(c, "roll", &roll, rad)?,
+                    pitch: harmonics(c, "pitch", &pitch, rad)?,
+                    yaw: harmonics(c, "yaw", &yaw, rad)?,
+                };
+                (
+                    Box::new(VesselMotion {
+                        p_centre_deck: c.point("deck_motion.centre_deck_m", centre_deck_m)?,
+                        dof: with_drift(c, dof, &yaw_drift)?,
+                        jumps: Vec::new(),
+                    }),
+                    None,
+                )
+            }
+            DeckMotionFile::MruCsv {
+                file,
+                mru_deck_m,
+                yaw_drift,
+            } => {
+                let record = load_mru_csv(&c.relative(&file))?;
+                (
+                    Box::new(VesselMotion {
+                        p_centre_deck: c.point("deck_motion.mru_deck_m", mru_deck_m)?,
+                        dof: with_drift(c, record.dof, &yaw_drift)?,
+                        jumps: Vec::new(),
+                    }),
+                    Some(record.duration_s),
+                )
+            }
+            DeckMotionFile::SeaState {
+                hs_m,
+                tp_s,
+                gamma,
+                response_table,
+                centre_deck_m,
+                components,
+                seed,
+                yaw_drift,
+            } => {
+                let table = ResponseTable::load(&c.relative(&response_table))?;
+                if components == 0 {
+                    return Err(c.bad("deck_motion.components", "must be ≥ 1 (got 0)".into()));
+                }
+                let sea = SeaState {
+                    hs_m: c.positive("deck_motion.hs_m", hs_m)?,
+                    tp_s: c.positive("deck_motion.tp_s", tp_s)?,
+                    gamma: c.in_range("deck_motion.gamma", gamma, 1.0, 10.0)?,
+                    components,
+                    seed,
+                };
+                (
+                    Box::new(VesselMotion {
+                        p_centre_deck: c.point("deck_motion.centre_deck_m", centre_deck_m)?,
+                        dof: with_drift(c, sea.vessel_motion(&table), &yaw_drift)?,
+                        jumps: Vec::new(),
+                    }),
+                    None,
+                )
+            }
+        })
+    }
+}

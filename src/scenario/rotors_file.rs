@@ -1,0 +1,144 @@
+//! `[rotors]`: what the rotors do over the run — stationary or at MPOG, cyclic inputs over time, lift fluctuation.
+
+use super::check::Check;
+use crate::error::HarnessError;
+use helistab_models::aero::RotorState;
+use helistab_models::forces::control_schedule::ControlSchedule;
+use helistab_models::forces::lift_fluctuation::LiftFluctuation;
+use serde::Deserialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RotorStateFile {
+    /// Rotors stopped: no lift, torque or control forces.
+    #[default]
+    Stationary,
+    /// Turning at minimum pitch on ground.
+    Mpog,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RotorsFile {
+    #[serde(default)]
+    pub state: RotorStateFile,
+    /// Constant cyclic inputs (–), when there is no `cyclic_schedule`.
+    #[serde(default)]
+    pub cyclic_lon: f64,
+    #[serde(default)]
+    pub cyclic_lat: f64,
+    /// Cyclic inputs over time: `[[t_s, lon, lat], ...]`, linear between points, held outside.
+    pub cyclic_schedule: Option<Vec<[f64; 3]>>,
+    pub lift_fluctuation: Option<LiftFluctuationFile>,
+}
+
+/// See `helistab_models::forces::lift_fluctuation`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LiftFluctuationFile {
+    /// σ of the relative fluctuation (0.1 ≈ the trials' ±20 % peaks).
+    pub std_frac: f64,
+    /// Correlation with the wind's gusts, in [−1, 1]. Default 0.
+    #[serde(default)]
+    pub gust_correlation: f64,
+    #[serde(default = "default_shortest")]
+    pub shortest_period_s: f64,
+    #[serde(default = "default_longest")]
+    pub longest_period_s: f64,
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+}
+
+fn default_shortest() -> f64 {
+    1.0
+}
+fn default_longest() -> f64 {
+    30.0
+}
+fn default_seed() -> u64 {
+    1
+}
+
+/// The rotors over a run.
+#[derive(Debug, Clone, Default)]
+pub struct Rotors {
+    pub mpog: bool,
+    pub controls: ControlSchedule,
+    pub fluctuation: Option<LiftFluctuation>,
+}
+
+impl Rotors {
+    /// The rotor state at `t`, the wind's normalised gust being `gust_normalised`.
+    pub fn at(&self, t: f64, gust_normalised: f64) -> RotorState {
+        RotorState {
+            mpog: self.mpog,
+            cyclic: self.controls.at(t),
+            lift_factor: self
+                .fluctuation
+                .as_ref()
+                .map_or(1.0, |f| f.factor(t, gust_normalised)),
+        }
+    }
+}
+
+impl RotorsFile {
+    pub(crate) fn build(self, c: &Check) -> Result<Rotors, HarnessError> {
+        let controls = match self.cyclic_schedule {
+            None => ControlSchedule::constant(
+                c.finite("rotors.cyclic_lon", self.cyclic_lon)?,
+                c.finite("rotors.cyclic_lat", self.cyclic_lat)?,
+            ),
+            Some(points) => {
+                if points.is_empty() {
+                    return Err(c.bad("rotors.cyclic_schedule", "needs at least one point".into()));
+                }
+                let mut out = Vec::with_capacity(points.len());
+                for (i, [t, lon, lat]) in points.into_iter().enumerate() {
+                    let key = format!("rotors.cyclic_schedule[{i}]");
+                    let t = c.finite(&key, t)?;
+                    if out.last().is_some_and(|&(p, _, _)| t <= p) {
+                        return Err(c.bad(&key, format!("times must increase (got {t})")));
+                    }
+                    out.push((t, c.finite(&key, lon)?, c.finite(&key, lat)?));
+                }
+                ControlSchedule { points: out }
+            }
+        };
+        let fluctuation = match self.lift_fluctuation {
+            None => None,
+            Some(f) => {
+                let shortest = c.positive(
+                    "rotors.lift_fluctuation.shortest_period_s",
+                    f.shortest_period_s,
+                )?;
+                let longest = c.positive(
+                    "rotors.lift_fluctuation.longest_period_s",
+                    f.longest_period_s,
+                )?;
+                if longest <= shortest {
+                    return Err(c.bad(
+                        "rotors.lift_fluctuation.longest_period_s",
+                        format!("must exceed shortest_period_s = {shortest} (got {longest})"),
+                    ));
+                }
+                Some(LiftFluctuation::new(
+                    c.in_range("rotors.lift_fluctuation.std_frac", f.std_frac, 0.0, 0.5)?,
+                    c.in_range(
+                        "rotors.lift_fluctuation.gust_correlation",
+                        f.gust_correlation,
+                        -1.0,
+                        1.0,
+                    )?,
+                    shortest,
+                    longest,
+                    f.seed,
+                ))
+            }
+        };
+        Ok(Rotors {
+            mpog: self.state == RotorStateFile::Mpog,
+            controls,
+            fluctuation,
+        })
+    }
+}

@@ -6,7 +6,6 @@
 //! Also the dynamic roll (a deck that accelerates continuously), where the step itself matters.
 
 use helistab::{comparison, runner, scenario};
-use helistab_models::load_urdf;
 use std::path::Path;
 
 fn main() {
@@ -42,7 +41,7 @@ fn main() {
                 let mut sc = scenario::load(&file).expect("scenario loads");
                 sc.solver.dt = 1.0 / hz;
                 sc.solver.num_solver_iterations = it;
-                let model = load_urdf(&sc.helicopter_urdf).expect("model loads");
+                let model = helistab::run_command::helicopter_of(&sc).expect("model loads");
                 let run = runner::run(&sc, &model);
                 let analytic = helistab::quasi_static::QuasiStatic::new(&model, &sc);
                 let cmp =

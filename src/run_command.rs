@@ -3,9 +3,10 @@
 use crate::comparison::{compare, Comparison};
 use crate::error::HarnessError;
 use crate::quasi_static::QuasiStatic;
+use crate::scenario::Scenario;
 use crate::summary::{self, Summary};
 use crate::{recording, runner, scenario, timeseries};
-use helistab_models::load_urdf;
+use helistab_models::{load_urdf, HelicopterModel};
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Default)]
@@ -27,12 +28,24 @@ pub struct RunOutcome {
     pub failure: Option<HarnessError>,
 }
 
-pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
-    let scenario = scenario::load(&opts.scenario)?;
+/// The scenario's helicopter: its URDF, its parameters file (if any), and the fuselage roll relative to the deck.
+pub fn helicopter_of(scenario: &Scenario) -> Result<HelicopterModel, HarnessError> {
     let mut model = load_urdf(&scenario.helicopter_urdf)?;
     if let Some(params) = &scenario.helicopter_params {
         helistab_models::aero::load_aero(params, &mut model)?;
     }
+    model
+        .with_fuselage_roll(scenario.fuselage_roll)
+        .map_err(|e| HarnessError::ScenarioValue {
+            file: scenario.file.clone(),
+            key: "placement.fuselage_roll_deg".into(),
+            message: e.to_string(),
+        })
+}
+
+pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
+    let scenario = scenario::load(&opts.scenario)?;
+    let model = helicopter_of(&scenario)?;
     let mut run = runner::run(&scenario, &model);
     let analytic = QuasiStatic::new(&model, &scenario);
     let comparison = compare(

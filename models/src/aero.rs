@@ -13,6 +13,7 @@
 //! | `[rotor] torque_n_m` | N·m | main-rotor torque at MPOG (≥ 0) |
 //! | `[rotor] rotation` | – | `counter_clockwise` or `clockwise`, seen from above |
 //! | `[rotor] control_x_n`, `control_y_n` | N | F_CX, F_CY per unit cyclic input |
+//! | `[oleo.n]`, `[oleo.p]`, `[oleo.s]` (optional) | N/m, N·s/m, m | `stiffness_n_per_m`, `damping_n_s_per_m`, `travel_m` per strut (see [`crate::oleo`]) |
 //!
 //! The force points come from the URDF's frames (`main_rotor_hub`, `centre_of_pressure`, `tail_rotor_hub`).
 
@@ -34,6 +35,7 @@ struct ParamsFile {
     drag: DragFile,
     lift_mpog: LiftFile,
     rotor: RotorFile,
+    oleo: Option<crate::oleo::OleosFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -157,7 +159,7 @@ impl AeroModel {
     }
 }
 
-/// Reads a parameters file and attaches the force models to `model` (whose URDF must have the three frames).
+/// Reads a parameters file and attaches the force models (and the oleos, if any) to `model` (whose URDF must have the three frames).
 pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelError> {
     let text = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
         file: path.to_path_buf(),
@@ -230,6 +232,7 @@ pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelEr
         k_x: raw.rotor.control_x_n,
         k_y: raw.rotor.control_y_n,
     };
+    model.oleos = raw.oleo.as_ref().map(|o| o.build(path)).transpose()?;
     model.aero = Some(AeroModel {
         drag,
         lift,

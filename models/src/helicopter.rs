@@ -52,6 +52,8 @@ pub struct HelicopterModel {
     pub frames: RotorFrames,
     /// The aerodynamic model, when the type has a parameters file.
     pub aero: Option<crate::aero::AeroModel>,
+    /// Oleo struts N, P, S, when the parameters file gives them (otherwise the wheels are rigid).
+    pub oleos: Option<[crate::oleo::Oleo; 3]>,
     geometry: Geometry,
 }
 
@@ -95,6 +97,7 @@ impl HelicopterModel {
             visuals,
             frames,
             aero: None,
+            oleos: None,
             geometry,
         }
     }
@@ -106,5 +109,38 @@ impl HelicopterModel {
 
     pub fn wheel(&self, wheel: Wheel) -> &WheelDef {
         &self.wheels[wheel.index()]
+    }
+
+    /// The same type standing with its fuselage rolled by `roll` (rad, > 0 starboard side down) relative to the
+    /// deck, as uneven oleo deflection leaves it (section 5.6, Fig. 6; 7.1.4; the G-BKZE accident): the CoG, the
+    /// inertia and the force points turn about the body x axis through N at deck level, the contact points stay.
+    /// The quasi-static model then sees the shifted CoG and the tilted mast, as the paper's Fig. 6 describes.
+    pub fn with_fuselage_roll(&self, roll: f64) -> Result<Self, helistab_analytic::GeometryError> {
+        if roll == 0.0 {
+            return Ok(self.clone());
+        }
+        // Starboard down: the fuselage turns by −roll about +x (aft), so points above the deck move to starboard.
+        let r = nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), -roll);
+        let turn = |p: Vector3<f64>| r * p;
+        let mut out = self.clone();
+        out.p_cog_body = turn(self.p_cog_body);
+        out.inertia_cog_body = r.matrix() * self.inertia_cog_body * r.matrix().transpose();
+        out.frames = RotorFrames {
+            p_hub_body: self.frames.p_hub_body.map(turn),
+            n_mast_body: self.frames.n_mast_body.map(turn),
+            p_cop_body: self.frames.p_cop_body.map(turn),
+            p_tail_rotor_body: self.frames.p_tail_rotor_body.map(turn),
+        };
+        if let Some(a) = &mut out.aero {
+            a.p_cop_body = turn(a.p_cop_body);
+            a.p_hub_body = turn(a.p_hub_body);
+            a.n_mast_body = turn(a.n_mast_body);
+            a.rotor.p_tail_rotor_body = turn(a.rotor.p_tail_rotor_body);
+            a.rotor.p_mast_body = turn(a.rotor.p_mast_body);
+        }
+        let xy = |w: &WheelDef| nalgebra::Vector2::new(w.p_contact_body.x, w.p_contact_body.y);
+        out.geometry =
+            Geometry::from_points(xy(&self.wheels[1]), xy(&self.wheels[2]), out.p_cog_body)?;
+        Ok(out)
     }
 }

@@ -18,6 +18,7 @@ pub mod deck_motion;
 pub mod error;
 pub mod forces;
 pub mod helicopter;
+pub mod oleo;
 pub mod placement;
 pub mod signal;
 pub mod spectra;

@@ -261,3 +261,113 @@ fn missing_force_frame_is_named() {
         "{e}"
     );
 }
+
+fn shipped(name: &str) -> helistab_models::HelicopterModel {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters");
+    let mut m = load_urdf(&dir.join(format!("{name}.urdf"))).unwrap();
+    helistab_models::aero::load_aero(&dir.join(format!("{name}.toml")), &mut m).unwrap();
+    m
+}
+
+#[test]
+fn shipped_types_load_with_the_figures_their_comments_state() {
+    // (name, mass kg, wheelbase FR m, half track LY m, CGX m, CGZ m, mast tilt °, hub-to-tail-hub m)
+    for (name, mass, fr, ly, cgx, cgz, tilt, tail) in [
+        ("s76", 5307.0, 5.0, 1.22, 4.25, 1.5, 5.0, 8.08),
+        ("as332l2", 9300.0, 5.3, 1.5, 4.5, 1.9, 5.0, 9.1),
+    ] {
+        let m = shipped(name);
+        assert_relative_eq!(m.mass, mass, epsilon = 1e-9);
+        let g = m.geometry();
+        assert_relative_eq!(g.fr(), fr, epsilon = 1e-9);
+        assert_relative_eq!(g.ly(), ly, epsilon = 1e-9);
+        assert_relative_eq!(m.p_cog_body, Vector3::new(cgx, 0.0, cgz), epsilon = 1e-9);
+        let n = m.frames.n_mast_body.unwrap();
+        assert_relative_eq!((-n.x).atan2(n.z).to_degrees(), tilt, epsilon = 1e-9);
+        let arm = m.frames.p_tail_rotor_body.unwrap().x - m.frames.p_hub_body.unwrap().x;
+        assert_relative_eq!(arm, tail, epsilon = 1e-9);
+        // Oleos: about 0.1 m static deflection under each wheel's static load (the files' stated design).
+        let oleos = m.oleos.expect("oleo parameters");
+        // Level statics by hand: N carries m·g·(FR − CGX)/FR, each main m·g·CGX/(2·FR).
+        let w_total = m.mass * 9.80665;
+        let loads = [
+            w_total * (fr - cgx) / fr,
+            w_total * cgx / (2.0 * fr),
+            w_total * cgx / (2.0 * fr),
+        ];
+        for ((w, o), f) in [Wheel::N, Wheel::P, Wheel::S]
+            .into_iter()
+            .zip(oleos)
+            .zip(loads)
+        {
+            let d = o.static_deflection(f);
+            assert!((0.08..0.13).contains(&d), "{name} {w:?}: {d} m");
+        }
+    }
+    // The rotors' senses: Sikorsky counter-clockwise, Aérospatiale clockwise (seen from above).
+    use helistab_models::forces::rotor_controls::RotorRotation;
+    assert_eq!(
+        shipped("s76").aero.unwrap().rotor.rotation,
+        RotorRotation::CounterClockwise
+    );
+    assert_eq!(
+        shipped("as332l2").aero.unwrap().rotor.rotation,
+        RotorRotation::Clockwise
+    );
+    // The reference type has no oleos (rigid wheels).
+    let mut r = load_urdf(&reference_path()).unwrap();
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.toml");
+    helistab_models::aero::load_aero(&p, &mut r).unwrap();
+    assert!(r.oleos.is_none());
+}
+
+#[test]
+fn bad_oleo_parameters_are_named() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/s76.toml"),
+    )
+    .unwrap();
+    let e = params_err(&text.replacen(
+        "stiffness_n_per_m = 221000.0",
+        "stiffness_n_per_m = -5.0",
+        1,
+    ));
+    assert!(
+        e.contains("oleo.p.stiffness_n_per_m") && e.contains("-5"),
+        "{e}"
+    );
+    let e = params_err(&text.replacen("travel_m = 0.25", "travel_m = 0.0", 1));
+    assert!(e.contains("oleo.n.travel_m"), "{e}");
+}
+
+#[test]
+fn fuselage_roll_turns_the_cog_and_the_mast_about_the_centreline() {
+    let m = shipped("s76");
+    let phi = 2.5f64.to_radians();
+    let r = m.with_fuselage_roll(phi).unwrap();
+    // Starboard down: the CoG moves to starboard by CGZ·sin φ and drops to CGZ·cos φ.
+    assert_relative_eq!(
+        r.p_cog_body,
+        Vector3::new(4.25, 1.5 * phi.sin(), 1.5 * phi.cos()),
+        epsilon = 1e-12
+    );
+    assert!(
+        r.frames.n_mast_body.unwrap().y > 0.0,
+        "the mast leans to starboard"
+    );
+    // The inertia turns with the body: same eigenvalues.
+    let e0 = m.inertia_cog_body.symmetric_eigenvalues();
+    let e1 = r.inertia_cog_body.symmetric_eigenvalues();
+    let (mut a, mut b) = (e0.as_slice().to_vec(), e1.as_slice().to_vec());
+    a.sort_by(f64::total_cmp);
+    b.sort_by(f64::total_cmp);
+    for (x, y) in a.iter().zip(&b) {
+        assert_relative_eq!(x, y, max_relative = 1e-12);
+    }
+    assert_eq!(r.wheels, m.wheels, "the contact points stay");
+    assert_relative_eq!(
+        r.geometry().p_cog_body().y,
+        1.5 * phi.sin(),
+        epsilon = 1e-12
+    );
+}

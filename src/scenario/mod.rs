@@ -68,6 +68,10 @@ pub struct PlacementFile {
     /// Nose relative to the vessel's bow, > 0 to starboard, degrees. Default 0.
     #[serde(default)]
     pub heading_deg: f64,
+    /// The fuselage's roll relative to the deck from uneven oleo deflection, > 0 starboard side down, degrees.
+    /// Default 0.
+    #[serde(default)]
+    pub fuselage_roll_deg: f64,
 }
 
 /// Solver settings; see `helistab_sim::SolverSettings` for what each trades.
@@ -175,6 +179,8 @@ pub struct Scenario {
     pub duration_s: f64,
     pub g_world: Vector3<f64>,
     pub placement: Placement,
+    /// Fuselage roll relative to the deck, rad (> 0 starboard down).
+    pub fuselage_roll: f64,
     pub deck_motion: Box<dyn DeckMotion>,
     pub solver: SolverSettings,
     pub agreement: AgreementFile,
@@ -237,6 +243,14 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     );
     let heading = finite("placement.heading_deg", raw.placement.heading_deg)?.to_radians();
     let placement = Placement { p_n_deck, heading };
+    let fuselage_roll = c
+        .in_range(
+            "placement.fuselage_roll_deg",
+            raw.placement.fuselage_roll_deg,
+            -10.0,
+            10.0,
+        )?
+        .to_radians();
     let (deck_motion, deck_span) = raw.deck_motion.build(&c, p_n_deck)?;
     if let Some(span) = deck_span {
         if duration_s > span {
@@ -308,6 +322,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         duration_s,
         g_world: Vector3::new(0.0, 0.0, -g),
         placement,
+        fuselage_roll,
         deck_motion,
         solver,
         agreement,

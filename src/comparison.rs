@@ -10,9 +10,18 @@
 //! inside a settling window (`settle_s` after the start and after every jump of the deck velocity) are the contacts
 //! ringing, not failures: they are reported, not compared.
 //!
+//! A sliding mode's sim onset is the earlier of that crossing and the first `slip` event (a contact point displaced
+//! 1 mm along the deck). Once a wheel slides its friction stays at μ·N, so under loads other than deck tilt the
+//! measured friction can balance the loads to the last instant and the friction-derived ROS need not reach zero
+//! before the helicopter slides; the displacement then is the evidence. The slip event lags the true onset by the
+//! time the helicopter needs to slide 1 mm: under a load excess growing at rate j (m/s³ of acceleration per
+//! second) that is (6·1 mm / j)^(1/3), a few tenths of a second for slow ramps, which scenarios state in their
+//! onset-time tolerance. A slip after a tipping onset (on either side) is the tipping's consequence, not compared.
+//!
 //! Only the first failure is compared: crossings later than `settle_s` after the first crossing of any mode (on
 //! either side) belong to a helicopter that is already rolling over or sliding, which is no longer quasi-static;
-//! they are reported, not compared. ROS is compared up to the first simulated onset, leaving out a settling window
+//! they are reported, not compared. ROS is compared up to the first onset on either side (a simulated onset or the
+//! rigid-body model's first zero crossing), leaving out a settling window
 //! (`settle_s`) after the start and after every jump of the deck velocity, where the contacts ring.
 
 use crate::modes::Mode;
@@ -55,6 +64,8 @@ pub struct ModeAgreement {
     pub onset_dangle: Option<f64>,
     pub pass: bool,
     pub reason: Option<&'static str>,
+    /// The scenario expects this mode to disagree (its finding); `pass` then means it did.
+    pub expected_disagreement: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -118,6 +129,37 @@ pub fn compare(
             });
         }
     }
+    // Sliding modes: the first settled slip event, when it comes before the friction-derived crossing — and before
+    // any tipping onset on either side: a helicopter already tipping slides as a consequence, not a failure mode.
+    let is_tip = |m: Mode| matches!(m, Mode::Tip(_));
+    let t_first_tip = zero_crossings
+        .iter()
+        .filter(|z| z.fidelity == Fidelity::RigidBody)
+        .chain(sim_crossings.iter())
+        .filter(|z| is_tip(z.mode))
+        .map(|z| z.t)
+        .fold(f64::INFINITY, f64::min);
+    if let Some(slip) = run
+        .onsets
+        .iter()
+        .find(|e| e.kind == helistab_sim::OnsetKind::Slip && settled(e.t) && e.t < t_first_tip)
+    {
+        for mode in [Mode::SlidePivot, Mode::SlideExact] {
+            match sim_crossings.iter_mut().find(|z| z.mode == mode) {
+                Some(z) if z.t <= slip.t => {}
+                Some(z) => {
+                    z.t = slip.t;
+                    z.attitude = motion.state(slip.t).attitude();
+                }
+                None => sim_crossings.push(ZeroCrossing {
+                    mode,
+                    fidelity: Fidelity::RigidBody,
+                    t: slip.t,
+                    attitude: motion.state(slip.t).attitude(),
+                }),
+            }
+        }
+    }
     let onsets: Vec<Onset> = run
         .onsets
         .iter()
@@ -142,6 +184,13 @@ pub fn compare(
         .map(|e| e.t)
         .filter(|&t| settled(t))
         .chain(sim_crossings.iter().map(|z| z.t))
+        // Past the analytic model's own first failure quasi-static statics no longer describes the helicopter.
+        .chain(
+            zero_crossings
+                .iter()
+                .filter(|z| z.fidelity == Fidelity::RigidBody)
+                .map(|z| z.t),
+        )
         .fold(f64::INFINITY, f64::min);
 
     let mut modes = Vec::new();
@@ -187,6 +236,15 @@ pub fn compare(
         } else {
             None
         };
+        let expected = tol.expect_disagreement.iter().any(|m| m == mode.name());
+        let (pass, reason) = match (expected, reason) {
+            (false, r) => (r.is_none(), r),
+            (true, Some(r)) => (true, Some(r)),
+            (true, None) => (
+                false,
+                Some("agrees, but the scenario expects this mode to disagree (agreement.expect_disagreement)"),
+            ),
+        };
         modes.push(ModeAgreement {
             mode,
             ros_max_abs_diff,
@@ -194,8 +252,9 @@ pub fn compare(
             sim_t,
             onset_dt,
             onset_dangle,
-            pass: reason.is_none(),
+            pass,
             reason,
+            expected_disagreement: expected,
         });
     }
     Comparison {

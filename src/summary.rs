@@ -78,6 +78,8 @@ pub struct ModeJson {
     pub onset_dangle_deg: Option<f64>,
     pub pass: bool,
     pub reason: Option<&'static str>,
+    /// The scenario expects this mode to disagree (its documented finding); `pass` then means it did.
+    pub expected_disagreement: bool,
 }
 
 fn roll_pitch(a: &DeckAttitude) -> (f64, f64) {
@@ -131,6 +133,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
             onset_dangle_deg: m.onset_dangle.map(f64::to_degrees),
             pass: m.pass,
             reason: m.reason,
+            expected_disagreement: m.expected_disagreement,
         })
         .collect();
     Summary {
@@ -212,7 +215,11 @@ pub fn table(summary: &Summary) -> String {
             f(m.sim_onset_t, " s"),
             f(angle(m.sim_onset_t, &summary.sim.zero_crossings), "°"),
             m.ros_max_abs_diff,
-            if m.pass { "yes" } else { "NO" }
+            match (m.pass, m.expected_disagreement) {
+                (true, false) => "yes",
+                (true, true) => "yes (expected disagreement)",
+                (false, _) => "NO",
+            }
         );
     }
     for w in &summary.sim.warnings {

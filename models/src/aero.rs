@@ -13,6 +13,7 @@
 //! | `[rotor] torque_n_m` | N·m | main-rotor torque at MPOG (≥ 0) |
 //! | `[rotor] rotation` | – | `counter_clockwise` or `clockwise`, seen from above |
 //! | `[rotor] control_x_n`, `control_y_n` | N | F_CX, F_CY per unit cyclic input |
+//! | `[rotor] control_pedal_n` (optional, default 0) | N | tail-rotor side force per unit pedal input off centre |
 //! | `[oleo.n]`, `[oleo.p]`, `[oleo.s]` (optional) | N/m, N·s/m, m | `stiffness_n_per_m`, `damping_n_s_per_m`, `travel_m` per strut (see [`crate::oleo`]) |
 //!
 //! The force points come from the URDF's frames (`main_rotor_hub`, `centre_of_pressure`, `tail_rotor_hub`).
@@ -64,6 +65,8 @@ struct RotorFile {
     rotation: RotationFile,
     control_x_n: f64,
     control_y_n: f64,
+    #[serde(default)]
+    control_pedal_n: f64,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize)]
@@ -91,6 +94,8 @@ pub struct RotorState {
     pub mpog: bool,
     /// Cyclic inputs (longitudinal, lateral), –.
     pub cyclic: (f64, f64),
+    /// Pedal input off centre, –; > 0 pushes the tail to starboard.
+    pub pedal: f64,
     /// Multiplies the Eq. (14)–(15) lift (1 + the fluctuation of `forces::lift_fluctuation`), –.
     pub lift_factor: f64,
 }
@@ -100,6 +105,7 @@ impl Default for RotorState {
         RotorState {
             mpog: false,
             cyclic: (0.0, 0.0),
+            pedal: 0.0,
             lift_factor: 1.0,
         }
     }
@@ -128,7 +134,8 @@ impl AeroModel {
             let lift = self.lift.lift(wind.speed, alpha_s) * rotors.lift_factor;
             (
                 lift,
-                self.rotor.tail_rotor_force_body(&self.n_mast_body),
+                self.rotor.tail_rotor_force_body(&self.n_mast_body)
+                    + self.rotor.pedal_force_body(rotors.pedal),
                 self.rotor
                     .control_force_body(rotors.cyclic.0, rotors.cyclic.1),
                 self.rotor.torque_body(&self.n_mast_body),
@@ -231,6 +238,7 @@ pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelEr
         p_mast_body: p_hub_body,
         k_x: raw.rotor.control_x_n,
         k_y: raw.rotor.control_y_n,
+        k_pedal: raw.rotor.control_pedal_n,
     };
     model.oleos = raw.oleo.as_ref().map(|o| o.build(path)).transpose()?;
     model.aero = Some(AeroModel {

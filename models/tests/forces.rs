@@ -158,6 +158,7 @@ fn tail_rotor_balances_the_yaw_moment() {
         p_mast_body: Vector3::new(4.0, 0.0, 3.5),
         k_x: 3000.0,
         k_y: 2500.0,
+        k_pedal: 1500.0,
     };
     let n = mast_axis_body(5f64.to_radians());
     let q = c.torque_body(&n);
@@ -170,6 +171,12 @@ fn tail_rotor_balances_the_yaw_moment() {
     assert_relative_eq!(
         c.control_force_body(0.5, -0.2),
         Vector3::new(1500.0, -500.0, 0.0),
+        epsilon = EPS
+    );
+    // Pedal: 1500 N per unit at the tail-rotor hub, > 0 to starboard.
+    assert_relative_eq!(
+        c.pedal_force_body(-0.4),
+        Vector3::new(0.0, -600.0, 0.0),
         epsilon = EPS
     );
 }

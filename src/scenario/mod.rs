@@ -140,6 +140,11 @@ pub struct AgreementFile {
     /// Default 0.5.
     #[serde(default = "default_settle_s")]
     pub settle_s: f64,
+    /// Modes whose disagreement is this scenario's expected finding (a limitation of the quasi-static model or
+    /// of the paper's modes it demonstrates): such a mode passes only if it does disagree, so the finding stays
+    /// asserted. Default none.
+    #[serde(default)]
+    pub expect_disagreement: Vec<String>,
 }
 
 fn default_onset_angle_deg() -> f64 {
@@ -162,6 +167,7 @@ impl Default for AgreementFile {
             onset_time_s: default_onset_time_s(),
             ros_max_abs: default_ros_max_abs(),
             settle_s: default_settle_s(),
+            expect_disagreement: Vec::new(),
         }
     }
 }
@@ -283,6 +289,17 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         ));
     }
     finite("agreement.settle_s", agreement.settle_s)?;
+    for m in &agreement.expect_disagreement {
+        if !crate::modes::Mode::ALL.iter().any(|x| x.name() == m) {
+            return Err(bad(
+                "agreement.expect_disagreement",
+                format!(
+                    "unknown mode {m:?} (one of: {})",
+                    crate::modes::Mode::ALL.map(|x| x.name()).join(", ")
+                ),
+            ));
+        }
+    }
 
     let air_density = positive("air_density_kg_m3", raw.air_density_kg_m3)?;
     let rotors = raw.rotors.build(&c)?;

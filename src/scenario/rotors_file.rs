@@ -3,7 +3,7 @@
 use super::check::Check;
 use crate::error::HarnessError;
 use helistab_models::aero::RotorState;
-use helistab_models::forces::control_schedule::ControlSchedule;
+use helistab_models::forces::control_schedule::{ControlInputs, ControlSchedule};
 use helistab_models::forces::lift_fluctuation::LiftFluctuation;
 use serde::Deserialize;
 
@@ -22,13 +22,16 @@ pub enum RotorStateFile {
 pub struct RotorsFile {
     #[serde(default)]
     pub state: RotorStateFile,
-    /// Constant cyclic inputs (–), when there is no `cyclic_schedule`.
+    /// Constant control inputs (–), when there is no `control_schedule`.
     #[serde(default)]
     pub cyclic_lon: f64,
     #[serde(default)]
     pub cyclic_lat: f64,
-    /// Cyclic inputs over time: `[[t_s, lon, lat], ...]`, linear between points, held outside.
-    pub cyclic_schedule: Option<Vec<[f64; 3]>>,
+    #[serde(default)]
+    pub pedal: f64,
+    /// Control inputs over time: `[[t_s, cyclic_lon, cyclic_lat, pedal], ...]` (pedal may be left out), linear
+    /// between points, held outside.
+    pub control_schedule: Option<Vec<Vec<f64>>>,
     pub lift_fluctuation: Option<LiftFluctuationFile>,
 }
 
@@ -70,9 +73,11 @@ pub struct Rotors {
 impl Rotors {
     /// The rotor state at `t`, the wind's normalised gust being `gust_normalised`.
     pub fn at(&self, t: f64, gust_normalised: f64) -> RotorState {
+        let u = self.controls.at(t);
         RotorState {
             mpog: self.mpog,
-            cyclic: self.controls.at(t),
+            cyclic: (u.cyclic_lon, u.cyclic_lat),
+            pedal: u.pedal,
             lift_factor: self
                 .fluctuation
                 .as_ref()
@@ -83,23 +88,37 @@ impl Rotors {
 
 impl RotorsFile {
     pub(crate) fn build(self, c: &Check) -> Result<Rotors, HarnessError> {
-        let controls = match self.cyclic_schedule {
-            None => ControlSchedule::constant(
-                c.finite("rotors.cyclic_lon", self.cyclic_lon)?,
-                c.finite("rotors.cyclic_lat", self.cyclic_lat)?,
-            ),
+        let controls = match self.control_schedule {
+            None => ControlSchedule::constant(ControlInputs {
+                cyclic_lon: c.finite("rotors.cyclic_lon", self.cyclic_lon)?,
+                cyclic_lat: c.finite("rotors.cyclic_lat", self.cyclic_lat)?,
+                pedal: c.finite("rotors.pedal", self.pedal)?,
+            }),
             Some(points) => {
                 if points.is_empty() {
-                    return Err(c.bad("rotors.cyclic_schedule", "needs at least one point".into()));
+                    return Err(c.bad("rotors.control_schedule", "needs at least one point".into()));
                 }
-                let mut out = Vec::with_capacity(points.len());
-                for (i, [t, lon, lat]) in points.into_iter().enumerate() {
-                    let key = format!("rotors.cyclic_schedule[{i}]");
-                    let t = c.finite(&key, t)?;
-                    if out.last().is_some_and(|&(p, _, _)| t <= p) {
+                let mut out: Vec<(f64, ControlInputs)> = Vec::with_capacity(points.len());
+                for (i, p) in points.into_iter().enumerate() {
+                    let key = format!("rotors.control_schedule[{i}]");
+                    if !(3..=4).contains(&p.len()) {
+                        return Err(c.bad(
+                            &key,
+                            format!("must be [t_s, cyclic_lon, cyclic_lat] or [.., pedal] (got {} numbers)", p.len()),
+                        ));
+                    }
+                    let t = c.finite(&key, p[0])?;
+                    if out.last().is_some_and(|&(q, _)| t <= q) {
                         return Err(c.bad(&key, format!("times must increase (got {t})")));
                     }
-                    out.push((t, c.finite(&key, lon)?, c.finite(&key, lat)?));
+                    out.push((
+                        t,
+                        ControlInputs {
+                            cyclic_lon: c.finite(&key, p[1])?,
+                            cyclic_lat: c.finite(&key, p[2])?,
+                            pedal: c.finite(&key, p.get(3).copied().unwrap_or(0.0))?,
+                        },
+                    ));
                 }
                 ControlSchedule { points: out }
             }

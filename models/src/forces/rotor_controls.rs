@@ -9,6 +9,8 @@
 //!   the undercarriage.
 //! - Cyclic: the equivalent longitudinal and lateral forces at the main-rotor hub, linear in the inputs:
 //!   F_CX = k_x·c_lon, F_CY = k_y·c_lat (section 5.4), body axes (x aft, y starboard).
+//! - Pedals off centre: an extra tail-rotor side force k_pedal·pedal at the tail-rotor hub (a yaw moment and a
+//!   side force; section 5.4's controls "knocked" include the pedals).
 
 use nalgebra::Vector3;
 
@@ -30,6 +32,7 @@ pub enum RotorRotation {
 /// | `p_tail_rotor_body` | tail-rotor hub, body frame | m |
 /// | `p_mast_body` | a point of the mast axis (the hub), body frame | m |
 /// | `k_x`, `k_y` | control force per unit cyclic input | N |
+/// | `k_pedal` | tail-rotor side force per unit pedal input off centre | N |
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorControls {
     pub torque: f64,
@@ -38,6 +41,7 @@ pub struct RotorControls {
     pub p_mast_body: Vector3<f64>,
     pub k_x: f64,
     pub k_y: f64,
+    pub k_pedal: f64,
 }
 
 impl RotorControls {
@@ -57,6 +61,11 @@ impl RotorControls {
         let r = self.p_tail_rotor_body - self.p_mast_body;
         // A lateral force F_y at horizontal lever r gives the yaw moment r_x·F_y; make it −Q_z.
         Vector3::new(0.0, -q_z / r.x, 0.0)
+    }
+
+    /// The extra tail-rotor side force of a pedal input off centre (> 0 to starboard), at the tail-rotor hub, N.
+    pub fn pedal_force_body(&self, pedal: f64) -> Vector3<f64> {
+        Vector3::new(0.0, self.k_pedal * pedal, 0.0)
     }
 
     /// Cyclic control forces at the main-rotor hub for inputs (c_lon, c_lat), body frame, N.

@@ -34,9 +34,16 @@ pub struct Run {
     pub onsets: Vec<OnsetEvent>,
     /// Set when the run stopped early; what was computed before is still in `samples`.
     pub failure: Option<HarnessError>,
+    /// Time the simulated helicopter capsized (rolled or pitched past its static tipping angle relative to the
+    /// deck), s. The run ends there, [`CAPSIZE_MARGIN_S`] later: the scene collides only the wheels, so what follows
+    /// a roll-over is not physics, and there is nothing quasi-static left to compare.
+    pub capsized_at: Option<f64>,
 }
 
-/// Runs the scenario to its end (or to the first failure).
+/// How long a run goes on after the capsize event, s (enough to show the roll-over in a recording).
+pub const CAPSIZE_MARGIN_S: f64 = 0.5;
+
+/// Runs the scenario to its end, to the first failure, or to just after a capsize.
 pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
     let motion = scenario.deck_motion.as_ref();
     let analytic = QuasiStatic::new(model, scenario);
@@ -51,11 +58,20 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
     );
     let dt = scene.dt();
     let n_steps = (scenario.duration_s / dt).round() as u64;
-    let mut detector = OnsetDetector::default().with_capsize(model.geometry());
+    let weight = model.mass * scenario.g_world.norm();
+    let o = &scenario.onset;
+    let mut detector = OnsetDetector::new(
+        o.unload_fraction * weight,
+        o.liftoff_mm * 1e-3,
+        o.slip_mm * 1e-3,
+    )
+    .with_unload_average(o.unload_average_steps)
+    .with_capsize(model.geometry());
     let mut run = Run {
         samples: Vec::with_capacity(n_steps as usize),
         onsets: Vec::new(),
         failure: None,
+        capsized_at: None,
     };
     for k in 1..=n_steps {
         let deck_next = motion.state(k as f64 * dt);
@@ -111,12 +127,25 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
             scenario.mu,
         );
         detector.update(&readout, &mut run.onsets);
+        if run.capsized_at.is_none() {
+            run.capsized_at = run
+                .onsets
+                .iter()
+                .find(|e| e.kind == helistab_sim::OnsetKind::Capsize)
+                .map(|e| e.t);
+        }
         run.samples.push(Sample {
             sim: readout,
             analytic: a,
             ros_sim,
             aero_world: forces_world,
         });
+        if run
+            .capsized_at
+            .is_some_and(|t| readout.t >= t + CAPSIZE_MARGIN_S)
+        {
+            break;
+        }
     }
     run
 }

@@ -19,6 +19,8 @@ pub struct Summary {
     /// false when the run stopped early; `failure` then says where and why.
     pub completed: bool,
     pub failure: Option<String>,
+    /// When the simulated helicopter capsized, s; the run ended shortly after (`runner::CAPSIZE_MARGIN_S`).
+    pub capsized_at_s: Option<f64>,
     pub analytic: AnalyticSummary,
     pub sim: SimSummary,
     pub agreement: AgreementSummary,
@@ -145,6 +147,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         dt_s: scenario.solver.dt,
         completed: run.failure.is_none(),
         failure: run.failure.as_ref().map(|e| e.to_string()),
+        capsized_at_s: run.capsized_at,
         analytic: AnalyticSummary { zero_crossings },
         sim: SimSummary {
             onsets,

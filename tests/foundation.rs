@@ -62,18 +62,40 @@ fn tilt_ramp_tip_unloads_the_port_wheel_at_the_analytic_angle() {
     // The simulated port-wheel unload within 0.02° of the analytic crossing. Why 0.02°: the validated solver
     // settings reach 0.005° (soft-contact compliance tilts the body ~1e-4 rad towards the tipping side); 0.02° is
     // ten steps of the ramp and is exceeded by any frame, lever-arm or frozen-contact error (each ≥ 0.1°).
+    // The sim's zero crossing is the ROS from the measured forces reaching 0 (Eq. 16: the port wheel's reaction).
+    let sim_zero = summary
+        .sim
+        .zero_crossings
+        .iter()
+        .find(|z| z.mode == "tip_NS")
+        .expect("the port wheel's reaction reaches zero");
+    let err = sim_zero.deck_roll_deg - z.deck_roll_deg;
+    assert!(
+        err.abs() < 0.02,
+        "sim unload at {}°, analytic {}°",
+        sim_zero.deck_roll_deg,
+        z.deck_roll_deg
+    );
+    // The unload event fires at 1 % of m·g, before. By Eq. 16, F_RP = 0.01·m·g means ROS = 0.01·d_P/(d_G·cos φ)
+    // with d_P = 2.370 m and d_G = 0.948 m from the N–S axis: ROS = 0.0292 at φ = 31.38°. On a tilt
+    // ROS_NS = 1 − tan φ / tan φ_c, so dROS/dφ = −sec²φ / 0.61 = −2.25 per rad: the event leads by 0.74°.
     let unload = summary
         .sim
         .onsets
         .iter()
         .find(|o| o.kind == "unload" && o.wheel == Some("P"))
         .expect("the port wheel unloads");
-    let err = unload.deck_roll_deg - z.deck_roll_deg;
+    let lead = sim_zero.deck_roll_deg - unload.deck_roll_deg;
+    let (d_p, d_g) = (
+        2.0 * 5.0 * 1.22 / 5.0f64.hypot(1.22),
+        4.0 * 1.22 / 5.0f64.hypot(1.22),
+    );
+    let phi = z.deck_roll_deg.to_radians();
+    let expected = (0.01 * d_p / (d_g * phi.cos())) / (1.0 / (phi.cos().powi(2) * 0.61));
     assert!(
-        err.abs() < 0.02,
-        "sim unload at {}°, analytic {}°",
-        unload.deck_roll_deg,
-        z.deck_roll_deg
+        (lead - expected.to_degrees()).abs() < 0.05,
+        "unload event {lead}° before the zero crossing, expected {}°",
+        expected.to_degrees()
     );
     // The port wheel is the first to unload, and it lifts off after unloading.
     let first = summary

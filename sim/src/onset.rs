@@ -1,12 +1,16 @@
-//! Onset detection: the first time each wheel unloads, lifts off or slips.
+//! Onset detection: when each wheel unloads, lifts off or slips.
 //!
-//! - **unload**: the wheel's normal force reaches `unload_threshold_n` (0 by default: the contact no longer
-//!   pushes). Contact forces are step averages stamped at the step midpoint; the reported time is the zero
-//!   crossing of the straight line through the last two readings above the threshold (extrapolated, never past the
-//!   step that detected it), so the quantisation of one step (0.002° of roll at 0.5°/s and 240 Hz) does not bias
-//!   the comparison with the analytic zero crossing.
+//! - **unload**: the wheel's normal force — or its moving average over the last `unload_average` readings, to
+//!   ignore single-step chatter — falls to `unload_threshold_n` (the harness uses 1 % of m·g). Contact forces are
+//!   step averages stamped at the step midpoint; the reported time is the threshold crossing of the straight line
+//!   through the last two readings above it (extrapolated, never past the step that detected it), so the
+//!   quantisation of one step (0.002° of roll at 0.5°/s and 240 Hz) does not bias the comparison.
 //! - **lift-off**: the sphere's lowest point rises more than `liftoff_gap_m` (1 mm) above the deck.
-//! - **slip**: the contact point has moved more than `slip_m` (1 mm) along the deck since the start.
+//! - **slip**: the contact point has moved more than `slip_m` (1 mm) along the deck since the start (first time
+//!   only: after a slide the displacement stays).
+//!
+//! Unload and lift-off re-arm once the wheel is back (normal force above twice the threshold, gap below half the
+//! lift-off gap), so every excursion — a brief ROS < 0 in a gust, then the next — is an event.
 //! - **capsize**: the helicopter has turned, relative to the deck, about a tipping axis past that axis's static
 //!   tipping angle atan(d_G / CGZ) (the CoG is then over the axis: it falls on its own). The event names the wheel
 //!   that lifted. Only with [`OnsetDetector::with_capsize`].
@@ -49,10 +53,14 @@ pub struct OnsetEvent {
 #[derive(Debug, Clone)]
 pub struct OnsetDetector {
     pub unload_threshold_n: f64,
+    /// Readings in the unload test's moving average (1: none).
+    pub unload_average: usize,
     pub liftoff_gap_m: f64,
     pub slip_m: f64,
-    /// Last two (t_mid, normal force) readings per wheel.
+    /// Last two (t_mid, tested normal force) readings per wheel above the threshold.
     history: [[(f64, f64); 2]; 3],
+    /// The last `unload_average` normal forces per wheel (ring buffer) and their count.
+    recent: [Vec<f64>; 3],
     seen: [[bool; 3]; 3],
     n_readings: u64,
     /// Per tipping axis: its direction (body frame; a positive rotation presses the lifting wheel down), its static
@@ -73,15 +81,26 @@ impl OnsetDetector {
     pub fn new(unload_threshold_n: f64, liftoff_gap_m: f64, slip_m: f64) -> Self {
         OnsetDetector {
             unload_threshold_n,
+            unload_average: 1,
             liftoff_gap_m,
             slip_m,
             history: [[(0.0, 0.0); 2]; 3],
+            recent: [Vec::new(), Vec::new(), Vec::new()],
             seen: [[false; 3]; 3],
             n_readings: 0,
             capsize_axes: Vec::new(),
             capsized: false,
             q_deck_body0: None,
         }
+    }
+
+    /// Test the moving average of the last `n` normal-force readings (n ≥ 1) instead of the last one.
+    pub fn with_unload_average(mut self, n: usize) -> Self {
+        self.unload_average = n.max(1);
+        for r in &mut self.recent {
+            *r = Vec::with_capacity(self.unload_average);
+        }
+        self
     }
 
     /// Also detect capsize about the three tipping axes of `geometry`.
@@ -105,11 +124,19 @@ impl OnsetDetector {
         for wheel in Wheel::ALL {
             let i = wheel.index();
             let w = &r.wheels[i];
+            let normal = self.averaged(i, w.normal);
             let kinds = [
-                (OnsetKind::Unload, w.normal <= self.unload_threshold_n),
+                (OnsetKind::Unload, normal <= self.unload_threshold_n),
                 (OnsetKind::Liftoff, w.gap > self.liftoff_gap_m),
                 (OnsetKind::Slip, w.slip_deck.norm() > self.slip_m),
             ];
+            // Re-arm unload and lift-off once the wheel is clearly back on the deck.
+            if normal > 2.0 * self.unload_threshold_n.max(0.0) && normal > 0.0 {
+                self.seen[i][0] = false;
+            }
+            if w.gap < 0.5 * self.liftoff_gap_m {
+                self.seen[i][1] = false;
+            }
             for (k, (kind, fired)) in kinds.into_iter().enumerate() {
                 if fired && !self.seen[i][k] {
                     self.seen[i][k] = true;
@@ -125,8 +152,8 @@ impl OnsetDetector {
                     });
                 }
             }
-            if w.normal > self.unload_threshold_n {
-                self.history[i] = [self.history[i][1], (r.t_mid, w.normal)];
+            if normal > self.unload_threshold_n {
+                self.history[i] = [self.history[i][1], (r.t_mid, normal)];
             }
         }
         if !self.capsize_axes.is_empty() && !self.capsized {
@@ -148,6 +175,19 @@ impl OnsetDetector {
             }
         }
         self.n_readings += 1;
+    }
+
+    /// The tested normal force of wheel `i`: the moving average including `latest`.
+    fn averaged(&mut self, i: usize, latest: f64) -> f64 {
+        if self.unload_average <= 1 {
+            return latest;
+        }
+        let buf = &mut self.recent[i];
+        if buf.len() == self.unload_average {
+            buf.remove(0);
+        }
+        buf.push(latest);
+        buf.iter().sum::<f64>() / buf.len() as f64
     }
 
     fn unload_time(&self, i: usize, r: &StepReadout) -> f64 {

@@ -50,6 +50,47 @@ pub struct ScenarioFile {
     pub solver: SolverFile,
     #[serde(default)]
     pub agreement: AgreementFile,
+    #[serde(default)]
+    pub onset: OnsetFile,
+}
+
+/// Onset-detector thresholds (see `helistab_sim::onset`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OnsetFile {
+    /// A wheel unloads when its normal force falls to this fraction of m·g. Default 0.01.
+    #[serde(default = "default_unload_fraction")]
+    pub unload_fraction: f64,
+    /// Steps in the unload test's moving average (1: none). Default 1.
+    #[serde(default = "default_average")]
+    pub unload_average_steps: usize,
+    /// Lift-off gap, mm. Default 1.
+    #[serde(default = "default_mm")]
+    pub liftoff_mm: f64,
+    /// Slip displacement along the deck, mm. Default 1.
+    #[serde(default = "default_mm")]
+    pub slip_mm: f64,
+}
+
+fn default_unload_fraction() -> f64 {
+    0.01
+}
+fn default_average() -> usize {
+    1
+}
+fn default_mm() -> f64 {
+    1.0
+}
+
+impl Default for OnsetFile {
+    fn default() -> Self {
+        OnsetFile {
+            unload_fraction: default_unload_fraction(),
+            unload_average_steps: default_average(),
+            liftoff_mm: default_mm(),
+            slip_mm: default_mm(),
+        }
+    }
 }
 
 fn default_gravity() -> f64 {
@@ -190,6 +231,7 @@ pub struct Scenario {
     pub deck_motion: Box<dyn DeckMotion>,
     pub solver: SolverSettings,
     pub agreement: AgreementFile,
+    pub onset: OnsetFile,
     pub helicopter_params: Option<PathBuf>,
     pub air_density: f64,
     pub rotors: Rotors,
@@ -301,6 +343,16 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         }
     }
 
+    let onset = raw.onset;
+    c.in_range("onset.unload_fraction", onset.unload_fraction, 0.0, 0.5)?;
+    if !(1..=1000).contains(&onset.unload_average_steps) {
+        return Err(bad(
+            "onset.unload_average_steps",
+            format!("must be in [1, 1000] (got {})", onset.unload_average_steps),
+        ));
+    }
+    positive("onset.liftoff_mm", onset.liftoff_mm)?;
+    positive("onset.slip_mm", onset.slip_mm)?;
     let air_density = positive("air_density_kg_m3", raw.air_density_kg_m3)?;
     let rotors = raw.rotors.build(&c)?;
     let wind = match raw.wind {
@@ -343,6 +395,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         deck_motion,
         solver,
         agreement,
+        onset,
         helicopter_params: raw.helicopter_params.map(|p| c.relative(&p)),
         air_density,
         rotors,

@@ -133,13 +133,10 @@ fn dynamic_roll_unload_matches_the_rigid_body_model_within_2ms() {
         z_rb.t,
         z_pm.t
     );
-    // The port wheel's simulated unload within 2 ms of the rigid-body model (sim issue).
-    let unload = s
-        .sim
-        .onsets
-        .iter()
-        .find(|o| o.kind == "unload" && o.wheel == Some("P"))
-        .unwrap();
+    // The port wheel's simulated unload — its measured reaction reaching zero, i.e. the zero crossing of the ROS
+    // from the measured forces (Eq. 16) — within 2 ms of the rigid-body model (sim issue). (The `unload` event
+    // fires earlier, at 1 % of m·g.)
+    let unload = crossing(&s.sim.zero_crossings, "tip_NS", "sim");
     let dt_rb = unload.t - t_rb;
     let dt_pm = unload.t - t_pm;
     eprintln!(

@@ -7,6 +7,13 @@ use helistab_models::forces::relative_wind::RelativeWind;
 use helistab_models::HelicopterModel;
 use nalgebra::{UnitQuaternion, Vector3};
 
+/// The loads and the relative wind they came from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroAt {
+    pub loads: AeroLoads,
+    pub wind: RelativeWind,
+}
+
 /// Aerodynamic loads (body frame) at time `t` for a helicopter with attitude `q_world_body` whose CoG moves at
 /// `v_cog_world`; `None` when the scenario has no wind and the rotors are stationary (or no force models).
 pub fn aero_loads(
@@ -15,7 +22,7 @@ pub fn aero_loads(
     t: f64,
     q_world_body: &UnitQuaternion<f64>,
     v_cog_world: &Vector3<f64>,
-) -> Option<AeroLoads> {
+) -> Option<AeroAt> {
     let aero = model.aero.as_ref()?;
     if scenario.wind.is_none() && !scenario.rotors.mpog {
         return None;
@@ -26,5 +33,8 @@ pub fn aero_loads(
         .map_or_else(Vector3::zeros, |w| w.v_air_world(t));
     let wind = RelativeWind::new(&v_air_world, v_cog_world, q_world_body);
     let gust = scenario.wind.as_ref().map_or(0.0, |w| w.gust_normalised(t));
-    Some(aero.loads(&wind, scenario.air_density, &scenario.rotors.at(t, gust)))
+    Some(AeroAt {
+        loads: aero.loads(&wind, scenario.air_density, &scenario.rotors.at(t, gust)),
+        wind,
+    })
 }

@@ -63,7 +63,7 @@ impl<'a> QuasiStatic<'a> {
             p_body: Vector3::zeros(),
         }; 4];
         let (forces, torque) = aero.map_or((no_forces, Vector3::zeros()), |a| {
-            (a.forces, a.moments_body[0])
+            (a.loads.forces, a.loads.moments_body[0])
         });
         let mut ros = [ModeRos::default(); 2];
         for fidelity in Fidelity::ALL {

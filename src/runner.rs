@@ -26,6 +26,19 @@ pub struct Sample {
     pub ros_sim: ModeRos,
     /// The aerodynamic forces applied during the step (drag, lift, tail rotor, control), world frame.
     pub aero_world: [PointForceWorld; 4],
+    /// The relative wind at the helicopter's actual state and the lift, when there are force models.
+    pub air: Option<AirSample>,
+}
+
+/// The air at the helicopter during one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AirSample {
+    /// Relative wind speed, m/s.
+    pub speed: f64,
+    /// Relative wind direction β from the nose, > 0 from starboard, rad.
+    pub beta: f64,
+    /// Main-rotor lift, N.
+    pub lift: f64,
 }
 
 /// Everything a run computed, complete or not.
@@ -83,13 +96,20 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
             p_world: Vector3::zeros(),
         }; 4];
         let mut torque_world = Vector3::zeros();
-        if let Some(a) = aero_loads(
+        let mut air = None;
+        if let Some(at) = aero_loads(
             model,
             scenario,
             t_mid,
             &iso_world_body.rotation,
             &v_cog_world,
         ) {
+            let a = &at.loads;
+            air = Some(AirSample {
+                speed: at.wind.speed,
+                beta: at.wind.beta,
+                lift: a.lift,
+            });
             for (fw, f) in forces_world.iter_mut().zip(a.forces.iter()) {
                 *fw = PointForceWorld {
                     force_world: iso_world_body.rotation * f.force_body,
@@ -139,6 +159,7 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
             analytic: a,
             ros_sim,
             aero_world: forces_world,
+            air,
         });
         if run
             .capsized_at

@@ -1,4 +1,5 @@
-//! `timeseries.csv`: one row per step (columns documented in the README).
+//! `timeseries.csv`: one row per step (columns documented in the README). Numbers are written in their shortest
+//! form that reads back to the same f64 (ryu): exact, and fast enough that writing costs little next to the run.
 
 use crate::error::HarnessError;
 use crate::modes::Mode;
@@ -8,34 +9,64 @@ use helistab_analytic::Fidelity;
 use std::fmt::Write;
 use std::path::Path;
 
-pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
-    let mut s = String::with_capacity(run.samples.len() * 400);
-    s.push_str("step,t_s,t_mid_s,deck_roll_deg,deck_pitch_deg,mms,a_z_m_s2");
+/// The header, in column order.
+pub fn header() -> String {
+    let mut s = String::from(
+        "step,t_s,t_mid_s,deck_roll_deg,deck_pitch_deg,mms,a_z_m_s2,wind_speed_m_s,wind_beta_deg,lift_n",
+    );
     for fid in ["point_mass", "rigid_body", "sim"] {
         for mode in Mode::ALL {
-            let _ = write!(s, ",ros_{}_{}", mode.name(), fid);
+            s.push_str(&format!(",ros_{}_{}", mode.name(), fid));
         }
     }
     for w in ["N", "P", "S"] {
-        let _ = write!(
-            s,
+        s.push_str(&format!(
             ",normal_{w}_n,friction_x_{w}_n,friction_y_{w}_n,gap_{w}_m,slip_{w}_m"
-        );
+        ));
     }
+    s
+}
+
+struct Row<'a> {
+    out: &'a mut String,
+    buf: ryu::Buffer,
+}
+
+impl Row<'_> {
+    fn num(&mut self, v: f64) {
+        self.out.push(',');
+        if v.is_finite() {
+            self.out.push_str(self.buf.format_finite(v));
+        }
+    }
+    fn opt(&mut self, v: Option<f64>) {
+        match v {
+            Some(v) => self.num(v),
+            None => self.out.push(','),
+        }
+    }
+}
+
+pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
+    let mut s = String::with_capacity((run.samples.len() + 1) * 500);
+    s.push_str(&header());
     s.push('\n');
+    let mut row = Row {
+        out: &mut s,
+        buf: ryu::Buffer::new(),
+    };
     for smp in &run.samples {
         let a = &smp.analytic;
-        let _ = write!(
-            s,
-            "{},{:.6},{:.6},{:.6},{:.6},{:.9},{:.9}",
-            smp.sim.step,
-            smp.sim.t,
-            smp.sim.t_mid,
-            a.attitude.roll.to_degrees(),
-            a.attitude.pitch.to_degrees(),
-            a.severity.mms,
-            a.severity.a_z
-        );
+        let _ = write!(row.out, "{}", smp.sim.step);
+        row.num(smp.sim.t);
+        row.num(smp.sim.t_mid);
+        row.num(a.attitude.roll.to_degrees());
+        row.num(a.attitude.pitch.to_degrees());
+        row.num(a.severity.mms);
+        row.num(a.severity.a_z);
+        row.opt(smp.air.map(|w| w.speed));
+        row.opt(smp.air.map(|w| w.beta.to_degrees()));
+        row.opt(smp.air.map(|w| w.lift));
         for ros in [
             &a.ros[Fidelity::PointMass as usize],
             &a.ros[Fidelity::RigidBody as usize],
@@ -43,26 +74,17 @@ pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
         ] {
             for mode in Mode::ALL {
                 // An undefined ROS (sliding after a wheel unloaded) is an empty field.
-                match ros.get(mode) {
-                    Some(v) => {
-                        let _ = write!(s, ",{v:.9}");
-                    }
-                    None => s.push(','),
-                }
+                row.opt(ros.get(mode));
             }
         }
         for w in &smp.sim.wheels {
-            let _ = write!(
-                s,
-                ",{:.4},{:.4},{:.4},{:.6e},{:.6e}",
-                w.normal,
-                w.friction_deck.x,
-                w.friction_deck.y,
-                w.gap,
-                w.slip_deck.norm()
-            );
+            row.num(w.normal);
+            row.num(w.friction_deck.x);
+            row.num(w.friction_deck.y);
+            row.num(w.gap);
+            row.num(w.slip_deck.norm());
         }
-        s.push('\n');
+        row.out.push('\n');
     }
     write_atomic(path, s.as_bytes())
 }

@@ -26,7 +26,7 @@ fn busy_vessel() -> VesselMotion {
     let rad = 1f64.to_radians();
     VesselMotion {
         p_centre_deck: Vector3::new(60.0, -4.0, -25.0),
-        dof: SixDof {
+        dof: Box::new(SixDof {
             surge: h(1.5, 11.0, 0.3),
             sway: h(2.0, 9.0, 1.1),
             heave: h(3.0, 10.0, -0.4),
@@ -41,7 +41,7 @@ fn busy_vessel() -> VesselMotion {
                     max_change: f64::INFINITY,
                 }),
             ])),
-        },
+        }),
         jumps: vec![],
     }
 }
@@ -96,14 +96,14 @@ fn vessel_at_rest_is_the_world_frame_and_pure_roll_about_an_offset_centre_is_a_c
     let zero = || -> Box<dyn Signal> { Box::new(Zero) };
     let rest = VesselMotion {
         p_centre_deck: Vector3::new(10.0, 3.0, -20.0),
-        dof: SixDof {
+        dof: Box::new(SixDof {
             surge: zero(),
             sway: zero(),
             heave: zero(),
             roll: zero(),
             pitch: zero(),
             yaw: zero(),
-        },
+        }),
         jumps: vec![],
     };
     let s = rest.state(3.0);
@@ -118,14 +118,14 @@ fn vessel_at_rest_is_the_world_frame_and_pure_roll_about_an_offset_centre_is_a_c
     let rad = 1f64.to_radians();
     let roll = VesselMotion {
         p_centre_deck: Vector3::new(0.0, 0.0, -10.0),
-        dof: SixDof {
+        dof: Box::new(SixDof {
             surge: zero(),
             sway: zero(),
             heave: zero(),
             roll: h(20.0 * rad, 8.0, 0.0),
             pitch: zero(),
             yaw: zero(),
-        },
+        }),
         jumps: vec![],
     };
     let s = roll.state(2.0); // quarter period: φ = +20°
@@ -213,14 +213,14 @@ fn mru_columns(v: &VesselMotion, times: &[f64]) -> Vec<Vec<f64>> {
         vec![],
     ];
     for &t in times {
-        let d = &v.dof;
+        let [surge, sway, heave, roll, pitch, yaw] = v.dof.at(t);
         let vals = [
-            d.roll.at(t).value.to_degrees(),
-            d.pitch.at(t).value.to_degrees(),
-            d.yaw.at(t).value.to_degrees(),
-            d.surge.at(t).value,
-            d.sway.at(t).value,
-            d.heave.at(t).value,
+            roll.value.to_degrees(),
+            pitch.value.to_degrees(),
+            yaw.value.to_degrees(),
+            surge.value,
+            sway.value,
+            heave.value,
         ];
         for (k, x) in vals.into_iter().enumerate() {
             cols[k + 1].push(x);
@@ -240,7 +240,7 @@ fn mru_csv_round_trip_reproduces_the_motion_and_differentiates_consistently() {
     assert_relative_eq!(record.duration_s, 60.0, epsilon = 1e-9);
     let replay = VesselMotion {
         p_centre_deck: truth.p_centre_deck,
-        dof: record.dof,
+        dof: Box::new(record.dof),
         jumps: vec![],
     };
     // Away from the natural ends the replay follows the truth (time shifted to the record's start).
@@ -372,12 +372,12 @@ fn sea_state_realisation_has_the_spectrum_variance_and_is_seeded() {
     // Through the table: heave is the wave (|H| = 1, no lag), roll is 2°/m lagging a quarter period.
     let motion = sea.vessel_motion(&table);
     for t in [0.0, 13.7, 600.0] {
-        assert_relative_eq!(motion.heave.at(t).value, eta.at(t).value, epsilon = 1e-12);
+        assert_relative_eq!(motion.dof(2).at(t).value, eta.at(t).value, epsilon = 1e-12);
     }
     // Roll lags the wave by 90°: its value is the wave's rate scaled by 2°/m / ω per component; over the band its
     // mean square is (2°)² times the wave's.
     let roll_ms: f64 = (0..n)
-        .map(|i| motion.roll.at(0.25 * i as f64).value.powi(2))
+        .map(|i| motion.dof(3).at(0.25 * i as f64).value.powi(2))
         .sum::<f64>()
         / n as f64;
     assert_relative_eq!(
@@ -385,6 +385,26 @@ fn sea_state_realisation_has_the_spectrum_variance_and_is_seeded() {
         2f64.to_radians().powi(2) * var,
         max_relative = 0.05
     );
+    // The shared-phase evaluation equals the per-DOF sums, and a vessel driven by it passes the finite-difference
+    // check.
+    use helistab_models::deck_motion::Dof6;
+    for t in [0.3, 77.7, 512.0] {
+        let all = motion.at(t);
+        for (d, c) in all.iter().enumerate() {
+            let h = motion.dof(d).at(t);
+            assert!(
+                (c.value - h.value).abs() < 1e-12
+                    && (c.rate - h.rate).abs() < 1e-12
+                    && (c.accel - h.accel).abs() < 1e-12
+            );
+        }
+    }
+    let vessel = VesselMotion {
+        p_centre_deck: Vector3::new(110.0, 0.0, -28.0),
+        dof: Box::new(motion.clone()),
+        jumps: vec![],
+    };
+    check_against_finite_differences(&vessel, &[3.0, 50.5, 333.3], 1e-6);
     // Identical seeds give identical output; another seed another realisation.
     let again = sea.elevation(&table);
     assert_eq!(eta, again);

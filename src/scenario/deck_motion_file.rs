@@ -4,7 +4,8 @@ use super::check::Check;
 use crate::error::HarnessError;
 use helistab_models::deck_motion::mru_replay::load_mru_csv;
 use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
-use helistab_models::signal::{Drift, Harmonic, Harmonics, Signal, Sum, Zero};
+use helistab_models::deck_motion::{Dof6, WithYaw};
+use helistab_models::signal::{Drift, Harmonic, Harmonics, Signal, Zero};
 use helistab_models::{AngleProfile, DeckMotion, SingleAxisRotation, SixDof, VesselMotion};
 use nalgebra::{Unit, Vector3};
 use serde::Deserialize;
@@ -166,17 +167,19 @@ fn harmonics(
     Ok(Box::new(Harmonics(out)))
 }
 
-/// Adds the drift (if any) to the yaw signal.
+/// Adds the drift (if any) to the yaw.
 fn with_drift(
     c: &Check,
-    mut dof: SixDof,
+    dof: Box<dyn Dof6>,
     drift: &Option<DriftFile>,
-) -> Result<SixDof, HarnessError> {
-    if let Some(d) = drift {
-        let d = d.build(c, "deck_motion.yaw_drift")?;
-        dof.yaw = Box::new(Sum(vec![dof.yaw, Box::new(d)]));
-    }
-    Ok(dof)
+) -> Result<Box<dyn Dof6>, HarnessError> {
+    Ok(match drift {
+        None => dof,
+        Some(d) => Box::new(WithYaw {
+            inner: dof,
+            yaw: Box::new(d.build(c, "deck_motion.yaw_drift")?),
+        }),
+    })
 }
 
 impl DeckMotionFile {
@@ -259,7 +262,7 @@ impl DeckMotionFile {
                 (
                     Box::new(VesselMotion {
                         p_centre_deck: c.point("deck_motion.centre_deck_m", centre_deck_m)?,
-                        dof: with_drift(c, dof, &yaw_drift)?,
+                        dof: with_drift(c, Box::new(dof), &yaw_drift)?,
                         jumps: Vec::new(),
                     }),
                     None,
@@ -274,7 +277,7 @@ impl DeckMotionFile {
                 (
                     Box::new(VesselMotion {
                         p_centre_deck: c.point("deck_motion.mru_deck_m", mru_deck_m)?,
-                        dof: with_drift(c, record.dof, &yaw_drift)?,
+                        dof: with_drift(c, Box::new(record.dof), &yaw_drift)?,
                         jumps: Vec::new(),
                     }),
                     Some(record.duration_s),
@@ -304,7 +307,7 @@ impl DeckMotionFile {
                 (
                     Box::new(VesselMotion {
                         p_centre_deck: c.point("deck_motion.centre_deck_m", centre_deck_m)?,
-                        dof: with_drift(c, sea.vessel_motion(&table), &yaw_drift)?,
+                        dof: with_drift(c, Box::new(sea.vessel_motion(&table)), &yaw_drift)?,
                         jumps: Vec::new(),
                     }),
                     None,

@@ -7,7 +7,7 @@ mod single_axis;
 mod vessel;
 
 pub use single_axis::{AngleProfile, SingleAxisRotation};
-pub use vessel::{attitude_kinematics, SixDof, VesselMotion};
+pub use vessel::{attitude_kinematics, Dof6, SixDof, VesselMotion, WithYaw};
 
 use crate::attitude::DeckAttitude;
 use helistab_analytic::DeckKinematics;

@@ -9,10 +9,10 @@
 //! Between rows the complex RAO H = |H|·e^{iφ} is interpolated linearly (so phases never wrap the long way round);
 //! outside the table's band the response is zero.
 
-use super::vessel::SixDof;
+use super::vessel::Dof6;
 use crate::csv_table::read_table;
 use crate::error::ModelError;
-use crate::signal::{Harmonic, Harmonics};
+use crate::signal::{Channel, Harmonic, Harmonics};
 use crate::spectra::{jonswap, realise, stream, Spacing};
 use std::path::Path;
 
@@ -107,32 +107,67 @@ impl SeaState {
     }
 
     /// The vessel's six motions: each wave component through the table.
-    pub fn vessel_motion(&self, table: &ResponseTable) -> SixDof {
+    pub fn vessel_motion(&self, table: &ResponseTable) -> SpectralMotion {
         let waves = self.elevation(table);
-        let dof = |d: usize| -> Box<dyn crate::signal::Signal> {
-            Box::new(Harmonics(
-                waves
-                    .0
-                    .iter()
-                    .map(|c| {
-                        let (amp, phase) = table.at(d, c.omega);
-                        Harmonic {
-                            amplitude: amp * c.amplitude,
-                            omega: c.omega,
-                            phase: c.phase + phase,
-                        }
-                    })
-                    .filter(|c| c.amplitude != 0.0)
-                    .collect(),
-            ))
+        let mut m = SpectralMotion {
+            omega: Vec::with_capacity(waves.0.len()),
+            phase: Vec::with_capacity(waves.0.len()),
+            coef: Default::default(),
         };
-        SixDof {
-            surge: dof(0),
-            sway: dof(1),
-            heave: dof(2),
-            roll: dof(3),
-            pitch: dof(4),
-            yaw: dof(5),
+        for c in &waves.0 {
+            m.omega.push(c.omega);
+            m.phase.push(c.phase);
+            for d in 0..6 {
+                let (amp, phase) = table.at(d, c.omega);
+                let (s, co) = phase.sin_cos();
+                // |H|·ζ·sin(θ + φ) = ζ|H|cos φ · sin θ + ζ|H|sin φ · cos θ.
+                m.coef[d].push((amp * c.amplitude * co, amp * c.amplitude * s));
+            }
         }
+        m
+    }
+}
+
+/// The six motions of a sea state: per wave component i, θᵢ = ωᵢ·t + εᵢ is evaluated once and each DOF d adds
+/// aᵢd·sin θᵢ + bᵢd·cos θᵢ (its RAO's amplitude and phase folded into aᵢd, bᵢd).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpectralMotion {
+    pub omega: Vec<f64>,
+    pub phase: Vec<f64>,
+    pub coef: [Vec<(f64, f64)>; 6],
+}
+
+impl SpectralMotion {
+    /// DOF `d` as a plain sum of harmonics (for tests and inspection).
+    pub fn dof(&self, d: usize) -> Harmonics {
+        Harmonics(
+            self.omega
+                .iter()
+                .zip(&self.phase)
+                .zip(&self.coef[d])
+                .map(|((&omega, &eps), &(a, b))| Harmonic {
+                    amplitude: a.hypot(b),
+                    omega,
+                    phase: eps + b.atan2(a),
+                })
+                .collect(),
+        )
+    }
+}
+
+impl Dof6 for SpectralMotion {
+    fn at(&self, t: f64) -> [Channel; 6] {
+        let mut out = [Channel::default(); 6];
+        for (i, (&w, &eps)) in self.omega.iter().zip(&self.phase).enumerate() {
+            let (s, c) = (w * t + eps).sin_cos();
+            for (d, o) in out.iter_mut().enumerate() {
+                let (a, b) = self.coef[d][i];
+                let v = a * s + b * c;
+                o.value += v;
+                o.rate += w * (a * c - b * s);
+                o.accel -= w * w * v;
+            }
+        }
+        out
     }
 }

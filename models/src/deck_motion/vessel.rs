@@ -23,13 +23,47 @@ pub struct SixDof {
     pub yaw: Box<dyn Signal>,
 }
 
+/// A source of the six motions at once: [surge, sway, heave, roll, pitch, yaw] (m, rad) at time `t`. Sources whose
+/// DOFs share work (a sea state's wave components) evaluate it once for all six.
+pub trait Dof6: Send + Sync + std::fmt::Debug {
+    fn at(&self, t: f64) -> [Channel; 6];
+}
+
+impl Dof6 for SixDof {
+    fn at(&self, t: f64) -> [Channel; 6] {
+        [
+            self.surge.at(t),
+            self.sway.at(t),
+            self.heave.at(t),
+            self.roll.at(t),
+            self.pitch.at(t),
+            self.yaw.at(t),
+        ]
+    }
+}
+
+/// Another source plus a yaw signal (a heading drift, say).
+#[derive(Debug)]
+pub struct WithYaw {
+    pub inner: Box<dyn Dof6>,
+    pub yaw: Box<dyn Signal>,
+}
+
+impl Dof6 for WithYaw {
+    fn at(&self, t: f64) -> [Channel; 6] {
+        let mut c = self.inner.at(t);
+        c[5] = c[5] + self.yaw.at(t);
+        c
+    }
+}
+
 /// The deck of a vessel moving in six degrees of freedom about the point C at `p_centre_deck` (deck frame at rest,
 /// x aft, y starboard, z up, m): e.g. [60, 0, −25] for a bow helideck whose vessel's centre of motion is 60 m aft
 /// of it and 25 m below.
 #[derive(Debug)]
 pub struct VesselMotion {
     pub p_centre_deck: Vector3<f64>,
-    pub dof: SixDof,
+    pub dof: Box<dyn Dof6>,
     /// Times at which a velocity jumps (none for smooth signals; kept for sources built from ramps).
     pub jumps: Vec<f64>,
 }
@@ -58,25 +92,12 @@ pub fn attitude_kinematics(
     (qz * qy * qx, w, alpha)
 }
 
-impl VesselMotion {
-    fn translation(&self, t: f64) -> [Channel; 3] {
-        // World axes: x aft = −surge, y starboard = sway, z up = heave.
-        [
-            self.dof.surge.at(t) * -1.0,
-            self.dof.sway.at(t),
-            self.dof.heave.at(t),
-        ]
-    }
-}
-
 impl DeckMotion for VesselMotion {
     fn state(&self, t: f64) -> DeckState {
-        let (q, w_world, alpha_world) = attitude_kinematics(
-            self.dof.roll.at(t),
-            self.dof.pitch.at(t),
-            self.dof.yaw.at(t),
-        );
-        let [x, y, z] = self.translation(t);
+        let [surge, sway, heave, roll, pitch, yaw] = self.dof.at(t);
+        let (q, w_world, alpha_world) = attitude_kinematics(roll, pitch, yaw);
+        // World axes: x aft = −surge, y starboard = sway, z up = heave.
+        let (x, y, z) = (surge * -1.0, sway, heave);
         let p_c_world = self.p_centre_deck + Vector3::new(x.value, y.value, z.value);
         let v_c_world = Vector3::new(x.rate, y.rate, z.rate);
         let a_c_world = Vector3::new(x.accel, y.accel, z.accel);

@@ -34,6 +34,9 @@ pub fn helicopter_of(scenario: &Scenario) -> Result<HelicopterModel, HarnessErro
     if let Some(params) = &scenario.helicopter_params {
         helistab_models::aero::load_aero(params, &mut model)?;
     }
+    if !scenario.oleos {
+        model.oleos = None;
+    }
     model
         .with_fuselage_roll(scenario.fuselage_roll)
         .map_err(|e| HarnessError::ScenarioValue {

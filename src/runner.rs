@@ -79,7 +79,7 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
         o.slip_mm * 1e-3,
     )
     .with_unload_average(o.unload_average_steps)
-    .with_capsize(model.geometry());
+    .with_capsize(model.geometry(), scenario.g_world);
     let mut run = Run {
         samples: Vec::with_capacity(n_steps as usize),
         onsets: Vec::new(),

@@ -15,6 +15,7 @@ pub mod onset;
 pub mod readout;
 pub mod scene;
 pub mod settings;
+pub mod undercarriage;
 
 pub use onset::{extrapolated_crossing, OnsetDetector, OnsetEvent, OnsetKind};
 pub use readout::{StepReadout, WheelReading};

@@ -11,13 +11,15 @@
 //!
 //! Unload and lift-off re-arm once the wheel is back (normal force above twice the threshold, gap below half the
 //! lift-off gap), so every excursion — a brief ROS < 0 in a gust, then the next — is an event.
-//! - **capsize**: the helicopter has turned, relative to the deck, about a tipping axis past that axis's static
-//!   tipping angle atan(d_G / CGZ) (the CoG is then over the axis: it falls on its own). The event names the wheel
-//!   that lifted. Only with [`OnsetDetector::with_capsize`].
+//! - **capsize**: the point of no return of a roll-over: a tipping axis's lifting wheel is off the deck (past the
+//!   lift-off gap) and the CoG has passed over that axis, so gravity turns the helicopter further over instead of
+//!   back (its moment about the axis is destabilising). Gravity alone decides it, not the deck's accelerations,
+//!   which reverse within a motion period. The event names the wheel that lifted. Only with
+//!   [`OnsetDetector::with_capsize`].
 
 use crate::readout::StepReadout;
 use helistab_analytic::{Geometry, TipAxis, Wheel};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum OnsetKind {
@@ -63,12 +65,13 @@ pub struct OnsetDetector {
     recent: [Vec<f64>; 3],
     seen: [[bool; 3]; 3],
     n_readings: u64,
-    /// Per tipping axis: its direction (body frame; a positive rotation presses the lifting wheel down), its static
-    /// tipping angle (rad) and its lifting wheel.
-    capsize_axes: Vec<(Vector3<f64>, f64, Wheel)>,
+    /// Per tipping axis: its direction (body frame; a positive moment presses the lifting wheel down), a point
+    /// on it (body frame) and its lifting wheel.
+    capsize_axes: Vec<(Vector3<f64>, Vector3<f64>, Wheel)>,
+    /// The CoG (body frame) and gravity (world frame) for the capsize test.
+    p_cog_body: Vector3<f64>,
+    g_world: Vector3<f64>,
     capsized: bool,
-    /// Body attitude relative to the deck at the first reading.
-    q_deck_body0: Option<UnitQuaternion<f64>>,
 }
 
 impl Default for OnsetDetector {
@@ -89,8 +92,9 @@ impl OnsetDetector {
             seen: [[false; 3]; 3],
             n_readings: 0,
             capsize_axes: Vec::new(),
+            p_cog_body: Vector3::zeros(),
+            g_world: Vector3::zeros(),
             capsized: false,
-            q_deck_body0: None,
         }
     }
 
@@ -103,19 +107,17 @@ impl OnsetDetector {
         self
     }
 
-    /// Also detect capsize about the three tipping axes of `geometry`.
-    pub fn with_capsize(mut self, geometry: &Geometry) -> Self {
+    /// Also detect capsize about the three tipping axes of `geometry`, under gravity `g_world`.
+    pub fn with_capsize(mut self, geometry: &Geometry, g_world: Vector3<f64>) -> Self {
         self.capsize_axes = TipAxis::ALL
             .iter()
             .map(|&a| {
                 let ax = geometry.axis(a);
-                (
-                    ax.e_body,
-                    (ax.d_cog / geometry.cgz()).atan(),
-                    a.lifting_wheel(),
-                )
+                (ax.e_body, ax.p_on_axis_body, a.lifting_wheel())
             })
             .collect();
+        self.p_cog_body = geometry.p_cog_body();
+        self.g_world = g_world;
         self
     }
 
@@ -157,12 +159,13 @@ impl OnsetDetector {
             }
         }
         if !self.capsize_axes.is_empty() && !self.capsized {
-            let q = r.iso_deck_body().rotation;
-            let q0 = *self.q_deck_body0.get_or_insert(q);
-            let rotation_body = (q0.inverse() * q).scaled_axis();
-            for (e, angle, wheel) in &self.capsize_axes {
-                // Turning by −θ about e lifts the wheel: θ > the static tipping angle is past the point of no return.
-                if -rotation_body.dot(e) > *angle {
+            let q = r.iso_world_body.rotation;
+            let g_body = q.inverse_transform_vector(&self.g_world);
+            for (e, p_axis, wheel) in &self.capsize_axes {
+                let lifted = r.wheels[wheel.index()].gap > self.liftoff_gap_m;
+                // Gravity's moment about the axis per unit mass; > 0 restores (presses the lifting wheel down).
+                let restoring = (self.p_cog_body - p_axis).cross(&g_body).dot(e);
+                if lifted && restoring < 0.0 {
                     self.capsized = true;
                     out.push(OnsetEvent {
                         kind: OnsetKind::Capsize,

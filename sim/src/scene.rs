@@ -1,8 +1,10 @@
-//! The rapier scene: a dynamic fuselage body with three massless ball colliders (the wheels) on a kinematic,
+//! The rapier scene: a dynamic fuselage body with three ball colliders (the wheels) on a kinematic,
 //! position-based deck body.
 //!
-//! - The fuselage carries the URDF's mass properties exactly (`additional_mass_properties`; the colliders have
-//!   density 0).
+//! - Rigid undercarriage (types without oleo parameters): the wheels are massless colliders on the fuselage, which
+//!   carries the URDF's mass properties exactly (`additional_mass_properties`; the colliders have density 0).
+//! - Oleos (types with oleo parameters): each wheel is its own body on a sprung prismatic strut; see
+//!   [`crate::undercarriage`]. Together the bodies have the type's mass properties.
 //! - The deck is a box whose top face is the deck frame's z = 0 plane; it is moved with
 //!   `set_next_kinematic_position` before every step to the pose at the end of that step, so the contacts see the
 //!   deck's velocity (teleporting it would not).
@@ -50,8 +52,10 @@ pub struct Scene {
     deck: RigidBodyHandle,
     deck_collider: ColliderHandle,
     wheel_colliders: [ColliderHandle; 3],
-    /// Wheel sphere centres and radii, body frame.
-    wheel_centres_body: [Vector3<f64>; 3],
+    /// The body each wheel's sphere belongs to (the fuselage, or the wheel's own body on an oleo strut) and the
+    /// sphere's centre in that body's frame.
+    wheel_bodies: [RigidBodyHandle; 3],
+    wheel_centres_local: [Vector3<f64>; 3],
     wheel_radii: [f64; 3],
     /// Contact points at the start, deck frame (for slip).
     p_contact0_deck: [Vector3<f64>; 3],
@@ -84,6 +88,14 @@ impl Scene {
             FrictionModel::Simplified
         };
 
+        if model.oleos.is_some() {
+            // rapier's contact softness is relative to the bodies' masses: a wheel body of 1 % of the helicopter's
+            // mass pressed by a third of its weight would sink ≈ 1 cm at the default 60 Hz. Raising the frequency by
+            // √(1/UNSPRUNG_FRACTION) gives the wheel contact the stiffness the rigid-wheel scene has.
+            let k = (1.0 / crate::undercarriage::UNSPRUNG_FRACTION).sqrt();
+            params.static_contact_softness.natural_frequency *= k;
+            params.contact_softness.natural_frequency *= k;
+        }
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
 
@@ -105,11 +117,19 @@ impl Scene {
         let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
         let p_o_world = Point3::from(deck0.iso_world_deck.translation.vector);
         let v_cog_world = deck0.v_o_world + deck0.w_world.cross(&(p_cog_world - p_o_world));
-        let inertia = rapier3d_f64::math::Matrix::from(model.inertia_cog_body);
+        let split = model.oleos.map(|_| crate::undercarriage::split_mass(model));
+        let (mass, p_cog_local, inertia_cog) = match &split {
+            None => (model.mass, model.p_cog_body, model.inertia_cog_body),
+            Some(s) => (
+                s.fuselage_mass,
+                s.fuselage_cog_body,
+                s.fuselage_inertia_cog_body,
+            ),
+        };
         let mass_props = MassProperties::with_inertia_matrix(
-            vec_to_rapier(&model.p_cog_body),
-            model.mass,
-            inertia,
+            vec_to_rapier(&p_cog_local),
+            mass,
+            rapier3d_f64::math::Matrix::from(inertia_cog),
         );
         let heli = bodies.insert(
             RigidBodyBuilder::dynamic()
@@ -119,22 +139,63 @@ impl Scene {
                 .angvel(vec_to_rapier(&deck0.w_world))
                 .can_sleep(settings.can_sleep),
         );
+        let mut impulse_joints = ImpulseJointSet::new();
+        let mut multibody_joints = MultibodyJointSet::new();
         let mut wheel_colliders = [deck_collider; 3];
-        let mut wheel_centres_body = [Vector3::zeros(); 3];
+        let mut wheel_bodies = [heli; 3];
+        let mut wheel_centres_local = [Vector3::zeros(); 3];
         let mut wheel_radii = [0.0; 3];
+        let deflections = model
+            .oleos
+            .map(|o| crate::undercarriage::static_deflections(model, &o, g_world.norm()));
         for (i, w) in model.wheels.iter().enumerate() {
-            wheel_centres_body[i] = w.p_centre_body();
             wheel_radii[i] = w.radius;
-            wheel_colliders[i] = colliders.insert_with_parent(
-                ColliderBuilder::ball(w.radius)
-                    .translation(vec_to_rapier(&w.p_centre_body()))
-                    .density(0.0)
-                    .friction(mu)
-                    .friction_combine_rule(CoefficientCombineRule::Min)
-                    .restitution(0.0),
-                heli,
-                &mut bodies,
-            );
+            let collider = ColliderBuilder::ball(w.radius)
+                .density(0.0)
+                .friction(mu)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0);
+            match (&model.oleos, &split, &deflections) {
+                (Some(oleos), Some(split), Some(deflections)) => {
+                    let p_world = iso_world_body * Point3::from(w.p_centre_body());
+                    let v_world = v_cog_world + deck0.w_world.cross(&(p_world - p_cog_world));
+                    let wheel = bodies.insert(
+                        RigidBodyBuilder::dynamic()
+                            .pose(iso_to_rapier(&Isometry3::from_parts(
+                                p_world.coords.into(),
+                                iso_world_body.rotation,
+                            )))
+                            .additional_mass_properties(MassProperties::new(
+                                Vector::ZERO,
+                                split.wheel_mass,
+                                Vector::splat(split.wheel_inertia[i]),
+                            ))
+                            .linvel(vec_to_rapier(&v_world))
+                            .angvel(vec_to_rapier(&deck0.w_world))
+                            .can_sleep(settings.can_sleep),
+                    );
+                    let joint = crate::undercarriage::strut_joint(
+                        w.p_centre_body(),
+                        &oleos[i],
+                        deflections[i],
+                    );
+                    if settings.oleo_multibody {
+                        multibody_joints.insert(heli, wheel, joint, true);
+                    } else {
+                        impulse_joints.insert(heli, wheel, joint, true);
+                    }
+                    wheel_bodies[i] = wheel;
+                    wheel_colliders[i] = colliders.insert_with_parent(collider, wheel, &mut bodies);
+                }
+                _ => {
+                    wheel_centres_local[i] = w.p_centre_body();
+                    wheel_colliders[i] = colliders.insert_with_parent(
+                        collider.translation(vec_to_rapier(&w.p_centre_body())),
+                        heli,
+                        &mut bodies,
+                    );
+                }
+            }
         }
         let mut scene = Scene {
             params,
@@ -145,15 +206,16 @@ impl Scene {
             narrow_phase: NarrowPhase::new(),
             bodies,
             colliders,
-            impulse_joints: ImpulseJointSet::new(),
-            multibody_joints: MultibodyJointSet::new(),
+            impulse_joints,
+            multibody_joints,
             soft_bodies: SoftBodySet::new(),
             ccd_solver: CCDSolver::new(),
             heli,
             deck,
             deck_collider,
             wheel_colliders,
-            wheel_centres_body,
+            wheel_bodies,
+            wheel_centres_local,
             wheel_radii,
             p_contact0_deck: [Vector3::zeros(); 3],
             mu,
@@ -244,14 +306,12 @@ impl Scene {
         iso_from_rapier(self.bodies[self.deck].position())
     }
 
-    fn iso_world_body(&self) -> Isometry3<f64> {
-        iso_from_rapier(self.bodies[self.heli].position())
-    }
-
     /// Lowest point of wheel `i`'s sphere towards the deck, deck frame.
     fn contact_point_deck(&self, i: usize) -> Vector3<f64> {
-        let iso_deck_body = self.iso_world_deck().inverse() * self.iso_world_body();
-        let centre_deck = iso_deck_body * Point3::from(self.wheel_centres_body[i]);
+        let iso_world_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
+        let centre_deck = self.iso_world_deck().inverse()
+            * iso_world_wheel
+            * Point3::from(self.wheel_centres_local[i]);
         centre_deck.coords - Vector3::new(0.0, 0.0, self.wheel_radii[i])
     }
 

@@ -30,6 +30,10 @@ pub struct SolverSettings {
     pub frictionless_settle_steps: u32,
     /// Let the helicopter sleep (rapier's default: true). A sleeping body reads stale impulses. Off here.
     pub can_sleep: bool,
+    /// Oleo struts as reduced-coordinate multibody joints (exact: the strut can only slide along its axis) rather
+    /// than impulse joints (constraints the iterative solver meets only approximately; with a wheel body 1 % of the
+    /// fuselage's mass they let the fuselage rock). On here.
+    pub oleo_multibody: bool,
 }
 
 impl Default for SolverSettings {
@@ -42,6 +46,7 @@ impl Default for SolverSettings {
             coulomb_friction: true,
             can_sleep: false,
             frictionless_settle_steps: 1,
+            oleo_multibody: true,
         }
     }
 }

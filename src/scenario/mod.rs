@@ -52,6 +52,23 @@ pub struct ScenarioFile {
     pub agreement: AgreementFile,
     #[serde(default)]
     pub onset: OnsetFile,
+    #[serde(default)]
+    pub undercarriage: UndercarriageFile,
+}
+
+/// `[undercarriage]`: whether to simulate the type's oleo struts.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UndercarriageFile {
+    /// Simulate the oleos when the type has oleo parameters (default true); false: rigid wheels.
+    #[serde(default = "yes")]
+    pub oleos: bool,
+}
+
+impl Default for UndercarriageFile {
+    fn default() -> Self {
+        UndercarriageFile { oleos: true }
+    }
 }
 
 /// Onset-detector thresholds (see `helistab_sim::onset`).
@@ -135,6 +152,8 @@ pub struct SolverFile {
     pub can_sleep: bool,
     #[serde(default = "one")]
     pub frictionless_settle_steps: u32,
+    #[serde(default = "yes")]
+    pub oleo_multibody: bool,
 }
 
 fn default_step_hz() -> f64 {
@@ -160,6 +179,7 @@ impl Default for SolverFile {
             coulomb_friction: true,
             can_sleep: false,
             frictionless_settle_steps: 1,
+            oleo_multibody: true,
         }
     }
 }
@@ -232,6 +252,8 @@ pub struct Scenario {
     pub solver: SolverSettings,
     pub agreement: AgreementFile,
     pub onset: OnsetFile,
+    /// Simulate the type's oleos (when it has them).
+    pub oleos: bool,
     pub helicopter_params: Option<PathBuf>,
     pub air_density: f64,
     pub rotors: Rotors,
@@ -320,6 +342,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         coulomb_friction: raw.solver.coulomb_friction,
         can_sleep: raw.solver.can_sleep,
         frictionless_settle_steps: raw.solver.frictionless_settle_steps,
+        oleo_multibody: raw.solver.oleo_multibody,
     };
     let agreement = raw.agreement;
     positive("agreement.onset_angle_deg", agreement.onset_angle_deg)?;
@@ -396,6 +419,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         solver,
         agreement,
         onset,
+        oleos: raw.undercarriage.oleos,
         helicopter_params: raw.helicopter_params.map(|p| c.relative(&p)),
         air_density,
         rotors,

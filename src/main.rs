@@ -43,6 +43,10 @@ enum Command {
         /// Report folder.
         #[arg(long, default_value = "out/validate")]
         out: PathBuf,
+        /// Also write the results table into this markdown file, between its `<!-- validation:begin -->` and
+        /// `<!-- validation:end -->` markers (the README's table).
+        #[arg(long)]
+        update_table: Option<PathBuf>,
     },
     /// Evaluate load states with the analytic model: a JSON array of cases in, a JSON array of results out.
     Ros {
@@ -55,19 +59,29 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Command::Validate { dir, jobs, out } => {
-            match helistab::validate_command::validate(&dir, &out, jobs) {
-                Ok(v) => {
-                    print!("{}", helistab::validate_command::markdown(&v));
-                    println!("reports in {}", out.display());
-                    ExitCode::from(helistab::validate_command::exit_code(&v) as u8)
+        Command::Validate {
+            dir,
+            jobs,
+            out,
+            update_table,
+        } => match helistab::validate_command::validate(&dir, &out, jobs) {
+            Ok(v) => {
+                let table = helistab::validate_command::markdown(&v);
+                print!("{table}");
+                if let Some(file) = update_table {
+                    if let Err(e) = helistab::validate_command::update_marked_table(&file, &table) {
+                        eprintln!("error: {e}");
+                        return ExitCode::from(e.exit_code() as u8);
+                    }
                 }
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    ExitCode::from(e.exit_code() as u8)
-                }
+                println!("reports in {}", out.display());
+                ExitCode::from(helistab::validate_command::exit_code(&v) as u8)
             }
-        }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(e.exit_code() as u8)
+            }
+        },
         Command::Ros { cases } => match helistab::ros_command::evaluate_file(&cases) {
             Ok(results) => {
                 println!(

@@ -22,6 +22,15 @@ pub struct ScenarioResult {
     /// Why it did not pass: bad input, a run that stopped, or the failing modes.
     pub problems: Vec<String>,
     pub wall_s: f64,
+    /// The first failure each side reports: "mode at t s" (rigid-body model / sim), or null.
+    pub first_analytic: Option<String>,
+    pub first_sim: Option<String>,
+    /// The largest max|ROS_sim − ROS_rigid_body| over the modes that are expected to agree.
+    pub max_ros_diff: Option<f64>,
+    /// Modes whose disagreement is the scenario's expected finding.
+    pub expected_disagreement: Vec<String>,
+    /// Simulated seconds per wall second (recording off, analytic model included).
+    pub real_time_factor: Option<f64>,
 }
 
 #[derive(Debug, Serialize)]
@@ -84,9 +93,35 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                     no_rrd: true,
                     ..RunOptions::default()
                 };
+                let mut first_analytic = None;
+                let mut first_sim = None;
+                let mut max_ros_diff = None;
+                let mut expected_disagreement = Vec::new();
+                let mut real_time_factor = None;
                 let (pass, problems, bad) = match run_scenario(&opts) {
                     Err(e) => (false, vec![e.to_string()], e.exit_code() == 2),
                     Ok(o) => {
+                        let modes = &o.summary.agreement.modes;
+                        let first = |z: &[crate::summary::ZeroCrossingJson], model: &str| {
+                            z.iter()
+                                .filter(|z| z.model == model)
+                                .min_by(|a, b| a.t.total_cmp(&b.t))
+                                .map(|z| format!("{} at {:.3} s", z.mode, z.t))
+                        };
+                        first_analytic = first(&o.summary.analytic.zero_crossings, "rigid_body");
+                        first_sim = first(&o.summary.sim.zero_crossings, "sim");
+                        max_ros_diff = modes
+                            .iter()
+                            .filter(|m| !m.expected_disagreement)
+                            .map(|m| m.ros_max_abs_diff)
+                            .reduce(f64::max);
+                        expected_disagreement = modes
+                            .iter()
+                            .filter(|m| m.expected_disagreement)
+                            .map(|m| m.mode.clone())
+                            .collect();
+                        let simulated = o.summary.steps as f64 * o.summary.dt_s;
+                        real_time_factor = Some(simulated / started.elapsed().as_secs_f64());
                         let mut problems: Vec<String> = o
                             .summary
                             .agreement
@@ -109,6 +144,11 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                     pass,
                     problems,
                     wall_s: started.elapsed().as_secs_f64(),
+                    first_analytic,
+                    first_sim,
+                    max_ros_diff,
+                    expected_disagreement,
+                    real_time_factor,
                 };
                 (result, bad)
             })
@@ -131,20 +171,50 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
 
 /// The markdown table of a validation.
 pub fn markdown(v: &Validation) -> String {
-    let mut s = String::from("| scenario | pass | problems |\n|---|---|---|\n");
+    let mut s = String::from(
+        "| scenario | pass | first zero crossing (rigid body) | first sim onset | max \\|ΔROS\\| | expected disagreement | problems |\n|---|---|---|---|---|---|---|\n",
+    );
+    let dash = || "—".to_string();
     for r in &v.scenarios {
         s.push_str(&format!(
-            "| {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} |\n",
             r.scenario,
             if r.pass { "yes" } else { "**no**" },
+            r.first_analytic.clone().unwrap_or_else(dash),
+            r.first_sim.clone().unwrap_or_else(dash),
+            r.max_ros_diff.map_or_else(dash, |d| format!("{d:.1e}")),
+            if r.expected_disagreement.is_empty() {
+                dash()
+            } else {
+                r.expected_disagreement.join(", ")
+            },
             if r.problems.is_empty() {
-                "—".to_string()
+                dash()
             } else {
                 r.problems.join("; ")
             }
         ));
     }
     s
+}
+
+/// Replaces the text between the `<!-- validation:begin -->` and `<!-- validation:end -->` markers of `file`
+/// (the README's results table) with `table`.
+pub fn update_marked_table(file: &Path, table: &str) -> Result<(), HarnessError> {
+    const BEGIN: &str = "<!-- validation:begin -->";
+    const END: &str = "<!-- validation:end -->";
+    let text = std::fs::read_to_string(file).map_err(|source| HarnessError::Read {
+        file: file.to_path_buf(),
+        source,
+    })?;
+    let (Some(a), Some(b)) = (text.find(BEGIN), text.find(END)) else {
+        return Err(HarnessError::Write {
+            file: file.to_path_buf(),
+            message: format!("no {BEGIN} … {END} markers"),
+        });
+    };
+    let updated = format!("{}{BEGIN}\n{table}{}", &text[..a], &text[b..]);
+    write_atomic(file, updated.as_bytes())
 }
 
 /// Exit code of a validation: 0 all pass, 2 bad input, 1 otherwise.

@@ -265,6 +265,22 @@ pub struct Scenario {
 fn one_line(text: &str, e: &toml::de::Error) -> String {
     let message = e.message().trim().replace('\n', " ");
     let Some(span) = e.span() else { return message };
+    if message.starts_with("missing field") {
+        // The span covers the whole table that lacks the key: name the table, not a line.
+        // The table header at or before the span's line.
+        let start = span.start.min(text.len());
+        let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+        let table = text[..line_end]
+            .lines()
+            .map(str::trim)
+            .filter(|l| l.starts_with('['))
+            .last()
+            .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+        return match table {
+            Some(t) => format!("table [{t}]: {message}"),
+            None => format!("top level: {message}"),
+        };
+    }
     let before = &text[..span.start.min(text.len())];
     let line_no = before.matches('\n').count() + 1;
     let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;

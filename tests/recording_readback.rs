@@ -1,0 +1,76 @@
+//! Reading a recording back: the .rrd holds, for every ROS plot entity, one row per logged step on the `step`
+//! timeline with the same values as timeseries.csv (decoded with rerun's own decoder, so the check is about what a
+//! viewer will load, not about what we meant to send).
+
+use rerun::external::re_log_encoding::Decoder;
+use rerun::log::{Chunk, LogMsg};
+use rerun::Scalars;
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::process::Command;
+
+/// (step → value) of the scalar entity `entity` in the recording at `rrd`.
+fn scalar_series(rrd: &Path, entity: &str) -> BTreeMap<i64, f64> {
+    let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
+    let component = Scalars::descriptor_scalars().component;
+    let mut out = BTreeMap::new();
+    let mut rows = 0usize;
+    for msg in Decoder::<LogMsg>::decode_lazy(file) {
+        let LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") else {
+            continue;
+        };
+        let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
+        if chunk.entity_path().to_string() != format!("/{entity}") {
+            continue;
+        }
+        let Some(steps) = chunk.timelines().get(&"step".into()) else {
+            continue;
+        };
+        let values: Vec<&[f64]> = chunk.iter_slices::<f64>(component).collect();
+        assert_eq!(values.len(), chunk.num_rows());
+        for (step, v) in steps.times_raw().iter().zip(values) {
+            assert_eq!(v.len(), 1, "one scalar per row");
+            out.insert(*step, v[0]);
+            rows += 1;
+        }
+    }
+    assert_eq!(rows, out.len(), "no step logged twice");
+    out
+}
+
+#[test]
+fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = tempfile::tempdir().unwrap();
+    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .args(["run", "scenarios/reference/dynamic_roll.toml", "--out"])
+        .arg(out.path())
+        .current_dir(root)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let csv = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    for (entity, column) in [
+        ("plots/ros_tip_NS/sim", "ros_tip_NS_sim"),
+        ("plots/ros_tip_NS/analytic_rigid_body", "ros_tip_NS_rigid_body"),
+        ("plots/ros_slide_exact/analytic_point_mass", "ros_slide_exact_point_mass"),
+        ("plots/wheel_load/P", "normal_P_n"),
+    ] {
+        let series = scalar_series(&out.path().join("recording.rrd"), entity);
+        assert_eq!(series.len(), rows.len(), "{entity}: one row per step");
+        let (i_step, i_val) = (col("step"), col(column));
+        for r in &rows {
+            let step: i64 = r[i_step].parse().unwrap();
+            let logged = series[&step];
+            match r[i_val] {
+                // An undefined ROS is an empty CSV cell and a NaN (a gap) in the plot.
+                "" => assert!(logged.is_nan(), "{entity} step {step}: {logged}"),
+                v => assert_eq!(logged, v.parse::<f64>().unwrap(), "{entity} step {step}"),
+            }
+        }
+    }
+}

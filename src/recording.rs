@@ -37,6 +37,9 @@ fn quat(q: &UnitQuaternion<f64>) -> Quaternion {
     Quaternion::from_xyzw([c.x as f32, c.y as f32, c.z as f32, c.w as f32])
 }
 
+/// Rate of the 3D scene in the recording, Hz (the plots have every step).
+pub const SCENE_HZ: f64 = 60.0;
+
 fn nanos(t: f64) -> i64 {
     (t * 1e9).round() as i64
 }
@@ -124,6 +127,16 @@ fn log_all(
             TimeColumn::new_sequence("step", steps.iter().copied()),
         ]
     };
+    // The 3D scene at ≤ SCENE_HZ (a viewer shows no more; at 960 Hz every step would make the recording four times
+    // larger and its writing a quarter of the run); the plots below keep every step.
+    let every = ((1.0 / scenario.solver.dt) / SCENE_HZ).round().max(1.0) as usize;
+    let scene: Vec<&crate::runner::Sample> = samples.iter().step_by(every).collect();
+    let scene_times = || {
+        [
+            TimeColumn::new_duration_nanos("sim_time", scene.iter().map(|s| nanos(s.sim.t))),
+            TimeColumn::new_sequence("step", scene.iter().map(|s| s.sim.step as i64)),
+        ]
+    };
     let pose_columns = |isos: Vec<Isometry3<f64>>| {
         Transform3D::update_fields()
             .with_many_translation(
@@ -136,19 +149,31 @@ fn log_all(
     };
     rec.send_columns(
         "world/deck",
-        times(),
-        pose_columns(samples.iter().map(|s| s.sim.iso_world_deck).collect())?,
+        scene_times(),
+        pose_columns(
+            scene
+                .iter()
+                .copied()
+                .map(|s| s.sim.iso_world_deck)
+                .collect(),
+        )?,
     )?;
     rec.send_columns(
         "world/helicopter",
-        times(),
-        pose_columns(samples.iter().map(|s| s.sim.iso_world_body).collect())?,
+        scene_times(),
+        pose_columns(
+            scene
+                .iter()
+                .copied()
+                .map(|s| s.sim.iso_world_body)
+                .collect(),
+        )?,
     )?;
 
     // Wheel reactions (normal + friction) as world-frame arrows from the contact points.
-    let mut origins = Vec::with_capacity(3 * samples.len());
-    let mut vectors = Vec::with_capacity(3 * samples.len());
-    for s in samples {
+    let mut origins = Vec::with_capacity(3 * scene.len());
+    let mut vectors = Vec::with_capacity(3 * scene.len());
+    for s in scene.iter().copied() {
         let q = s.sim.iso_world_deck.rotation;
         for w in &s.sim.wheels {
             let p_world = s.sim.iso_world_deck * Point3::from(w.p_contact_deck);
@@ -159,17 +184,17 @@ fn log_all(
     }
     rec.send_columns(
         "world/reactions",
-        times(),
+        scene_times(),
         Arrows3D::from_vectors(vectors)
             .with_origins(origins)
-            .columns(std::iter::repeat_n(3usize, samples.len()))?,
+            .columns(std::iter::repeat_n(3usize, scene.len()))?,
     )?;
 
     // Friction alone (10 × the scale: it is small beside the normal forces), and the aerodynamic forces at their
     // points (drag, lift, tail rotor, control), world frame.
-    let mut f_origins = Vec::with_capacity(3 * samples.len());
-    let mut f_vectors = Vec::with_capacity(3 * samples.len());
-    for s in samples {
+    let mut f_origins = Vec::with_capacity(3 * scene.len());
+    let mut f_vectors = Vec::with_capacity(3 * scene.len());
+    for s in scene.iter().copied() {
         let q = s.sim.iso_world_deck.rotation;
         for w in &s.sim.wheels {
             f_origins.push(f32x3(
@@ -180,21 +205,21 @@ fn log_all(
     }
     rec.send_columns(
         "world/friction",
-        times(),
+        scene_times(),
         Arrows3D::from_vectors(f_vectors)
             .with_origins(f_origins)
-            .columns(std::iter::repeat_n(3usize, samples.len()))?,
+            .columns(std::iter::repeat_n(3usize, scene.len()))?,
     )?;
-    if samples.iter().any(|s| {
+    if scene.iter().copied().any(|s| {
         s.aero_world
             .iter()
             .any(|f| f.force_world != Vector3::zeros())
     }) {
-        let origins: Vec<[f32; 3]> = samples
+        let origins: Vec<[f32; 3]> = scene
             .iter()
             .flat_map(|s| s.aero_world.iter().map(|f| f32x3(&f.p_world)))
             .collect();
-        let vectors: Vec<[f32; 3]> = samples
+        let vectors: Vec<[f32; 3]> = scene
             .iter()
             .flat_map(|s| {
                 s.aero_world
@@ -210,16 +235,16 @@ fn log_all(
         )?;
         rec.send_columns(
             "world/aero/forces",
-            times(),
+            scene_times(),
             Arrows3D::from_vectors(vectors)
                 .with_origins(origins)
-                .columns(std::iter::repeat_n(4usize, samples.len()))?,
+                .columns(std::iter::repeat_n(4usize, scene.len()))?,
         )?;
     }
     // The exact sliding analysis's critical instantaneous centre (rigid-body model), on the deck; none for a
     // translation.
     let iso_deck_body = scenario.placement.iso_deck_body();
-    let centres: Vec<Option<[f32; 3]>> = samples
+    let centres: Vec<Option<[f32; 3]>> = scene
         .iter()
         .map(|s| {
             s.analytic.ros[Fidelity::RigidBody as usize]
@@ -233,7 +258,7 @@ fn log_all(
     )?;
     rec.send_columns(
         "world/deck/critical_centre",
-        times(),
+        scene_times(),
         Points3D::new(centres.iter().flatten().copied().collect::<Vec<_>>())
             .columns(centres.iter().map(|c| usize::from(c.is_some())))?,
     )?;

@@ -62,15 +62,27 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
         .out_dir
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
-    summary::write_json(&summary, &out_dir.join("summary.json"))?;
-    timeseries::write_csv(&run, &out_dir.join("timeseries.csv"))?;
-    if !opts.no_rrd {
-        let rrd = opts
-            .rrd
+    // The recording is encoded while the summary and the time series are written (two threads): what a user waits
+    // for is the longer of the two, not their sum.
+    let rrd = (!opts.no_rrd).then(|| {
+        opts.rrd
             .clone()
-            .unwrap_or_else(|| out_dir.join("recording.rrd"));
-        recording::write(&rrd, &scenario, &model, &run, &comparison)?;
-    }
+            .unwrap_or_else(|| out_dir.join("recording.rrd"))
+    });
+    std::thread::scope(|scope| -> Result<(), HarnessError> {
+        let recording = rrd
+            .as_ref()
+            .map(|rrd| scope.spawn(|| recording::write(rrd, &scenario, &model, &run, &comparison)));
+        summary::write_json(&summary, &out_dir.join("summary.json"))?;
+        timeseries::write_csv(&run, &out_dir.join("timeseries.csv"))?;
+        if let Some(handle) = recording {
+            handle.join().map_err(|_| HarnessError::Write {
+                file: rrd.clone().unwrap_or_default(),
+                message: "the recording thread panicked".into(),
+            })??;
+        }
+        Ok(())
+    })?;
     Ok(RunOutcome {
         summary,
         comparison,

@@ -56,8 +56,14 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
     for (entity, column) in [
         ("plots/ros_tip_NS/sim", "ros_tip_NS_sim"),
-        ("plots/ros_tip_NS/analytic_rigid_body", "ros_tip_NS_rigid_body"),
-        ("plots/ros_slide_exact/analytic_point_mass", "ros_slide_exact_point_mass"),
+        (
+            "plots/ros_tip_NS/analytic_rigid_body",
+            "ros_tip_NS_rigid_body",
+        ),
+        (
+            "plots/ros_slide_exact/analytic_point_mass",
+            "ros_slide_exact_point_mass",
+        ),
         ("plots/wheel_load/P", "normal_P_n"),
     ] {
         let series = scalar_series(&out.path().join("recording.rrd"), entity);

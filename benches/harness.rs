@@ -1,0 +1,31 @@
+//! The whole lockstep — scene step, force models at the helicopter's state, the analytic model (both fidelities,
+//! five modes), the sim-derived ROS and the onset detectors — per harness step, on shipped scenarios (recording and
+//! files off). Run `cargo bench -p helistab --bench harness`. The real-time factor is 1 / (time per step × step
+//! rate): e.g. 10 µs per step at 960 Hz is 104× real time.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use helistab::{run_command::helicopter_of, runner, scenario};
+use std::path::Path;
+
+fn harness(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut group = c.benchmark_group("harness");
+    group.sample_size(10);
+    for (name, file, seconds) in [
+        ("dynamic_roll_960hz_x1", "scenarios/reference/dynamic_roll.toml", 1.0),
+        ("tilt_ramp_tip_240hz_x4", "scenarios/reference/tilt_ramp_tip.toml", 4.0),
+        ("beam_wind_mpog_240hz_x4", "scenarios/reference/beam_wind_ramp.toml", 4.0),
+        ("sea_state_240hz_x4", "scenarios/reference/sea_state.toml", 4.0),
+    ] {
+        let mut sc = scenario::load(&root.join(file)).expect("scenario loads");
+        sc.duration_s = seconds;
+        let model = helicopter_of(&sc).expect("model loads");
+        let steps = (seconds / sc.solver.dt).round() as u64;
+        group.throughput(Throughput::Elements(steps));
+        group.bench_function(name, |b| b.iter(|| runner::run(&sc, &model)));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, harness);
+criterion_main!(benches);

@@ -12,10 +12,26 @@ fn harness(c: &mut Criterion) {
     let mut group = c.benchmark_group("harness");
     group.sample_size(10);
     for (name, file, seconds) in [
-        ("dynamic_roll_960hz_x1", "scenarios/reference/dynamic_roll.toml", 1.0),
-        ("tilt_ramp_tip_240hz_x4", "scenarios/reference/tilt_ramp_tip.toml", 4.0),
-        ("beam_wind_mpog_240hz_x4", "scenarios/reference/beam_wind_ramp.toml", 4.0),
-        ("sea_state_240hz_x4", "scenarios/reference/sea_state.toml", 4.0),
+        (
+            "dynamic_roll_960hz_x1",
+            "scenarios/reference/dynamic_roll.toml",
+            1.0,
+        ),
+        (
+            "tilt_ramp_tip_240hz_x4",
+            "scenarios/reference/tilt_ramp_tip.toml",
+            4.0,
+        ),
+        (
+            "beam_wind_mpog_240hz_x4",
+            "scenarios/reference/beam_wind_ramp.toml",
+            4.0,
+        ),
+        (
+            "sea_state_240hz_x4",
+            "scenarios/reference/sea_state.toml",
+            4.0,
+        ),
     ] {
         let mut sc = scenario::load(&root.join(file)).expect("scenario loads");
         sc.duration_s = seconds;

@@ -8,6 +8,7 @@
 //!
 //! The binary (`src/main.rs`) only parses arguments and calls [`cli`]-level functions here.
 
+pub mod calibration;
 pub mod comparison;
 pub mod environment;
 pub mod error;

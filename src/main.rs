@@ -48,6 +48,16 @@ enum Command {
         #[arg(long)]
         update_table: Option<PathBuf>,
     },
+    /// CGX, CGY, CGZ and mass from a weighing with a deliberate roll (section 5.5); prints JSON.
+    Cgz {
+        /// Weighing file (TOML).
+        weighing: PathBuf,
+    },
+    /// The MPOG lift from collective pitch in hover at several weights (section 5.2); prints JSON.
+    MpogLift {
+        /// Hover file (TOML).
+        hover: PathBuf,
+    },
     /// Evaluate load states with the analytic model: a JSON array of cases in, a JSON array of results out.
     Ros {
         /// Cases file (JSON); `-` reads stdin.
@@ -82,6 +92,10 @@ fn main() -> ExitCode {
                 ExitCode::from(e.exit_code() as u8)
             }
         },
+        Command::Cgz { weighing } => print_json(helistab::calibration::cgz::from_file(&weighing)),
+        Command::MpogLift { hover } => {
+            print_json(helistab::calibration::mpog_lift::from_file(&hover))
+        }
         Command::Ros { cases } => match helistab::ros_command::evaluate_file(&cases) {
             Ok(results) => {
                 println!(
@@ -132,6 +146,20 @@ fn main() -> ExitCode {
                     ExitCode::from(e.exit_code() as u8)
                 }
             }
+        }
+    }
+}
+
+/// Prints a result as JSON (exit 0) or its error on one line (its exit code).
+fn print_json<T: serde::Serialize>(r: Result<T, helistab::error::HarnessError>) -> ExitCode {
+    match r {
+        Ok(v) => {
+            println!("{}", serde_json::to_string_pretty(&v).expect("serialises"));
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code() as u8)
         }
     }
 }

@@ -262,7 +262,7 @@ pub struct Scenario {
 
 /// The toml error as one line: `line L, column C: key `K`: message`. The key is the dotted path of the table
 /// and the key on the offending line (the parser's span points at it).
-fn one_line(text: &str, e: &toml::de::Error) -> String {
+pub(crate) fn one_line(text: &str, e: &toml::de::Error) -> String {
     let message = e.message().trim().replace('\n', " ");
     let Some(span) = e.span() else { return message };
     if message.starts_with("missing field") {

@@ -322,7 +322,38 @@ fn log_all(
         .columns_of_unit_batches()?,
     )?;
 
-    // Events.
+    // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
+    if samples.iter().any(|s| s.air.is_some()) {
+        for (path, name, f) in [
+            ("plots/wind_speed", "relative wind, m/s", (|a: &crate::runner::AirSample| a.speed) as fn(&_) -> f64),
+            ("plots/wind_beta", "relative wind from the nose, °", |a| a.beta.to_degrees()),
+            ("plots/lift", "main-rotor lift, N", |a| a.lift),
+        ] {
+            rec.log_static(path, &SeriesLines::new().with_names([name]))?;
+            let values: Vec<f64> = samples
+                .iter()
+                .map(|s| s.air.as_ref().map_or(f64::NAN, f))
+                .collect();
+            rec.send_columns(path, times(), Scalars::new(values).columns_of_unit_batches()?)?;
+        }
+    }
+
+    // Events: text log entries, and a marker in the 3D view at the wheel of each simulated onset (deck frame).
+    for o in &cmp.onsets {
+        let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) else {
+            continue;
+        };
+        let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
+        rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(o.event.t)));
+        rec.set_time_sequence("step", o.event.step as i64);
+        rec.log(
+            format!("world/deck/onsets/{}_{}", o.event.kind.name(), o.event.wheel.name()),
+            &Points3D::new([f32x3(&p)])
+                .with_radii([0.25f32])
+                .with_colors([rerun::Color::from_rgb(230, 40, 40)])
+                .with_labels([format!("{} {}", o.event.kind.name(), o.event.wheel.name())]),
+        )?;
+    }
     for z in &cmp.zero_crossings {
         rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(z.t)));
         rec.set_time_sequence("step", (z.t / scenario.solver.dt).ceil() as i64);

@@ -325,8 +325,14 @@ fn log_all(
     // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
     if samples.iter().any(|s| s.air.is_some()) {
         for (path, name, f) in [
-            ("plots/wind_speed", "relative wind, m/s", (|a: &crate::runner::AirSample| a.speed) as fn(&_) -> f64),
-            ("plots/wind_beta", "relative wind from the nose, °", |a| a.beta.to_degrees()),
+            (
+                "plots/wind_speed",
+                "relative wind, m/s",
+                (|a: &crate::runner::AirSample| a.speed) as fn(&_) -> f64,
+            ),
+            ("plots/wind_beta", "relative wind from the nose, °", |a| {
+                a.beta.to_degrees()
+            }),
             ("plots/lift", "main-rotor lift, N", |a| a.lift),
         ] {
             rec.log_static(path, &SeriesLines::new().with_names([name]))?;
@@ -334,7 +340,11 @@ fn log_all(
                 .iter()
                 .map(|s| s.air.as_ref().map_or(f64::NAN, f))
                 .collect();
-            rec.send_columns(path, times(), Scalars::new(values).columns_of_unit_batches()?)?;
+            rec.send_columns(
+                path,
+                times(),
+                Scalars::new(values).columns_of_unit_batches()?,
+            )?;
         }
     }
 
@@ -347,7 +357,11 @@ fn log_all(
         rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(o.event.t)));
         rec.set_time_sequence("step", o.event.step as i64);
         rec.log(
-            format!("world/deck/onsets/{}_{}", o.event.kind.name(), o.event.wheel.name()),
+            format!(
+                "world/deck/onsets/{}_{}",
+                o.event.kind.name(),
+                o.event.wheel.name()
+            ),
             &Points3D::new([f32x3(&p)])
                 .with_radii([0.25f32])
                 .with_colors([rerun::Color::from_rgb(230, 40, 40)])

@@ -5,6 +5,16 @@
 use approx::assert_relative_eq;
 use helistab_models::csv_table::{parse_table, write_table};
 use helistab_models::deck_motion::mru_replay::{load_mru_csv, MRU_COLUMNS};
+
+const MRU_DISPLACEMENT_COLUMNS: [&str; 7] = [
+    "time_s",
+    "roll_deg",
+    "pitch_deg",
+    "yaw_deg",
+    "surge_m",
+    "sway_m",
+    "heave_m",
+];
 use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
 use helistab_models::forces::lift_fluctuation::LiftFluctuation;
 use helistab_models::signal::{
@@ -235,7 +245,12 @@ fn mru_csv_round_trip_reproduces_the_motion_and_differentiates_consistently() {
     let path = dir.path().join("mru.csv");
     let truth = busy_vessel();
     let times: Vec<f64> = (0..=1200).map(|i| 100.0 + 0.05 * i as f64).collect(); // 20 Hz for 60 s
-    write_table(&path, &MRU_COLUMNS, &mru_columns(&truth, &times)).unwrap();
+    write_table(
+        &path,
+        &MRU_DISPLACEMENT_COLUMNS,
+        &mru_columns(&truth, &times),
+    )
+    .unwrap();
     let record = load_mru_csv(&path).unwrap();
     assert_relative_eq!(record.duration_s, 60.0, epsilon = 1e-9);
     let replay = VesselMotion {
@@ -261,6 +276,97 @@ fn mru_csv_round_trip_reproduces_the_motion_and_differentiates_consistently() {
     // And the replay's own rates are the exact derivatives of its pose.
     let times: Vec<f64> = (0..30).map(|i| 1.0 + 1.9 * i as f64).collect();
     check_against_finite_differences(&replay, &times, 1e-6);
+}
+
+#[test]
+fn mru_csv_with_accelerations_is_integrated_to_the_same_motion() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mru_acc.csv");
+    let truth = busy_vessel();
+    let times: Vec<f64> = (0..=2400).map(|i| 0.05 * i as f64).collect(); // 20 Hz for 120 s
+    let mut cols = vec![
+        times.clone(),
+        vec![],
+        vec![],
+        vec![],
+        vec![],
+        vec![],
+        vec![],
+    ];
+    for &t in &times {
+        let [surge, sway, heave, roll, pitch, yaw] = truth.dof.at(t);
+        for (k, v) in [
+            roll.value.to_degrees(),
+            pitch.value.to_degrees(),
+            yaw.value.to_degrees(),
+            surge.accel,
+            sway.accel,
+            heave.accel,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            cols[k + 1].push(v);
+        }
+    }
+    let names = [
+        "time_s",
+        "roll_deg",
+        "pitch_deg",
+        "yaw_deg",
+        "surge_acc_m_s2",
+        "sway_acc_m_s2",
+        "heave_acc_m_s2",
+    ];
+    write_table(&path, &names, &cols).unwrap();
+    let record = load_mru_csv(&path).unwrap();
+    let replay = VesselMotion {
+        p_centre_deck: truth.p_centre_deck,
+        dof: Box::new(record.dof),
+        jumps: vec![],
+    };
+    // The replayed accelerations are the recorded ones (away from the natural ends), within 1 %.
+    let mut worst: f64 = 0.0;
+    for i in 0..100 {
+        let t = 10.0 + i as f64;
+        let (a, b) = (replay.dof.at(t), truth.dof.at(t));
+        for d in 0..3 {
+            worst = worst.max((a[d].accel - b[d].accel).abs() / (b[d].accel.abs() + 0.1));
+        }
+    }
+    assert!(worst < 0.01, "worst relative acceleration error {worst}");
+    // The displacement is the truth's up to a straight line (unknown initial velocity and position), removed from both.
+    let detrend = |x: &[f64]| {
+        let n = x.len() as f64;
+        let (mt, mx) = (times.iter().sum::<f64>() / n, x.iter().sum::<f64>() / n);
+        let stt: f64 = times.iter().map(|t| (t - mt).powi(2)).sum();
+        let b = times
+            .iter()
+            .zip(x)
+            .map(|(t, v)| (t - mt) * (v - mx))
+            .sum::<f64>()
+            / stt;
+        times
+            .iter()
+            .zip(x)
+            .map(|(t, v)| v - mx - b * (t - mt))
+            .collect::<Vec<f64>>()
+    };
+    for d in 0..3 {
+        let truth_x: Vec<f64> = times.iter().map(|&t| truth.dof.at(t)[d].value).collect();
+        let replay_x: Vec<f64> = times.iter().map(|&t| replay.dof.at(t)[d].value).collect();
+        let (a, b) = (detrend(&truth_x), detrend(&replay_x));
+        let err = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 0.02, "DOF {d}: displacement error {err} m");
+    }
+    // Neither a displacement nor an acceleration for heave: the error names the column pair.
+    std::fs::write(&path, "time_s,roll_deg,pitch_deg,yaw_deg,surge_m,sway_m\n0,0,0,0,0,0\n1,0,0,0,0,0\n2,0,0,0,0,0\n3,0,0,0,0,0\n").unwrap();
+    let e = load_mru_csv(&path).unwrap_err().to_string();
+    assert!(e.contains("heave_m") && e.contains("heave_acc_m_s2"), "{e}");
 }
 
 fn csv_error(text: &str) -> String {

@@ -21,6 +21,7 @@ pub mod runner;
 pub mod scenario;
 pub mod summary;
 pub mod timeseries;
+pub mod trial;
 pub mod validate_command;
 
 pub use error::HarnessError;

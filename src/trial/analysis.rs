@@ -1,0 +1,159 @@
+//! The analyses of a trial, on samples already aligned to one clock.
+//!
+//! - **ROS_exp** per tipping axis from the measured loads: Eq. (16) and its P–S analogue,
+//!   ROS = F_RC·d_C / (m·a_z·d_G), with the modelled a_z (as the paper did); read through a 1 s
+//!   [`moving_average`], since the nose-wheel load cell's noise alone moves ROS_PS by noise/(m·a_z·d_G/d_N).
+//! - **FGZ_mod = m·a_z** (the effective weight from the deck motion) against **FZT_exp = Σ F_R**; over the
+//!   rotors-stationary intervals the mass that reconciles them in least squares, m̂ = Σ FZT·a_z / Σ a_z², with its
+//!   standard error from the residuals (section 7.1.2 adjusted it by hand).
+//! - **LIFT_exp = FGZ_mod − FZT_exp = m̂·a_z − Σ F_R** over the MPOG intervals (the lift unloads the wheels) (section 7.1.3, Fig. 9): its mean and fluctuation. It is
+//!   the deck-normal component of the lift, which for a mast tilted by γ is L·cos γ (to 0.4 % at 5°).
+//! - The **updraft angle θ_u** that makes the Eq. (14) lift at the mean wind equal the mean LIFT_exp (Fig. 10), by
+//!   bisection on the type's lift model.
+
+use helistab_analytic::reactions::Reactions;
+use helistab_analytic::tipping::ros_from_reactions;
+use helistab_analytic::{Geometry, TipAxis};
+use helistab_models::aero::AeroModel;
+use helistab_models::forces::disc_incidence::disc_angle_of_attack;
+use helistab_models::forces::relative_wind::RelativeWind;
+use nalgebra::Vector3;
+use serde::Serialize;
+
+/// One aligned instant of a trial.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrialSample {
+    pub t: f64,
+    /// Measured vertical wheel loads N, P, S, N.
+    pub loads: [f64; 3],
+    /// Modelled deck-normal specific force at the CoG (from the MRU), m/s².
+    pub a_z: f64,
+    /// Rotors at MPOG during this sample.
+    pub mpog: bool,
+}
+
+impl TrialSample {
+    /// FZT_exp, N.
+    pub fn total_load(&self) -> f64 {
+        self.loads.iter().sum()
+    }
+}
+
+/// The least-squares mass.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MassFit {
+    pub mass_kg: f64,
+    /// Standard error, kg.
+    pub std_error_kg: f64,
+    /// RMS of FZT_exp − m̂·a_z, N.
+    pub residual_rms_n: f64,
+    pub samples: usize,
+}
+
+/// Fits m in FZT = m·a_z over the rotors-stationary samples; `None` without at least two of them.
+pub fn fit_mass(samples: &[TrialSample]) -> Option<MassFit> {
+    let still: Vec<&TrialSample> = samples.iter().filter(|s| !s.mpog).collect();
+    if still.len() < 2 {
+        return None;
+    }
+    let saa: f64 = still.iter().map(|s| s.a_z * s.a_z).sum();
+    let sfa: f64 = still.iter().map(|s| s.total_load() * s.a_z).sum();
+    let m = sfa / saa;
+    let rss: f64 = still
+        .iter()
+        .map(|s| (s.total_load() - m * s.a_z).powi(2))
+        .sum();
+    let n = still.len() as f64;
+    Some(MassFit {
+        mass_kg: m,
+        std_error_kg: (rss / (n - 1.0) / saa).sqrt(),
+        residual_rms_n: (rss / n).sqrt(),
+        samples: still.len(),
+    })
+}
+
+/// Statistics of the inferred lift over the MPOG samples.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LiftStats {
+    pub mean_n: f64,
+    pub std_n: f64,
+    pub min_n: f64,
+    pub max_n: f64,
+    /// ±2σ as a fraction of the mean (the paper's "±20 %").
+    pub fluctuation_2sigma: f64,
+    pub samples: usize,
+}
+
+/// LIFT_exp = m·a_z − FZT_exp at each MPOG sample: (t, lift N).
+pub fn inferred_lift(samples: &[TrialSample], mass: f64) -> Vec<(f64, f64)> {
+    samples
+        .iter()
+        .filter(|s| s.mpog)
+        .map(|s| (s.t, mass * s.a_z - s.total_load()))
+        .collect()
+}
+
+pub fn lift_stats(lift: &[(f64, f64)]) -> Option<LiftStats> {
+    if lift.len() < 2 {
+        return None;
+    }
+    let n = lift.len() as f64;
+    let mean = lift.iter().map(|l| l.1).sum::<f64>() / n;
+    let std = (lift.iter().map(|l| (l.1 - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    Some(LiftStats {
+        mean_n: mean,
+        std_n: std,
+        min_n: lift.iter().map(|l| l.1).fold(f64::INFINITY, f64::min),
+        max_n: lift.iter().map(|l| l.1).fold(f64::NEG_INFINITY, f64::max),
+        fluctuation_2sigma: 2.0 * std / mean,
+        samples: lift.len(),
+    })
+}
+
+/// ROS_exp of the three tipping axes (NS, NP, PS) from measured loads (Eq. 16).
+pub fn ros_exp(geometry: &Geometry, loads: [f64; 3], mass: f64, a_z: f64) -> [Option<f64>; 3] {
+    let r = Reactions { f_r: loads };
+    TipAxis::ALL.map(|axis| ros_from_reactions(geometry, &r, mass, a_z, axis).ok())
+}
+
+/// The updraft angle θ_u (rad) for which the type's Eq. (14) lift, at the mean horizontal wind `u` (m/s) from the
+/// relative direction `beta` (rad), equals `lift_n` along the mast (the deck-normal lift divided by the mast's
+/// cos γ). Bisection on [−30°, 30°]; `None` when no angle there gives that lift.
+pub fn updraft_for_lift(aero: &AeroModel, u: f64, beta: f64, lift_normal_n: f64) -> Option<f64> {
+    let cos_gamma = aero.n_mast_body.z;
+    let target = lift_normal_n / cos_gamma;
+    let lift_at = |theta_u: f64| {
+        let h = RelativeWind::v_air_body_of(u, beta);
+        let wind = RelativeWind::from_body(Vector3::new(h.x, h.y, u * theta_u.tan()));
+        aero.lift
+            .lift(u, disc_angle_of_attack(&wind, &aero.n_mast_body))
+            - target
+    };
+    let (mut lo, mut hi) = (-30f64.to_radians(), 30f64.to_radians());
+    let (flo, fhi) = (lift_at(lo), lift_at(hi));
+    if flo * fhi > 0.0 {
+        return None;
+    }
+    let increasing = fhi > flo;
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if (lift_at(mid) > 0.0) == increasing {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+/// Centred moving average over `n` samples (odd n; shorter windows at the ends): how trial ROS traces are read
+/// (a load cell's noise on one sample is not a change of stability).
+pub fn moving_average(values: &[f64], n: usize) -> Vec<f64> {
+    let half = n / 2;
+    (0..values.len())
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(values.len()));
+            values[a..b].iter().sum::<f64>() / (b - a) as f64
+        })
+        .collect()
+}

@@ -1,0 +1,9 @@
+//! Trial-data analysis (sections 6 and 7.1): what the paper's authors did by hand with the Foinaven records —
+//! ROS from measured wheel loads, the effective weight against the sum of the loads, the mass that reconciles
+//! them, the main-rotor lift inferred over MPOG intervals and the updraft angle that makes Eq. (14) match it.
+//!
+//! [`analysis`] holds the computations on aligned samples; [`resample`] the explicit alignment of channels on
+//! different clocks. The `helistab trial` command (files, plots) is not built yet.
+
+pub mod analysis;
+pub mod resample;

@@ -37,8 +37,10 @@ fn quat(q: &UnitQuaternion<f64>) -> Quaternion {
     Quaternion::from_xyzw([c.x as f32, c.y as f32, c.z as f32, c.w as f32])
 }
 
-/// Rate of the 3D scene in the recording, Hz (the plots have every step).
+/// Rate of the 3D scene in the recording, Hz.
 pub const SCENE_HZ: f64 = 60.0;
+/// Highest rate of the plots in the recording, Hz.
+pub const PLOT_HZ: f64 = 240.0;
 
 fn nanos(t: f64) -> i64 {
     (t * 1e9).round() as i64
@@ -119,8 +121,11 @@ fn log_all(
     if samples.is_empty() {
         return Ok(());
     }
-    let t_ns: Vec<i64> = samples.iter().map(|s| nanos(s.sim.t)).collect();
-    let steps: Vec<i64> = samples.iter().map(|s| s.sim.step as i64).collect();
+    // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
+    let plot_every = ((1.0 / scenario.solver.dt) / PLOT_HZ).round().max(1.0) as usize;
+    let plotted: Vec<&crate::runner::Sample> = samples.iter().step_by(plot_every).collect();
+    let t_ns: Vec<i64> = plotted.iter().map(|s| nanos(s.sim.t)).collect();
+    let steps: Vec<i64> = plotted.iter().map(|s| s.sim.step as i64).collect();
     let times = || {
         [
             TimeColumn::new_duration_nanos("sim_time", t_ns.iter().copied()),
@@ -291,7 +296,11 @@ fn log_all(
                 &SeriesLines::new().with_names([name]).with_colors([color]),
             )?;
             // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
-            let values: Vec<f64> = samples.iter().map(|s| f(s).unwrap_or(f64::NAN)).collect();
+            let values: Vec<f64> = plotted
+                .iter()
+                .copied()
+                .map(|s| f(s).unwrap_or(f64::NAN))
+                .collect();
             rec.send_columns(
                 path.as_str(),
                 times(),
@@ -302,7 +311,11 @@ fn log_all(
     for (i, name) in ["N", "P", "S"].iter().enumerate() {
         let path = format!("plots/wheel_load/{name}");
         rec.log_static(path.as_str(), &SeriesLines::new().with_names([*name]))?;
-        let values: Vec<f64> = samples.iter().map(|s| s.sim.wheels[i].normal).collect();
+        let values: Vec<f64> = plotted
+            .iter()
+            .copied()
+            .map(|s| s.sim.wheels[i].normal)
+            .collect();
         rec.send_columns(
             path.as_str(),
             times(),
@@ -314,8 +327,9 @@ fn log_all(
         "plots/mms",
         times(),
         Scalars::new(
-            samples
+            plotted
                 .iter()
+                .copied()
                 .map(|s| s.analytic.severity.mms)
                 .collect::<Vec<_>>(),
         )
@@ -323,7 +337,7 @@ fn log_all(
     )?;
 
     // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
-    if samples.iter().any(|s| s.air.is_some()) {
+    if plotted.iter().copied().any(|s| s.air.is_some()) {
         for (path, name, f) in [
             (
                 "plots/wind_speed",
@@ -336,8 +350,9 @@ fn log_all(
             ("plots/lift", "main-rotor lift, N", |a| a.lift),
         ] {
             rec.log_static(path, &SeriesLines::new().with_names([name]))?;
-            let values: Vec<f64> = samples
+            let values: Vec<f64> = plotted
                 .iter()
+                .copied()
                 .map(|s| s.air.as_ref().map_or(f64::NAN, f))
                 .collect();
             rec.send_columns(

@@ -1,6 +1,7 @@
 //! Reading a recording back: the .rrd holds, for every ROS plot entity, one row per logged step on the `step`
-//! timeline with the same values as timeseries.csv (decoded with rerun's own decoder, so the check is about what a
-//! viewer will load, not about what we meant to send).
+//! timeline — every 4th step of this 960 Hz scenario (plots at ≤ 240 Hz) — with the same values as
+//! timeseries.csv (decoded with rerun's own decoder, so the check is about what a viewer will load, not about what
+//! we meant to send).
 
 use rerun::external::re_log_encoding::Decoder;
 use rerun::log::{Chunk, LogMsg};
@@ -67,11 +68,23 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
         ("plots/wheel_load/P", "normal_P_n"),
     ] {
         let series = scalar_series(&out.path().join("recording.rrd"), entity);
-        assert_eq!(series.len(), rows.len(), "{entity}: one row per step");
         let (i_step, i_val) = (col("step"), col(column));
+        // Steps 1, 5, 9, …: every 4th (960 Hz plotted at 240 Hz).
+        let expected: Vec<i64> = rows
+            .iter()
+            .map(|r| r[i_step].parse::<i64>().unwrap())
+            .filter(|k| (k - 1) % 4 == 0)
+            .collect();
+        assert_eq!(
+            series.keys().copied().collect::<Vec<_>>(),
+            expected,
+            "{entity}: one row per logged step"
+        );
         for r in &rows {
             let step: i64 = r[i_step].parse().unwrap();
-            let logged = series[&step];
+            let Some(&logged) = series.get(&step) else {
+                continue;
+            };
             match r[i_val] {
                 // An undefined ROS is an empty CSV cell and a NaN (a gap) in the plot.
                 "" => assert!(logged.is_nan(), "{entity} step {step}: {logged}"),

@@ -48,6 +48,14 @@ enum Command {
         #[arg(long)]
         update_table: Option<PathBuf>,
     },
+    /// Analyse a field trial's records (section 7.1): ROS_exp, mass, MPOG lift, updraft; prints JSON.
+    Trial {
+        /// Trial file (TOML).
+        trial: PathBuf,
+        /// Output folder (default: out/<trial name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// CGX, CGY, CGZ and mass from a weighing with a deliberate roll (section 5.5); prints JSON.
     Cgz {
         /// Weighing file (TOML).
@@ -92,6 +100,9 @@ fn main() -> ExitCode {
                 ExitCode::from(e.exit_code() as u8)
             }
         },
+        Command::Trial { trial, out } => {
+            print_json(helistab::trial::command::run_trial(&trial, out))
+        }
         Command::Cgz { weighing } => print_json(helistab::calibration::cgz::from_file(&weighing)),
         Command::MpogLift { hover } => {
             print_json(helistab::calibration::mpog_lift::from_file(&hover))

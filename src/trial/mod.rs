@@ -3,7 +3,8 @@
 //! them, the main-rotor lift inferred over MPOG intervals and the updraft angle that makes Eq. (14) match it.
 //!
 //! [`analysis`] holds the computations on aligned samples; [`resample`] the explicit alignment of channels on
-//! different clocks. The `helistab trial` command (files, plots) is not built yet.
+//! different clocks; [`command`] the `helistab trial` command (files in, summary and CSV out).
 
 pub mod analysis;
+pub mod command;
 pub mod resample;

@@ -1,0 +1,306 @@
+//! `helistab trial TRIAL.toml [--out DIR]`: a field trial's records through the analyses of [`super::analysis`].
+//!
+//! ## The trial file
+//! | key | meaning |
+//! |---|---|
+//! | `helicopter`, `helicopter_params` | the type (URDF and parameters file), relative to the trial file |
+//! | `[placement] heading_deg` | nose relative to the bow, > 0 to starboard (default 0) |
+//! | `[loads] file` | CSV `time_s, load_N_n, load_P_n, load_S_n`: vertical wheel loads, N. Its clock is the reference |
+//! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s`: specific force at the MRU and angular rates, deck axes; the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
+//! | `[anemometer] file`, `time_offset_s` | CSV `time_s, speed_m_s, from_deg, w_m_s`: horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up) |
+//! | `[[mpog]] start_s, end_s` | intervals (loads' clock) with the rotors at MPOG; stationary elsewhere |
+//!
+//! ## Alignment (explicit)
+//! Each channel's times are shifted by its offset; only the span all three cover is analysed (an error if they do
+//! not overlap); the MRU and the anemometer are interpolated linearly at the loads' sample times. Angular
+//! accelerations are central differences of the interpolated rates. The specific force at the CoG is the MRU's
+//! less the rigid-body transfer terms: f_G = f_MRU − (α × r + ω × (ω × r)), and a_z = −f_G,z.
+//!
+//! ## Outputs (`out/<trial>/`)
+//! `trial_summary.json` (mass fit, lift statistics, updraft angle, ROS_exp statistics per axis) and `trial.csv`
+//! (t, FZT_exp, FGZ_mod, LIFT_exp, ROS_exp per axis through a 1 s moving average, mpog).
+
+use super::analysis::{
+    fit_mass, inferred_lift, lift_stats, moving_average, ros_exp, updraft_for_lift, LiftStats,
+    MassFit, TrialSample,
+};
+use super::resample::{linear_at, overlap};
+use crate::error::HarnessError;
+use crate::summary::write_atomic;
+use helistab_models::csv_table::read_table;
+use helistab_models::load_urdf;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TrialFile {
+    helicopter: PathBuf,
+    helicopter_params: PathBuf,
+    #[serde(default)]
+    placement: PlacementFile,
+    loads: ChannelFile,
+    mru: MruFile,
+    anemometer: ChannelFile,
+    #[serde(default)]
+    mpog: Vec<IntervalFile>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlacementFile {
+    #[serde(default)]
+    heading_deg: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChannelFile {
+    file: PathBuf,
+    #[serde(default)]
+    time_offset_s: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MruFile {
+    file: PathBuf,
+    #[serde(default)]
+    time_offset_s: f64,
+    lever_arm_deck_m: [f64; 3],
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct IntervalFile {
+    start_s: f64,
+    end_s: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct RosStats {
+    pub axis: &'static str,
+    pub min: f64,
+    pub mean: f64,
+    pub max: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct TrialSummary {
+    pub trial: String,
+    pub helicopter: String,
+    /// The analysed span, s (loads' clock).
+    pub span_s: [f64; 2],
+    pub samples: usize,
+    pub mass_fit: Option<MassFit>,
+    pub lift: Option<LiftStats>,
+    /// Mean relative wind over the MPOG samples: horizontal speed (m/s) and direction from the nose (deg).
+    pub mpog_wind_m_s: Option<f64>,
+    pub mpog_wind_beta_deg: Option<f64>,
+    /// The updraft angle that makes the Eq. (14) lift match the mean inferred lift, degrees.
+    pub updraft_deg: Option<f64>,
+    /// ROS_exp (1 s moving average) per axis.
+    pub ros_exp: Vec<RosStats>,
+}
+
+pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
+    let (raw, _): (TrialFile, String) = crate::calibration::read_toml(file)?;
+    let base = file.parent().unwrap_or(Path::new("."));
+    let bad = |key: &str, message: String| HarnessError::ScenarioValue {
+        file: file.to_path_buf(),
+        key: key.to_string(),
+        message,
+    };
+    let mut model = load_urdf(&base.join(&raw.helicopter))?;
+    let params = base.join(&raw.helicopter_params);
+    helistab_models::aero::load_aero(&params, &mut model)?;
+    let aero = model.aero.expect("load_aero sets the force models");
+
+    let loads_path = base.join(&raw.loads.file);
+    let loads = read_table(
+        &loads_path,
+        &["time_s", "load_N_n", "load_P_n", "load_S_n"],
+        4,
+    )?;
+    for (k, name) in ["load_N_n", "load_P_n", "load_S_n"].iter().enumerate() {
+        if let Some(i) = loads.columns[k + 1].iter().position(|&v| v < 0.0) {
+            return Err(helistab_models::ModelError::Csv {
+                file: loads_path.clone(),
+                line: loads.lines[i],
+                column: (*name).to_string(),
+                message: format!(
+                    "a wheel load cannot be negative (got {})",
+                    loads.columns[k + 1][i]
+                ),
+            }
+            .into());
+        }
+    }
+    let mru_path = base.join(&raw.mru.file);
+    let mru = read_table(
+        &mru_path,
+        &[
+            "time_s", "f_x_m_s2", "f_y_m_s2", "f_z_m_s2", "p_deg_s", "q_deg_s", "r_deg_s",
+        ],
+        4,
+    )?;
+    let wind_path = base.join(&raw.anemometer.file);
+    let wind = read_table(&wind_path, &["time_s", "speed_m_s", "from_deg", "w_m_s"], 4)?;
+    let shift = |t: &[f64], off: f64| t.iter().map(|x| x + off).collect::<Vec<f64>>();
+    let t_loads = loads.columns[0].clone();
+    let t_mru = shift(&mru.columns[0], raw.mru.time_offset_s);
+    let t_wind = shift(&wind.columns[0], raw.anemometer.time_offset_s);
+    let Some((start, end)) = overlap(&[&t_loads, &t_mru, &t_wind]) else {
+        return Err(bad(
+            "loads, mru, anemometer",
+            format!(
+                "the channels do not overlap in time (loads {:.1}–{:.1} s, MRU {:.1}–{:.1} s, anemometer {:.1}–{:.1} s on the loads' clock)",
+                t_loads[0], t_loads[t_loads.len() - 1], t_mru[0], t_mru[t_mru.len() - 1], t_wind[0], t_wind[t_wind.len() - 1]
+            ),
+        ));
+    };
+    let idx: Vec<usize> = (0..t_loads.len())
+        .filter(|&i| t_loads[i] >= start && t_loads[i] <= end)
+        .collect();
+    let t: Vec<f64> = idx.iter().map(|&i| t_loads[i]).collect();
+    let at = |tt: &[f64], col: &[f64]| linear_at(tt, col, &t);
+    let f_mru: Vec<Vec<f64>> = (1..=3).map(|k| at(&t_mru, &mru.columns[k])).collect();
+    let rates: Vec<Vec<f64>> = (4..=6)
+        .map(|k| {
+            at(&t_mru, &mru.columns[k])
+                .iter()
+                .map(|v| v.to_radians())
+                .collect()
+        })
+        .collect();
+    let speed = at(&t_wind, &wind.columns[1]);
+    let from = at(&t_wind, &wind.columns[2]);
+    let r = Vector3::from(raw.lever_arm());
+    let heading = raw.placement.heading_deg.to_radians();
+    let n = t.len();
+    let mut samples = Vec::with_capacity(n);
+    for j in 0..n {
+        let w = Vector3::new(rates[0][j], rates[1][j], rates[2][j]);
+        let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
+        let alpha = (Vector3::new(rates[0][b], rates[1][b], rates[2][b])
+            - Vector3::new(rates[0][a], rates[1][a], rates[2][a]))
+            / (t[b] - t[a]).max(f64::MIN_POSITIVE);
+        let f = Vector3::new(f_mru[0][j], f_mru[1][j], f_mru[2][j])
+            - (alpha.cross(&r) + w.cross(&w.cross(&r)));
+        let i = idx[j];
+        samples.push(TrialSample {
+            t: t[j],
+            loads: [
+                loads.columns[1][i],
+                loads.columns[2][i],
+                loads.columns[3][i],
+            ],
+            a_z: -f.z,
+            mpog: raw.mpog.iter().any(|m| t[j] >= m.start_s && t[j] < m.end_s),
+        });
+    }
+    for (k, m) in raw.mpog.iter().enumerate() {
+        if !(m.end_s > m.start_s) {
+            return Err(bad(
+                &format!("mpog[{k}]"),
+                format!(
+                    "end_s must exceed start_s (got {} … {})",
+                    m.start_s, m.end_s
+                ),
+            ));
+        }
+    }
+    let mass_fit = fit_mass(&samples);
+    let mass = mass_fit.map_or(model.mass, |m| m.mass_kg);
+    let lift = lift_stats(&inferred_lift(&samples, mass));
+    // Mean relative wind over the MPOG samples (vector mean of the horizontal wind, turned into the body frame).
+    let mpog_idx: Vec<usize> = (0..n).filter(|&j| samples[j].mpog).collect();
+    let (mut mean_u, mut mean_beta, mut updraft) = (None, None, None);
+    if !mpog_idx.is_empty() {
+        let (sx, sy) = mpog_idx.iter().fold((0.0, 0.0), |(x, y), &j| {
+            let beta = from[j].to_radians() - heading;
+            (x + speed[j] * beta.cos(), y + speed[j] * beta.sin())
+        });
+        let m = mpog_idx.len() as f64;
+        let (u, beta) = ((sx / m).hypot(sy / m), (sy / m).atan2(sx / m));
+        mean_u = Some(u);
+        mean_beta = Some(beta.to_degrees());
+        updraft = lift
+            .and_then(|l| updraft_for_lift(&aero, u, beta, l.mean_n))
+            .map(f64::to_degrees);
+    }
+    let g = model.geometry();
+    let axes = ["NS", "NP", "PS"];
+    let mut ros_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    for s in &samples {
+        let r = ros_exp(g, s.loads, mass, s.a_z);
+        for k in 0..3 {
+            ros_series[k].push(r[k].unwrap_or(f64::NAN));
+        }
+    }
+    let window = {
+        let dt = (t[n - 1] - t[0]) / (n as f64 - 1.0).max(1.0);
+        ((1.0 / dt).round() as usize) | 1
+    };
+    let ros_avg: Vec<Vec<f64>> = ros_series
+        .iter()
+        .map(|s| moving_average(s, window))
+        .collect();
+    let ros_stats = axes
+        .iter()
+        .zip(&ros_avg)
+        .map(|(axis, s)| RosStats {
+            axis,
+            min: s.iter().copied().fold(f64::INFINITY, f64::min),
+            mean: s.iter().sum::<f64>() / s.len() as f64,
+            max: s.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        })
+        .collect();
+    let name = file
+        .file_stem()
+        .map_or("trial".into(), |s| s.to_string_lossy().into_owned());
+    let out_dir = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
+    let summary = TrialSummary {
+        trial: name,
+        helicopter: model.name.clone(),
+        span_s: [start, end],
+        samples: n,
+        mass_fit,
+        lift,
+        mpog_wind_m_s: mean_u,
+        mpog_wind_beta_deg: mean_beta,
+        updraft_deg: updraft,
+        ros_exp: ros_stats,
+    };
+    let json = serde_json::to_string_pretty(&summary).expect("serialises");
+    write_atomic(&out_dir.join("trial_summary.json"), json.as_bytes())?;
+    let mut csv =
+        String::from("t_s,fzt_exp_n,fgz_mod_n,lift_exp_n,ros_exp_NS,ros_exp_NP,ros_exp_PS,mpog\n");
+    for (j, s) in samples.iter().enumerate() {
+        let fgz = mass * s.a_z;
+        csv.push_str(&format!(
+            "{},{},{},{},{},{},{},{}\n",
+            s.t,
+            s.total_load(),
+            fgz,
+            if s.mpog {
+                (fgz - s.total_load()).to_string()
+            } else {
+                String::new()
+            },
+            ros_avg[0][j],
+            ros_avg[1][j],
+            ros_avg[2][j],
+            u8::from(s.mpog)
+        ));
+    }
+    write_atomic(&out_dir.join("trial.csv"), csv.as_bytes())?;
+    Ok(summary)
+}
+
+impl TrialFile {
+    fn lever_arm(&self) -> [f64; 3] {
+        self.mru.lever_arm_deck_m
+    }
+}

@@ -1,0 +1,158 @@
+//! `helistab trial` on the shipped synthetic trial (made by our simulation; `cargo run --release --example
+//! synthetic_trial`), whose truth is known: the analysis must recover the mass within 0.5 %, the mean lift within
+//! 2 %, the updraft angle within 1°, and ROS_exp within 0.01 of the simulation's ROS (both through the same 1 s
+//! moving average). And the trial channels' bad input: no overlap in time, a negative or non-numeric load, a
+//! missing column.
+
+use helistab::trial::analysis::moving_average;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/trials/s76_synthetic")
+}
+
+fn trial(file: &Path, out: &Path) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("trial")
+        .arg(file)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+fn column(csv: &str, name: &str) -> Vec<f64> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let i = header.iter().position(|h| *h == name).unwrap();
+    lines
+        .map(|l| l.split(',').nth(i).unwrap().parse().unwrap_or(f64::NAN))
+        .collect()
+}
+
+#[test]
+fn the_synthetic_trial_gives_back_its_truth() {
+    let out = tempfile::tempdir().unwrap();
+    let (code, stdout, stderr) = trial(&dir().join("trial.toml"), out.path());
+    assert_eq!(code, 0, "{stderr}");
+    let s: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let truth: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir().join("truth.json")).unwrap()).unwrap();
+    let rel = |a: f64, b: f64| (a - b) / b;
+    let mass = s["mass_fit"]["mass_kg"].as_f64().unwrap();
+    assert!(
+        rel(mass, truth["mass_kg"].as_f64().unwrap()).abs() < 0.005,
+        "mass {mass}"
+    );
+    let lift = s["lift"]["mean_n"].as_f64().unwrap();
+    assert!(
+        rel(lift, truth["mean_lift_normal_n"].as_f64().unwrap()).abs() < 0.02,
+        "lift {lift}"
+    );
+    let updraft = s["updraft_deg"].as_f64().unwrap();
+    assert!(
+        (updraft - truth["updraft_deg"].as_f64().unwrap()).abs() < 1.0,
+        "updraft {updraft}°"
+    );
+    // ROS_exp against the simulation's ROS at the same load samples (the analysed span starts where the MRU and the
+    // anemometer cover the loads, so align on time).
+    let exp = std::fs::read_to_string(out.path().join("trial.csv")).unwrap();
+    let tru = std::fs::read_to_string(dir().join("truth_ros.csv")).unwrap();
+    let (t_exp, t_tru) = (column(&exp, "t_s"), column(&tru, "time_s"));
+    let first = t_tru
+        .iter()
+        .position(|t| (t - t_exp[0]).abs() < 1e-6)
+        .expect("common samples");
+    let mut worst: f64 = 0.0;
+    for axis in ["NS", "NP", "PS"] {
+        let e = column(&exp, &format!("ros_exp_{axis}"));
+        let t = column(&tru, &format!("ros_{axis}"));
+        let t = moving_average(&t[first..first + e.len()], 49);
+        // Away from the run boundary at 120 s (the two simulated runs are joined there) and the ends.
+        for (j, (a, b)) in e.iter().zip(&t).enumerate() {
+            let time = t_exp[j];
+            if (time - 120.0).abs() > 2.0 && time > 3.0 && time < 237.0 {
+                worst = worst.max((a - b).abs());
+            }
+        }
+    }
+    eprintln!("max |ROS_exp − ROS_sim| = {worst:.4}");
+    assert!(worst < 0.01, "max |ROS_exp − ROS_sim| = {worst}");
+}
+
+fn broken(edit: impl Fn(&Path)) -> (i32, String) {
+    let tmp = tempfile::tempdir().unwrap();
+    for f in ["trial.toml", "loads.csv", "mru.csv", "wind.csv"] {
+        std::fs::copy(dir().join(f), tmp.path().join(f)).unwrap();
+    }
+    let text = std::fs::read_to_string(tmp.path().join("trial.toml"))
+        .unwrap()
+        .replace(
+            "../../helicopters",
+            &Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("scenarios/helicopters")
+                .display()
+                .to_string(),
+        );
+    std::fs::write(tmp.path().join("trial.toml"), text).unwrap();
+    edit(tmp.path());
+    let (code, _, stderr) = trial(&tmp.path().join("trial.toml"), &tmp.path().join("out"));
+    (code, stderr)
+}
+
+#[test]
+fn trial_channels_bad_input_names_file_line_and_column() {
+    // The MRU on a clock an hour away: no overlap.
+    let (code, e) = broken(|d| {
+        let t = std::fs::read_to_string(d.join("trial.toml"))
+            .unwrap()
+            .replace("time_offset_s = 0.35", "time_offset_s = 3600.0");
+        std::fs::write(d.join("trial.toml"), t).unwrap();
+    });
+    assert!(
+        code == 2 && e.contains("trial.toml") && e.contains("do not overlap"),
+        "{e}"
+    );
+    // A negative load on line 3.
+    let edit_line = |col: usize, value: &'static str| {
+        move |d: &Path| {
+            let text = std::fs::read_to_string(d.join("loads.csv")).unwrap();
+            let mut lines: Vec<String> = text.lines().map(String::from).collect();
+            let mut cells: Vec<String> = lines[2].split(',').map(String::from).collect();
+            cells[col] = value.into();
+            lines[2] = cells.join(",");
+            std::fs::write(d.join("loads.csv"), lines.join("\n") + "\n").unwrap();
+        }
+    };
+    let (code, e) = broken(edit_line(2, "-120.5"));
+    assert!(
+        code == 2
+            && e.contains("loads.csv")
+            && e.contains("line 3")
+            && e.contains("load_P_n")
+            && e.contains("-120.5"),
+        "{e}"
+    );
+    let (code, e) = broken(edit_line(1, "NaN"));
+    assert!(
+        code == 2 && e.contains("loads.csv") && e.contains("line 3") && e.contains("load_N_n"),
+        "{e}"
+    );
+    // A missing column.
+    let (code, e) = broken(|d| {
+        let text = std::fs::read_to_string(d.join("wind.csv"))
+            .unwrap()
+            .replacen("w_m_s", "vertical", 1);
+        std::fs::write(d.join("wind.csv"), text).unwrap();
+    });
+    assert!(
+        code == 2 && e.contains("wind.csv") && e.contains("w_m_s") && e.contains("missing"),
+        "{e}"
+    );
+}

@@ -83,6 +83,39 @@ fn the_synthetic_trial_gives_back_its_truth() {
         }
     }
     eprintln!("max |ROS_exp − ROS_sim| = {worst:.4}");
+    // ROS_mod (the model on the measured motion and wind) follows ROS_exp within 0.01 with the rotors stationary;
+    // at MPOG the lift's ±20 % fluctuation, which the Eq. (14) model does not have, makes them part by more, while
+    // their means agree (the paper's Fig. 14 reading).
+    let mpog = column(&exp, "mpog");
+    for axis in ["NS", "NP", "PS"] {
+        let (e, m) = (
+            column(&exp, &format!("ros_exp_{axis}")),
+            column(&exp, &format!("ros_mod_{axis}")),
+        );
+        let gap = |on: f64, lo: f64, hi: f64| {
+            (0..e.len())
+                .filter(|&j| mpog[j] == on && t_exp[j] > lo && t_exp[j] < hi)
+                .map(|j| (m[j] - e[j]).abs())
+                .fold(0.0, f64::max)
+        };
+        let (still, turning) = (gap(0.0, 3.0, 118.0), gap(1.0, 122.0, 237.0));
+        assert!(
+            still < 0.01,
+            "{axis}: stationary |ROS_mod − ROS_exp| up to {still}"
+        );
+        assert!(
+            turning > 3.0 * still,
+            "{axis}: MPOG {turning} vs stationary {still}"
+        );
+    }
+    for r in s["ros_exp"].as_array().unwrap() {
+        let d = r["mod_minus_exp_mean"].as_f64().unwrap();
+        assert!(
+            d.abs() < 0.005,
+            "{}: mean ROS_mod − ROS_exp = {d}",
+            r["axis"]
+        );
+    }
     assert!(worst < 0.01, "max |ROS_exp − ROS_sim| = {worst}");
 }
 

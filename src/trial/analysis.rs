@@ -157,3 +157,38 @@ pub fn moving_average(values: &[f64], n: usize) -> Vec<f64> {
         })
         .collect()
 }
+
+/// ROS_mod (Fig. 14): the analytic model fed with the measured motion and wind instead of the measured loads — the
+/// specific force at the CoG `f_body`, the angular velocity and acceleration `w_body`, `alpha_body` (for the
+/// rigid-body moment −(I·α + ω × I·ω)), the relative air velocity `v_air_body` (for the force models) and the
+/// rotor state. Body frame. NS, NP, PS; `None` where a_z ≤ 0.
+#[allow(clippy::too_many_arguments)]
+pub fn ros_mod(
+    model: &helistab_models::HelicopterModel,
+    mass: f64,
+    f_body: &Vector3<f64>,
+    w_body: &Vector3<f64>,
+    alpha_body: &Vector3<f64>,
+    v_air_body: &Vector3<f64>,
+    mpog: bool,
+    rho: f64,
+) -> Option<[f64; 3]> {
+    let i = &model.inertia_cog_body;
+    let inertial = -(i * alpha_body + w_body.cross(&(i * w_body)));
+    let aero = model.aero.as_ref()?;
+    let rotors = helistab_models::aero::RotorState {
+        mpog,
+        ..Default::default()
+    };
+    let loads = aero.loads(&RelativeWind::from_body(*v_air_body), rho, &rotors);
+    let moments = [inertial, loads.moments_body[0]];
+    let load = helistab_analytic::LoadState {
+        mass,
+        f_specific_body: *f_body,
+        forces: &loads.forces,
+        moments_body: &moments,
+    };
+    helistab_analytic::tipping::ros_all(model.geometry(), &load)
+        .ok()
+        .map(|r| r.ros)
+}

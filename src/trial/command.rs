@@ -17,12 +17,13 @@
 //! less the rigid-body transfer terms: f_G = f_MRU − (α × r + ω × (ω × r)), and a_z = −f_G,z.
 //!
 //! ## Outputs (`out/<trial>/`)
-//! `trial_summary.json` (mass fit, lift statistics, updraft angle, ROS_exp statistics per axis) and `trial.csv`
-//! (t, FZT_exp, FGZ_mod, LIFT_exp, ROS_exp per axis through a 1 s moving average, mpog).
+//! `trial_summary.json` (mass fit, lift statistics, updraft angle, per axis the statistics of ROS_exp and of
+//! ROS_mod — the analytic model fed with the measured motion and wind, Fig. 14 — and their difference) and
+//! `trial.csv` (t, FZT_exp, FGZ_mod, LIFT_exp, ROS_exp and ROS_mod per axis through a 1 s moving average, mpog).
 
 use super::analysis::{
-    fit_mass, inferred_lift, lift_stats, moving_average, ros_exp, updraft_for_lift, LiftStats,
-    MassFit, TrialSample,
+    fit_mass, inferred_lift, lift_stats, moving_average, ros_exp, ros_mod, updraft_for_lift,
+    LiftStats, MassFit, TrialSample,
 };
 use super::resample::{linear_at, overlap};
 use crate::error::HarnessError;
@@ -81,9 +82,16 @@ struct IntervalFile {
 #[derive(Debug, Serialize)]
 pub struct RosStats {
     pub axis: &'static str,
+    /// ROS_exp (measured loads, Eq. 16), 1 s moving average.
     pub min: f64,
     pub mean: f64,
     pub max: f64,
+    /// ROS_mod (the analytic model on the measured motion and wind), the same average.
+    pub mod_min: f64,
+    pub mod_mean: f64,
+    pub mod_max: f64,
+    pub mod_minus_exp_mean: f64,
+    pub mod_minus_exp_max_abs: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -180,6 +188,11 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let heading = raw.placement.heading_deg.to_radians();
     let n = t.len();
     let mut samples = Vec::with_capacity(n);
+    let w_wind = at(&t_wind, &wind.columns[3]);
+    // Per sample, body frame: specific force at the CoG, ω, α, relative air velocity (for ROS_mod).
+    let q_body_deck =
+        nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading).inverse();
+    let mut motion: Vec<[Vector3<f64>; 4]> = Vec::with_capacity(n);
     for j in 0..n {
         let w = Vector3::new(rates[0][j], rates[1][j], rates[2][j]);
         let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
@@ -188,6 +201,14 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             / (t[b] - t[a]).max(f64::MIN_POSITIVE);
         let f = Vector3::new(f_mru[0][j], f_mru[1][j], f_mru[2][j])
             - (alpha.cross(&r) + w.cross(&w.cross(&r)));
+        let beta = from[j].to_radians() - heading;
+        let v_air_body = Vector3::new(speed[j] * beta.cos(), -speed[j] * beta.sin(), w_wind[j]);
+        motion.push([
+            q_body_deck * f,
+            q_body_deck * w,
+            q_body_deck * alpha,
+            v_air_body,
+        ]);
         let i = idx[j];
         samples.push(TrialSample {
             t: t[j],
@@ -247,14 +268,44 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .iter()
         .map(|s| moving_average(s, window))
         .collect();
+    // ROS_mod: the analytic model on the measured motion and wind (the lift model without its fluctuation).
+    let mut mod_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
+        let r = ros_mod(&model, mass, f, w, alpha, v, s.mpog, 1.225).unwrap_or([f64::NAN; 3]);
+        for k in 0..3 {
+            mod_series[k].push(r[k]);
+        }
+    }
+    let mod_avg: Vec<Vec<f64>> = mod_series
+        .iter()
+        .map(|s| moving_average(s, window))
+        .collect();
     let ros_stats = axes
         .iter()
         .zip(&ros_avg)
-        .map(|(axis, s)| RosStats {
-            axis,
-            min: s.iter().copied().fold(f64::INFINITY, f64::min),
-            mean: s.iter().sum::<f64>() / s.len() as f64,
-            max: s.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        .zip(&mod_avg)
+        .map(|((axis, s), m)| {
+            let stats = |v: &[f64]| {
+                (
+                    v.iter().copied().fold(f64::INFINITY, f64::min),
+                    v.iter().sum::<f64>() / v.len() as f64,
+                    v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                )
+            };
+            let (min, mean, max) = stats(s);
+            let (mod_min, mod_mean, mod_max) = stats(m);
+            let diff: Vec<f64> = m.iter().zip(s).map(|(a, b)| a - b).collect();
+            RosStats {
+                axis,
+                min,
+                mean,
+                max,
+                mod_min,
+                mod_mean,
+                mod_max,
+                mod_minus_exp_mean: diff.iter().sum::<f64>() / diff.len() as f64,
+                mod_minus_exp_max_abs: diff.iter().map(|d| d.abs()).fold(0.0, f64::max),
+            }
         })
         .collect();
     let name = file
@@ -276,11 +327,11 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let json = serde_json::to_string_pretty(&summary).expect("serialises");
     write_atomic(&out_dir.join("trial_summary.json"), json.as_bytes())?;
     let mut csv =
-        String::from("t_s,fzt_exp_n,fgz_mod_n,lift_exp_n,ros_exp_NS,ros_exp_NP,ros_exp_PS,mpog\n");
+        String::from("t_s,fzt_exp_n,fgz_mod_n,lift_exp_n,ros_exp_NS,ros_exp_NP,ros_exp_PS,ros_mod_NS,ros_mod_NP,ros_mod_PS,mpog\n");
     for (j, s) in samples.iter().enumerate() {
         let fgz = mass * s.a_z;
         csv.push_str(&format!(
-            "{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{}\n",
             s.t,
             s.total_load(),
             fgz,
@@ -292,6 +343,9 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             ros_avg[0][j],
             ros_avg[1][j],
             ros_avg[2][j],
+            mod_avg[0][j],
+            mod_avg[1][j],
+            mod_avg[2][j],
             u8::from(s.mpog)
         ));
     }

@@ -14,23 +14,11 @@
 
 use helistab::run_command::helicopter_of;
 use helistab::{runner, scenario};
+use helistab_analytic::point_acceleration;
+use helistab_models::spectra::GaussianNoise;
 use nalgebra::{Point3, Vector3};
 use std::fmt::Write as _;
 use std::path::Path;
-
-struct Noise(u64);
-impl Noise {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn normal(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform().max(1e-300), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
-}
 
 const MRU_OFFSET_S: f64 = 0.35;
 const WIND_OFFSET_S: f64 = -0.8;
@@ -39,7 +27,7 @@ fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let out = root.join("scenarios/trials/s76_synthetic");
     std::fs::create_dir_all(&out).unwrap();
-    let mut noise = Noise(0x2545_F491_4F6C_DD1D);
+    let mut noise = GaussianNoise::new(7, 3);
     let (mut loads, mut mru, mut wind, mut truth_ros) = (
         String::from("time_s,load_N_n,load_P_n,load_S_n\n"),
         String::from("time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s\n"),
@@ -98,9 +86,7 @@ fn main() {
                 let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
                 let p_mru_world = p_cog_world - q * lever;
                 let r = p_mru_world.coords - deck.iso_world_deck.translation.vector;
-                let a = deck.a_o_world
-                    + deck.alpha_world.cross(&r)
-                    + deck.w_world.cross(&deck.w_world.cross(&r));
+                let a = point_acceleration(&deck.a_o_world, &deck.w_world, &deck.alpha_world, &r);
                 let f = q.inverse() * (sc.g_world - a);
                 let w = q.inverse() * deck.w_world;
                 let _ = writeln!(

@@ -16,6 +16,7 @@ use helistab_models::aero::RotorState;
 use helistab_models::forces::lift_fluctuation::LiftFluctuation;
 use helistab_models::forces::relative_wind::RelativeWind;
 use helistab_models::signal::{Harmonic, Harmonics, Signal, Zero};
+use helistab_models::spectra::GaussianNoise;
 use helistab_models::{load_urdf, DeckMotion, HelicopterModel, Placement, SixDof, VesselMotion};
 use nalgebra::Vector3;
 use std::path::Path;
@@ -27,21 +28,6 @@ fn s76() -> HelicopterModel {
     let mut m = load_urdf(&dir.join("s76.urdf")).unwrap();
     helistab_models::aero::load_aero(&dir.join("s76.toml"), &mut m).unwrap();
     m
-}
-
-/// A small deterministic normal generator (xorshift + Box–Muller), so the test needs no RNG crate.
-struct Noise(u64);
-impl Noise {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn normal(&mut self) -> f64 {
-        let (u1, u2) = (self.uniform().max(1e-300), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-    }
 }
 
 fn h(a: f64, period: f64, phase: f64) -> Box<dyn Signal> {
@@ -69,7 +55,7 @@ fn synthetic_trial_recovers_mass_lift_updraft_and_ros() {
     let iso_deck_body = Placement::default().iso_deck_body();
     let theta_u = 4.0 * rad;
     let fluctuation = LiftFluctuation::new(0.1, 0.0, 1.0, 30.0, 3);
-    let mut noise = Noise(0x9E37_79B9_7F4A_7C15);
+    let mut noise = GaussianNoise::new(7, 3);
     let (mut samples, mut truth_ros) = (Vec::new(), Vec::new());
     let mut true_lift_normal = Vec::new();
     for k in 0..6000 {

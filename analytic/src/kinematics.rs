@@ -52,11 +52,26 @@ pub struct DeckKinematics {
     pub g_world: Vector3<f64>,
 }
 
+/// Acceleration of a point of a rigid body, any one frame: a_P = a_O + α × r + ω × (ω × r), with r from the
+/// reference point O (acceleration `a_o`) to P, ω and α the body's angular velocity and acceleration.
+pub fn point_acceleration(
+    a_o: &Vector3<f64>,
+    w: &Vector3<f64>,
+    alpha: &Vector3<f64>,
+    r: &Vector3<f64>,
+) -> Vector3<f64> {
+    a_o + alpha.cross(r) + w.cross(&w.cross(r))
+}
+
 impl DeckKinematics {
     /// Acceleration of the CoG, world frame: a_O + α × r + ω × (ω × r).
     pub fn a_cog_world(&self) -> Vector3<f64> {
-        let r = self.p_og_world;
-        self.a_o_world + self.alpha_world.cross(&r) + self.w_world.cross(&self.w_world.cross(&r))
+        point_acceleration(
+            &self.a_o_world,
+            &self.w_world,
+            &self.alpha_world,
+            &self.p_og_world,
+        )
     }
 
     /// Specific force f = g − a_G at the CoG, body frame, m/s².

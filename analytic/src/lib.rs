@@ -49,7 +49,7 @@ pub mod tipping;
 
 pub use error::{GeometryError, StateError};
 pub use geometry::{Geometry, Wheel};
-pub use kinematics::{DeckKinematics, Fidelity};
+pub use kinematics::{point_acceleration, DeckKinematics, Fidelity};
 pub use loads::{LoadState, PointForce};
 pub use motion_severity::MotionSeverity;
 pub use reactions::Reactions;

@@ -5,6 +5,12 @@ use helistab_analytic::{Geometry, Wheel};
 use nalgebra::{Matrix3, Vector3};
 use std::path::PathBuf;
 
+/// The parallel-axis term per unit mass, |d|²·1 − d·dᵀ: a mass m at offset d from a point adds m times this to the
+/// inertia tensor about that point.
+pub fn parallel_axis(d: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::identity() * d.norm_squared() - d * d.transpose()
+}
+
 /// One wheel: a sphere whose lowest point is the contact point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheelDef {

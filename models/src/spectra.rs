@@ -106,3 +106,20 @@ pub fn stream(seed: u64, purpose: u64) -> ChaCha8Rng {
     rng.set_stream(purpose);
     rng
 }
+
+/// Seeded standard-normal samples (Box–Muller on the ChaCha stream `purpose` of `seed`): measurement noise for
+/// synthetic trials, identical for identical seeds.
+pub struct GaussianNoise(ChaCha8Rng);
+
+impl GaussianNoise {
+    pub fn new(seed: u64, purpose: u64) -> Self {
+        GaussianNoise(stream(seed, purpose))
+    }
+
+    /// One N(0, 1) sample.
+    pub fn normal(&mut self) -> f64 {
+        let u1: f64 = self.0.random::<f64>().max(1e-300);
+        let u2: f64 = self.0.random();
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}

@@ -188,7 +188,7 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
     let mut inertia_cog_urdf = Matrix3::zeros();
     for (m, c, i) in &parts {
         let d = c - cog_urdf;
-        inertia_cog_urdf += i + *m * (Matrix3::identity() * d.dot(&d) - d * d.transpose());
+        inertia_cog_urdf += i + crate::helicopter::parallel_axis(&d) * *m;
     }
 
     // Wheels: links whose collisions are all spheres.

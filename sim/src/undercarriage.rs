@@ -15,6 +15,7 @@
 use crate::convert::vec_to_rapier;
 use helistab_analytic::reactions::normal_reactions;
 use helistab_analytic::LoadState;
+use helistab_models::helicopter::parallel_axis;
 use helistab_models::oleo::Oleo;
 use helistab_models::HelicopterModel;
 use nalgebra::{Matrix3, Vector3};
@@ -33,11 +34,6 @@ pub struct SplitMass {
     pub wheel_inertia: [f64; 3],
 }
 
-/// |r|²·1 − r·rᵀ: the parallel-axis term per unit mass.
-fn shift(r: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::identity() * r.norm_squared() - r * r.transpose()
-}
-
 pub fn split_mass(model: &HelicopterModel) -> SplitMass {
     let m = model.mass;
     let mw = UNSPRUNG_FRACTION * m;
@@ -47,9 +43,9 @@ pub fn split_mass(model: &HelicopterModel) -> SplitMass {
     let pf = (g * m - centres.iter().fold(Vector3::zeros(), |a, c| a + c * mw)) / mf;
     let wheel_inertia = [0, 1, 2].map(|i| 0.4 * mw * model.wheels[i].radius.powi(2));
     // I_G = I_f@pf + mf·S(pf − G) + Σ [I_w + mw·S(c − G)]  ⇒  I_f@pf.
-    let mut i_f = model.inertia_cog_body - shift(&(pf - g)) * mf;
+    let mut i_f = model.inertia_cog_body - parallel_axis(&(pf - g)) * mf;
     for (c, iw) in centres.iter().zip(wheel_inertia) {
-        i_f -= Matrix3::identity() * iw + shift(&(c - g)) * mw;
+        i_f -= Matrix3::identity() * iw + parallel_axis(&(c - g)) * mw;
     }
     SplitMass {
         fuselage_mass: mf,

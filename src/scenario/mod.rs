@@ -65,6 +65,10 @@ pub struct UndercarriageFile {
     pub oleos: bool,
 }
 
+fn yes() -> bool {
+    true
+}
+
 impl Default for UndercarriageFile {
     fn default() -> Self {
         UndercarriageFile { oleos: true }
@@ -132,54 +136,35 @@ pub struct PlacementFile {
     pub fuselage_roll_deg: f64,
 }
 
-/// Solver settings; see `helistab_sim::SolverSettings` for what each trades.
+/// Solver settings; see `helistab_sim::SolverSettings` for what each trades. A missing key takes the validated
+/// default of `SolverSettings::default()` (240 Hz, 4 iterations, …), so the defaults live in one place.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct SolverFile {
-    /// Steps per second (dt = 1/step_hz). Default 240.
-    #[serde(default = "default_step_hz")]
+    /// Steps per second (dt = 1/step_hz).
     pub step_hz: f64,
-    /// Solver iterations (= substeps). Default 4.
-    #[serde(default = "default_iterations")]
+    /// Solver iterations (= substeps).
     pub iterations: usize,
-    #[serde(default)]
     pub contact_recycling: bool,
-    #[serde(default = "yes")]
     pub friction_in_bias_pass: bool,
-    #[serde(default = "yes")]
     pub coulomb_friction: bool,
-    #[serde(default)]
     pub can_sleep: bool,
-    #[serde(default = "one")]
     pub frictionless_settle_steps: u32,
-    #[serde(default = "yes")]
     pub oleo_multibody: bool,
-}
-
-fn default_step_hz() -> f64 {
-    240.0
-}
-fn default_iterations() -> usize {
-    4
-}
-fn yes() -> bool {
-    true
-}
-fn one() -> u32 {
-    1
 }
 
 impl Default for SolverFile {
     fn default() -> Self {
+        let d = SolverSettings::default();
         SolverFile {
-            step_hz: default_step_hz(),
-            iterations: default_iterations(),
-            contact_recycling: false,
-            friction_in_bias_pass: true,
-            coulomb_friction: true,
-            can_sleep: false,
-            frictionless_settle_steps: 1,
-            oleo_multibody: true,
+            step_hz: 1.0 / d.dt,
+            iterations: d.num_solver_iterations,
+            contact_recycling: d.contact_recycling,
+            friction_in_bias_pass: d.friction_in_bias_pass,
+            coulomb_friction: d.coulomb_friction,
+            can_sleep: d.can_sleep,
+            frictionless_settle_steps: d.frictionless_settle_steps,
+            oleo_multibody: d.oleo_multibody,
         }
     }
 }

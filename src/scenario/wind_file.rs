@@ -3,7 +3,7 @@
 use super::check::Check;
 use super::deck_motion_file::DriftFile;
 use crate::error::HarnessError;
-use helistab_models::signal::{Drift, Signal, Sum};
+use helistab_models::signal::{Constant, Drift, Signal, Sum};
 use helistab_models::wind::{load_wind_csv, RampWind, TurbulentWind, WindSource};
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -66,18 +66,6 @@ fn default_components() -> usize {
 }
 fn default_seed() -> u64 {
     1
-}
-
-#[derive(Debug, Clone, Copy)]
-struct Constant(f64);
-
-impl Signal for Constant {
-    fn at(&self, _t: f64) -> helistab_models::signal::Channel {
-        helistab_models::signal::Channel {
-            value: self.0,
-            ..Default::default()
-        }
-    }
 }
 
 impl WindFile {

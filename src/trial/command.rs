@@ -9,6 +9,7 @@
 //! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s`: specific force at the MRU and angular rates, deck axes; the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
 //! | `[anemometer] file`, `time_offset_s` | CSV `time_s, speed_m_s, from_deg, w_m_s`: horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up) |
 //! | `[[mpog]] start_s, end_s` | intervals (loads' clock) with the rotors at MPOG; stationary elsewhere |
+//! | `air_density_kg_m3` | ρ for the force models in ROS_mod, kg/m³ (default 1.225) |
 //!
 //! ## Alignment (explicit)
 //! Each channel's times are shifted by its offset; only the span all three cover is analysed (an error if they do
@@ -28,6 +29,7 @@ use super::analysis::{
 use super::resample::{linear_at, overlap};
 use crate::error::HarnessError;
 use crate::summary::write_atomic;
+use helistab_analytic::point_acceleration;
 use helistab_models::csv_table::read_table;
 use helistab_models::load_urdf;
 use nalgebra::Vector3;
@@ -46,6 +48,13 @@ struct TrialFile {
     anemometer: ChannelFile,
     #[serde(default)]
     mpog: Vec<IntervalFile>,
+    /// Air density ρ for the force models, kg/m³ (default 1.225).
+    #[serde(default = "default_rho")]
+    air_density_kg_m3: f64,
+}
+
+fn default_rho() -> f64 {
+    1.225
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -120,6 +129,21 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         key: key.to_string(),
         message,
     };
+    for (k, m) in raw.mpog.iter().enumerate() {
+        if !(m.end_s > m.start_s) {
+            return Err(bad(
+                &format!("mpog[{k}]"),
+                format!(
+                    "end_s must exceed start_s (got {} … {})",
+                    m.start_s, m.end_s
+                ),
+            ));
+        }
+    }
+    let rho = raw.air_density_kg_m3;
+    if !(rho.is_finite() && rho > 0.0) {
+        return Err(bad("air_density_kg_m3", format!("must be > 0 (got {rho})")));
+    }
     let mut model = load_urdf(&base.join(&raw.helicopter))?;
     let params = base.join(&raw.helicopter_params);
     helistab_models::aero::load_aero(&params, &mut model)?;
@@ -184,7 +208,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .collect();
     let speed = at(&t_wind, &wind.columns[1]);
     let from = at(&t_wind, &wind.columns[2]);
-    let r = Vector3::from(raw.lever_arm());
+    let r = Vector3::from(raw.mru.lever_arm_deck_m);
     let heading = raw.placement.heading_deg.to_radians();
     let n = t.len();
     let mut samples = Vec::with_capacity(n);
@@ -199,8 +223,9 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         let alpha = (Vector3::new(rates[0][b], rates[1][b], rates[2][b])
             - Vector3::new(rates[0][a], rates[1][a], rates[2][a]))
             / (t[b] - t[a]).max(f64::MIN_POSITIVE);
+        // f_G = f_MRU − (a_G − a_MRU): the rigid-body transfer from the MRU to the CoG.
         let f = Vector3::new(f_mru[0][j], f_mru[1][j], f_mru[2][j])
-            - (alpha.cross(&r) + w.cross(&w.cross(&r)));
+            - point_acceleration(&Vector3::zeros(), &w, &alpha, &r);
         let beta = from[j].to_radians() - heading;
         let v_air_body = Vector3::new(speed[j] * beta.cos(), -speed[j] * beta.sin(), w_wind[j]);
         motion.push([
@@ -220,17 +245,6 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             a_z: -f.z,
             mpog: raw.mpog.iter().any(|m| t[j] >= m.start_s && t[j] < m.end_s),
         });
-    }
-    for (k, m) in raw.mpog.iter().enumerate() {
-        if !(m.end_s > m.start_s) {
-            return Err(bad(
-                &format!("mpog[{k}]"),
-                format!(
-                    "end_s must exceed start_s (got {} … {})",
-                    m.start_s, m.end_s
-                ),
-            ));
-        }
     }
     let mass_fit = fit_mass(&samples);
     let mass = mass_fit.map_or(model.mass, |m| m.mass_kg);
@@ -271,7 +285,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     // ROS_mod: the analytic model on the measured motion and wind (the lift model without its fluctuation).
     let mut mod_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
-        let r = ros_mod(&model, mass, f, w, alpha, v, s.mpog, 1.225).unwrap_or([f64::NAN; 3]);
+        let r = ros_mod(&model, mass, f, w, alpha, v, s.mpog, rho).unwrap_or([f64::NAN; 3]);
         for k in 0..3 {
             mod_series[k].push(r[k]);
         }
@@ -351,10 +365,4 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     }
     write_atomic(&out_dir.join("trial.csv"), csv.as_bytes())?;
     Ok(summary)
-}
-
-impl TrialFile {
-    fn lever_arm(&self) -> [f64; 3] {
-        self.mru.lever_arm_deck_m
-    }
 }

@@ -1,6 +1,7 @@
 //! Rotation of the deck about one fixed axis through a fixed pivot: a tilt ramp or a harmonic roll/pitch.
 
 use super::{DeckMotion, DeckState};
+use helistab_analytic::point_acceleration;
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 /// Angle of the rotation against time: angle, rate and acceleration, exact.
@@ -81,7 +82,7 @@ impl DeckMotion for SingleAxisRotation {
             w_world,
             alpha_world,
             v_o_world: w_world.cross(&r),
-            a_o_world: alpha_world.cross(&r) + w_world.cross(&w_world.cross(&r)),
+            a_o_world: point_acceleration(&Vector3::zeros(), &w_world, &alpha_world, &r),
         }
     }
 }

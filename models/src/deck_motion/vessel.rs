@@ -10,6 +10,7 @@
 
 use super::{DeckMotion, DeckState};
 use crate::signal::{Channel, Signal};
+use helistab_analytic::point_acceleration;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 /// The six motion signals of the vessel at its reference point C. Translations in m, angles in rad.
@@ -109,9 +110,7 @@ impl DeckMotion for VesselMotion {
             w_world,
             alpha_world,
             v_o_world: v_c_world + w_world.cross(&r_co_world),
-            a_o_world: a_c_world
-                + alpha_world.cross(&r_co_world)
-                + w_world.cross(&w_world.cross(&r_co_world)),
+            a_o_world: point_acceleration(&a_c_world, &w_world, &alpha_world, &r_co_world),
         }
     }
 

@@ -56,6 +56,19 @@ impl Signal for Zero {
     }
 }
 
+/// A constant value.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Constant(pub f64);
+
+impl Signal for Constant {
+    fn at(&self, _t: f64) -> Channel {
+        Channel {
+            value: self.0,
+            ..Channel::default()
+        }
+    }
+}
+
 /// The sum of several signals.
 #[derive(Debug, Default)]
 pub struct Sum(pub Vec<Box<dyn Signal>>);

@@ -4,17 +4,21 @@
 //!     cargo run --release --example synthetic_trial
 //!
 //! Two runs of the s76 Foinaven-like aligned scenarios (rigid wheels): 120 s with the rotors stationary, then 120 s
-//! at MPOG (lift fluctuation ±20 %, 10 m/s with Frøya gusts and a 4° updraft). Channels as a trial records them:
+//! at MPOG (lift fluctuation ±20 %, 10 m/s with Frøya gusts and a 4° updraft, and the lateral cyclic off centre by
+//! [`LATERAL_CYCLIC`], which the trial analysis is not told: the paper's first explanation of the rotors-turning side
+//! force, section 7.1.5). Channels as a trial records them:
 //! - wheel loads at 48 Hz (every 5th step): the simulated normal forces + N(0, 50 N) noise, +50 N bias on P;
 //! - MRU at 20 Hz, 2 m forward of and 1 m below the CoG: specific force (deck axes) + N(0, 0.01 m/s²), angular
 //!   rates + N(0, 0.01 °/s), its clock 0.35 s behind the loads' (the trial file corrects it);
-//! - anemometer at 10 Hz: the wind at the helicopter + N(0, 0.2 m/s), its clock 0.8 s ahead.
-//! The truth (mass, mean deck-normal lift over MPOG, updraft, and the sim's ROS at the load samples) goes to
-//! `truth.json` and `truth_ros.csv`.
+//! - anemometer at 10 Hz, 3 m forward of, 10 m to port of and 5 m above the CoG: the air's velocity relative to the
+//!   deck there (what a ship's anemometer measures) + N(0, 0.2 m/s), its clock 0.8 s ahead.
+//! The truth (mass, mean deck-normal lift over MPOG, updraft, the unmodelled side force's equivalent at the CoG,
+//! F_CY·z_hub/CGZ, and the sim's ROS at the load samples) goes to `truth.json` and `truth_ros.csv`.
 
 use helistab::run_command::helicopter_of;
 use helistab::{runner, scenario};
 use helistab_analytic::point_acceleration;
+use helistab_models::forces::control_schedule::{ControlInputs, ControlSchedule};
 use helistab_models::spectra::GaussianNoise;
 use nalgebra::{Point3, Vector3};
 use std::fmt::Write as _;
@@ -22,6 +26,8 @@ use std::path::Path;
 
 const MRU_OFFSET_S: f64 = 0.35;
 const WIND_OFFSET_S: f64 = -0.8;
+/// The lateral cyclic input at MPOG (–): F_CY = control_y_n · this at the hub.
+const LATERAL_CYCLIC: f64 = 0.15;
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -36,7 +42,10 @@ fn main() {
     );
     // From the MRU to the CoG, deck frame: the MRU sits 2 m forward of (x aft) and 1 m below the CoG.
     let lever = Vector3::new(2.0, 0.0, 1.0);
+    // From the anemometer to the CoG, deck frame.
+    let lever_wind = Vector3::new(3.0, 10.0, -5.0);
     let (mut lift_sum, mut lift_n, mut mass) = (0.0, 0usize, 0.0);
+    let mut side_force_equivalent = 0.0;
     for (k, name) in [
         "foinaven_like_aligned_stationary",
         "foinaven_like_aligned_mpog",
@@ -46,8 +55,18 @@ fn main() {
     {
         let mut sc = scenario::load(&root.join(format!("scenarios/s76/{name}.toml"))).unwrap();
         sc.duration_s = 120.0;
+        if k == 1 {
+            sc.rotors.controls = ControlSchedule::constant(ControlInputs {
+                cyclic_lon: 0.0,
+                cyclic_lat: LATERAL_CYCLIC,
+                pedal: 0.0,
+            });
+        }
         let model = helicopter_of(&sc).unwrap();
         mass = model.mass;
+        let aero = model.aero.as_ref().unwrap();
+        side_force_equivalent =
+            aero.rotor.k_y * LATERAL_CYCLIC * aero.p_hub_body.z / model.geometry().cgz();
         let mast_z = model.aero.as_ref().unwrap().n_mast_body.z;
         let run = runner::run(&sc, &model);
         let t0 = 120.0 * k as f64;
@@ -102,7 +121,16 @@ fn main() {
                 );
             }
             if step % 24 == 0 {
-                let v = sc.wind.as_ref().unwrap().v_air_world(s.sim.t_mid);
+                // The air relative to the deck point at the anemometer, deck axes.
+                let deck = sc.deck_motion.state(s.sim.t_mid);
+                let q = deck.iso_world_deck.rotation;
+                let iso_world_body = deck.iso_world_deck * sc.placement.iso_deck_body();
+                let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
+                let r =
+                    (p_cog_world - q * lever_wind).coords - deck.iso_world_deck.translation.vector;
+                let v_point_world = deck.v_o_world + deck.w_world.cross(&r);
+                let v = q.inverse()
+                    * (sc.wind.as_ref().unwrap().v_air_world(s.sim.t_mid) - v_point_world);
                 let speed = v.x.hypot(v.y) + 0.2 * noise.normal();
                 let from = (-v.y).atan2(v.x).to_degrees();
                 let _ = writeln!(
@@ -123,7 +151,7 @@ fn main() {
         std::fs::write(out.join(file), text).unwrap();
     }
     let truth = format!(
-        "{{\n  \"mass_kg\": {mass},\n  \"mean_lift_normal_n\": {},\n  \"updraft_deg\": 4.0\n}}\n",
+        "{{\n  \"mass_kg\": {mass},\n  \"mean_lift_normal_n\": {},\n  \"updraft_deg\": 4.0,\n  \"mpog_side_force_equivalent_n\": {side_force_equivalent}\n}}\n",
         lift_sum / lift_n as f64
     );
     std::fs::write(out.join("truth.json"), truth).unwrap();
@@ -134,9 +162,9 @@ fn main() {
          helicopter_params = \"../../helicopters/s76.toml\"\n\n\
          [loads]\nfile = \"loads.csv\"\n\n\
          [mru]\nfile = \"mru.csv\"\ntime_offset_s = {MRU_OFFSET_S}\nlever_arm_deck_m = [{}, {}, {}]\n\n\
-         [anemometer]\nfile = \"wind.csv\"\ntime_offset_s = {WIND_OFFSET_S}\n\n\
+         [anemometer]\nfile = \"wind.csv\"\ntime_offset_s = {WIND_OFFSET_S}\nlever_arm_deck_m = [{}, {}, {}]\n\n\
          [[mpog]]\nstart_s = 120.0\nend_s = 240.0\n",
-        lever.x, lever.y, lever.z
+        lever.x, lever.y, lever.z, lever_wind.x, lever_wind.y, lever_wind.z
     );
     std::fs::write(out.join("trial.toml"), trial).unwrap();
     println!("wrote {}", out.display());

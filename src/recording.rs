@@ -54,23 +54,67 @@ pub fn write(
     run: &Run,
     cmp: &Comparison,
 ) -> Result<(), HarnessError> {
-    let werr = |e: &dyn std::fmt::Display| HarnessError::Write {
+    let rec = open(path, &format!("helistab-{}", scenario.name))?;
+    let logged = log_all(&rec, scenario, model, run, cmp);
+    close(rec, path, logged)
+}
+
+fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
+    HarnessError::Write {
         file: path.to_path_buf(),
         message: e.to_string(),
-    };
+    }
+}
+
+/// Opens a recording file, its folder created; `recording_id` is fixed by the caller so two runs on the same input
+/// carry the same content. Wall-clock log times are off.
+pub(crate) fn open(path: &Path, recording_id: &str) -> Result<RecordingStream, HarnessError> {
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| werr(&e))?;
+        std::fs::create_dir_all(dir).map_err(|e| write_error(path, &e))?;
     }
     let rec = RecordingStreamBuilder::new("helistab")
-        .recording_id(format!("helistab-{}", scenario.name))
+        .recording_id(recording_id)
         .enabled(true)
         .batcher_config(ChunkBatcherConfig::DEFAULT)
         .save(path)
-        .map_err(|e| werr(&e))?;
+        .map_err(|e| write_error(path, &e))?;
     rec.set_log_time_enabled(false);
-    log_all(&rec, scenario, model, run, cmp).map_err(|e| werr(&e))?;
-    rec.flush_blocking().map_err(|e| werr(&e))?;
+    Ok(rec)
+}
+
+/// Flushes and closes a recording, whether or not its logging (`logged`) succeeded: what was logged is kept. The
+/// file is complete when this returns `Ok`.
+pub(crate) fn close(
+    rec: RecordingStream,
+    path: &Path,
+    logged: rerun::RecordingStreamResult<()>,
+) -> Result<(), HarnessError> {
+    let flushed = rec.flush_blocking();
     rec.disconnect();
+    logged.map_err(|e| write_error(path, &e))?;
+    flushed.map_err(|e| write_error(path, &e))
+}
+
+/// A named scalar series on `entity`, one value per time row (NaN: a gap in the line).
+pub(crate) fn send_series<const N: usize>(
+    rec: &RecordingStream,
+    entity: &str,
+    name: &str,
+    color: Option<[u8; 3]>,
+    times: [TimeColumn; N],
+    values: Vec<f64>,
+) -> rerun::RecordingStreamResult<()> {
+    let lines = SeriesLines::new().with_names([name]);
+    let lines = match color {
+        Some(c) => lines.with_colors([c]),
+        None => lines,
+    };
+    rec.log_static(entity, &lines)?;
+    rec.send_columns(
+        entity,
+        times,
+        Scalars::new(values).columns_of_unit_batches()?,
+    )?;
     Ok(())
 }
 
@@ -290,51 +334,43 @@ fn log_all(
             ("sim", [230, 60, 40], Box::new(move |s| s.ros_sim.get(mode))),
         ];
         for (name, color, f) in series {
-            let path = format!("{base}/{name}");
-            rec.log_static(
-                path.as_str(),
-                &SeriesLines::new().with_names([name]).with_colors([color]),
-            )?;
             // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
             let values: Vec<f64> = plotted
                 .iter()
                 .copied()
                 .map(|s| f(s).unwrap_or(f64::NAN))
                 .collect();
-            rec.send_columns(
-                path.as_str(),
+            send_series(
+                rec,
+                &format!("{base}/{name}"),
+                name,
+                Some(color),
                 times(),
-                Scalars::new(values).columns_of_unit_batches()?,
+                values,
             )?;
         }
     }
     for (i, name) in ["N", "P", "S"].iter().enumerate() {
-        let path = format!("plots/wheel_load/{name}");
-        rec.log_static(path.as_str(), &SeriesLines::new().with_names([*name]))?;
         let values: Vec<f64> = plotted
             .iter()
             .copied()
             .map(|s| s.sim.wheels[i].normal)
             .collect();
-        rec.send_columns(
-            path.as_str(),
+        send_series(
+            rec,
+            &format!("plots/wheel_load/{name}"),
+            name,
+            None,
             times(),
-            Scalars::new(values).columns_of_unit_batches()?,
+            values,
         )?;
     }
-    rec.log_static("plots/mms", &SeriesLines::new().with_names(["MMS"]))?;
-    rec.send_columns(
-        "plots/mms",
-        times(),
-        Scalars::new(
-            plotted
-                .iter()
-                .copied()
-                .map(|s| s.analytic.severity.mms)
-                .collect::<Vec<_>>(),
-        )
-        .columns_of_unit_batches()?,
-    )?;
+    let mms = plotted
+        .iter()
+        .copied()
+        .map(|s| s.analytic.severity.mms)
+        .collect();
+    send_series(rec, "plots/mms", "MMS", None, times(), mms)?;
 
     // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
     if plotted.iter().copied().any(|s| s.air.is_some()) {
@@ -349,17 +385,12 @@ fn log_all(
             }),
             ("plots/lift", "main-rotor lift, N", |a| a.lift),
         ] {
-            rec.log_static(path, &SeriesLines::new().with_names([name]))?;
             let values: Vec<f64> = plotted
                 .iter()
                 .copied()
                 .map(|s| s.air.as_ref().map_or(f64::NAN, f))
                 .collect();
-            rec.send_columns(
-                path,
-                times(),
-                Scalars::new(values).columns_of_unit_batches()?,
-            )?;
+            send_series(rec, path, name, None, times(), values)?;
         }
     }
 

@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
 
-/// (step → value) of the scalar entity `entity` in the recording at `rrd`.
-fn scalar_series(rrd: &Path, entity: &str) -> BTreeMap<i64, f64> {
+/// (time → value) of the scalar entity `entity` in the recording at `rrd`, on the sequence timeline `timeline`.
+fn scalar_series(rrd: &Path, entity: &str, timeline: &'static str) -> BTreeMap<i64, f64> {
     let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
     let component = Scalars::descriptor_scalars().component;
     let mut out = BTreeMap::new();
@@ -24,7 +24,7 @@ fn scalar_series(rrd: &Path, entity: &str) -> BTreeMap<i64, f64> {
         if chunk.entity_path().to_string() != format!("/{entity}") {
             continue;
         }
-        let Some(steps) = chunk.timelines().get(&"step".into()) else {
+        let Some(steps) = chunk.timelines().get(&timeline.into()) else {
             continue;
         };
         let values: Vec<&[f64]> = chunk.iter_slices::<f64>(component).collect();
@@ -35,7 +35,7 @@ fn scalar_series(rrd: &Path, entity: &str) -> BTreeMap<i64, f64> {
             rows += 1;
         }
     }
-    assert_eq!(rows, out.len(), "no step logged twice");
+    assert_eq!(rows, out.len(), "no time logged twice");
     out
 }
 
@@ -67,7 +67,7 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
         ),
         ("plots/wheel_load/P", "normal_P_n"),
     ] {
-        let series = scalar_series(&out.path().join("recording.rrd"), entity);
+        let series = scalar_series(&out.path().join("recording.rrd"), entity, "step");
         let (i_step, i_val) = (col("step"), col(column));
         // Steps 1, 5, 9, …: every 4th (960 Hz plotted at 240 Hz).
         let expected: Vec<i64> = rows
@@ -90,6 +90,62 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
                 "" => assert!(logged.is_nan(), "{entity} step {step}: {logged}"),
                 v => assert_eq!(logged, v.parse::<f64>().unwrap(), "{entity} step {step}"),
             }
+        }
+    }
+}
+
+/// The trial's recording holds every sample of the analysed series, with the values of trial.csv; its SVG plots
+/// are complete documents with the series' legends.
+#[test]
+fn the_trial_recording_holds_every_sample_with_the_csv_values() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = tempfile::tempdir().unwrap();
+    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .args([
+            "trial",
+            "scenarios/trials/s76_synthetic/trial.toml",
+            "--out",
+        ])
+        .arg(out.path())
+        .current_dir(root)
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let csv = std::fs::read_to_string(out.path().join("trial.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    for (entity, column) in [
+        ("plots/ros_NS/exp", "ros_exp_NS"),
+        ("plots/ros_PS/mod", "ros_mod_PS"),
+        ("plots/lateral/FLAT_exp", "flat_exp_n"),
+        ("plots/vertical/FGZ_mod", "fgz_mod_n"),
+        ("plots/lift/LIFT_exp", "lift_exp_n"),
+    ] {
+        let i = header.iter().position(|h| *h == column).unwrap();
+        let series = scalar_series(&out.path().join("recording.rrd"), entity, "sample");
+        assert_eq!(series.len(), rows.len(), "{entity}: one row per sample");
+        for (k, r) in rows.iter().enumerate() {
+            let logged = series[&(k as i64)];
+            match r[i] {
+                "" => assert!(logged.is_nan(), "{entity} sample {k}: {logged}"),
+                v => assert_eq!(logged, v.parse::<f64>().unwrap(), "{entity} sample {k}"),
+            }
+        }
+    }
+    for (file, legends) in [
+        ("ros.svg", &["ROS_exp", "ROS_mod", "NS axis", "PS axis"][..]),
+        ("vertical.svg", &["FZT_exp", "FGZ_mod", "LIFT_exp"]),
+        ("lateral.svg", &["FLAT_exp", "FLAT_mod", "residual"]),
+    ] {
+        let svg = std::fs::read_to_string(out.path().join("plots").join(file)).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{file}"
+        );
+        for l in legends {
+            assert!(svg.contains(l), "{file} lacks {l}");
         }
     }
 }

@@ -6,12 +6,13 @@
 //! moving average) within 0.01 of the true ROS (Eq. 1 on the true loads, a different formula from Eq. 16's).
 
 use helistab::trial::analysis::{
-    fit_mass, inferred_lift, lift_stats, moving_average, ros_exp, updraft_for_lift, TrialSample,
+    correlation, fit_mass, inferred_lift, lateral_force_equivalent, lift_stats, moving_average,
+    ros_exp, updraft_for_lift, TrialSample,
 };
 use helistab::trial::resample::{linear_at, overlap};
 use helistab_analytic::reactions::normal_reactions;
 use helistab_analytic::tipping::ros_all;
-use helistab_analytic::{Fidelity, LoadState};
+use helistab_analytic::{Fidelity, Geometry, LoadState, PointForce};
 use helistab_models::aero::RotorState;
 use helistab_models::forces::lift_fluctuation::LiftFluctuation;
 use helistab_models::forces::relative_wind::RelativeWind;
@@ -175,4 +176,59 @@ fn channels_align_on_their_overlap_and_interpolate_linearly() {
         linear_at(&a, &[0.0, 10.0, 20.0, 30.0], &[0.5, 2.25, 3.0]),
         vec![5.0, 22.5, 30.0]
     );
+}
+
+/// FLAT (section 7.1.5) from reactions solved by the analytic statics equals the closed form of its derivation,
+/// F_lat = m·f_y − M_x,other / CGZ (M_x of every load but the wheels' and the CoG's, about the body x axis through N),
+/// with an off-centre CoG, a lateral deck acceleration and a side force high on the fuselage; and a side force the
+/// model lacks appears in FLAT_exp − FLAT_mod as F·h / CGZ.
+#[test]
+fn lateral_force_equivalent_matches_the_moment_balance() {
+    let g = Geometry::tricycle(5.0, 1.2, 4.2, 0.08, 1.6).unwrap();
+    let (mass, f) = (5000.0, Vector3::new(0.4, 1.3, -9.5));
+    let side = PointForce {
+        force_body: Vector3::new(120.0, 700.0, -300.0),
+        p_body: Vector3::new(2.5, 0.2, 3.8),
+    };
+    let torque = Vector3::new(-900.0, 150.0, 2000.0);
+    let forces = [side];
+    let moments = [torque];
+    let load = LoadState {
+        mass,
+        f_specific_body: f,
+        forces: &forces,
+        moments_body: &moments,
+    };
+    let r = normal_reactions(&g, &load).unwrap();
+    let flat = lateral_force_equivalent(&g, r.f_r, mass, load.a_z());
+    let m_x_other = side.p_body.cross(&side.force_body).x + torque.x;
+    let closed = mass * f.y - m_x_other / g.cgz();
+    assert!(
+        (flat - closed).abs() < 1e-9 * closed.abs(),
+        "{flat} vs {closed}"
+    );
+    // Without the side force (the model), the residual is the side force's moment over CGZ.
+    let bare = LoadState {
+        mass,
+        f_specific_body: f,
+        forces: &[],
+        moments_body: &moments,
+    };
+    let r_mod = normal_reactions(&g, &bare).unwrap();
+    let residual = flat - lateral_force_equivalent(&g, r_mod.f_r, mass, bare.a_z());
+    let expected = -side.p_body.cross(&side.force_body).x / g.cgz();
+    assert!(
+        (residual - expected).abs() < 1e-9 * expected.abs(),
+        "{residual} vs {expected}"
+    );
+}
+
+#[test]
+fn correlation_is_pearsons() {
+    let a = [1.0, 2.0, 3.0, 4.0];
+    assert!((correlation(&a, &[2.0, 4.0, 6.0, 8.0]).unwrap() - 1.0).abs() < 1e-12);
+    assert!((correlation(&a, &[8.0, 6.0, 4.0, 2.0]).unwrap() + 1.0).abs() < 1e-12);
+    // By hand: a − 2.5 = (−1.5, −0.5, 0.5, 1.5), b − 1 = (1, −1, −1, 1): Σ = 0.
+    assert!(correlation(&a, &[2.0, 0.0, 0.0, 2.0]).unwrap().abs() < 1e-12);
+    assert_eq!(correlation(&a, &[1.0; 4]), None);
 }

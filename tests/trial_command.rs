@@ -108,14 +108,46 @@ fn the_synthetic_trial_gives_back_its_truth() {
             "{axis}: MPOG {turning} vs stationary {still}"
         );
     }
-    for r in s["ros_exp"].as_array().unwrap() {
-        let d = r["mod_minus_exp_mean"].as_f64().unwrap();
-        assert!(
-            d.abs() < 0.005,
-            "{}: mean ROS_mod − ROS_exp = {d}",
-            r["axis"]
-        );
-    }
+    // The lateral force (section 7.1.5). Stationary, FLAT_exp − FLAT_mod is the load cells' +50 N bias on P seen
+    // through the roll balance, −50·LY/CGZ; at MPOG it grows by the unmodelled lateral cyclic's F_CY·z_hub/CGZ
+    // (truth.json): the paper's Figs. 12–13 with a known cause. The 1 s averages of the residual scatter by the
+    // load noise, 50 N·√2·LY/CGZ/√48 ≈ 8 N, and the model's inputs (about 20 N measured): 15 N bounds both means.
+    let model = helistab_models::load_urdf(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/helicopters/s76.urdf"),
+    )
+    .unwrap();
+    let (ly, cgz) = (model.geometry().ly(), model.geometry().cgz());
+    let lateral = s["lateral"].as_array().unwrap();
+    let residual = |i: usize| lateral[i]["residual_mean_n"].as_f64().unwrap();
+    let bias = -50.0 * ly / cgz;
+    assert!(
+        (residual(0) - bias).abs() < 15.0,
+        "stationary residual {} vs the bias's {bias}",
+        residual(0)
+    );
+    let side = truth["mpog_side_force_equivalent_n"].as_f64().unwrap();
+    assert!(
+        (residual(1) - residual(0) - side).abs() < 15.0,
+        "MPOG residual {} − stationary {} vs the side force's {side}",
+        residual(1),
+        residual(0)
+    );
+    // ROS_mod against ROS_exp in the mean over the trial: the P–S axis is blind to a lateral force and agrees; the
+    // starboard side force lowers the true ROS about NS (tipping to starboard) and raises it about NP, so the model
+    // over-predicts NS and under-predicts NP (Fig. 14's reading: an unmodelled side force makes the model
+    // over-predict the ROS towards the side it pushes).
+    let mean_gap = |axis: &str| {
+        s["ros_exp"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["axis"] == axis)
+            .unwrap()["mod_minus_exp_mean"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(mean_gap("PS").abs() < 0.005, "PS: {}", mean_gap("PS"));
+    assert!(mean_gap("NS") > 0.005 && mean_gap("NP") < -0.005);
     assert!(worst < 0.01, "max |ROS_exp − ROS_sim| = {worst}");
 }
 

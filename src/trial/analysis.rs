@@ -8,12 +8,15 @@
 //!   standard error from the residuals (section 7.1.2 adjusted it by hand).
 //! - **LIFT_exp = FGZ_mod − FZT_exp = m̂·a_z − Σ F_R** over the MPOG intervals (the lift unloads the wheels) (section 7.1.3, Fig. 9): its mean and fluctuation. It is
 //!   the deck-normal component of the lift, which for a mast tilted by γ is L·cos γ (to 0.4 % at 5°).
+//! - **FLAT_exp**, the lateral force at the CoG equivalent to the roll moment the main wheels resist (section 7.1.5,
+//!   Figs. 11–13), from the S − P load difference; **FLAT_mod** the same from the modelled reactions (deck motion,
+//!   fuselage drag, the rotor models), and their residual: [`lateral_force_equivalent`].
 //! - The **updraft angle θ_u** that makes the Eq. (14) lift at the mean wind equal the mean LIFT_exp (Fig. 10), by
 //!   bisection on the type's lift model.
 
-use helistab_analytic::reactions::Reactions;
+use helistab_analytic::reactions::{normal_reactions_unchecked, Reactions};
 use helistab_analytic::tipping::ros_from_reactions;
-use helistab_analytic::{Geometry, TipAxis};
+use helistab_analytic::{Geometry, TipAxis, Wheel};
 use helistab_models::aero::AeroModel;
 use helistab_models::forces::disc_incidence::disc_angle_of_attack;
 use helistab_models::forces::relative_wind::RelativeWind;
@@ -146,6 +149,26 @@ pub fn updraft_for_lift(aero: &AeroModel, u: f64, beta: f64, lift_normal_n: f64)
     Some(0.5 * (lo + hi))
 }
 
+/// Pearson's correlation coefficient of two equally long series; `None` when either is constant or they are shorter
+/// than two samples.
+pub fn correlation(a: &[f64], b: &[f64]) -> Option<f64> {
+    let n = a.len().min(b.len());
+    if n < 2 {
+        return None;
+    }
+    let (ma, mb) = (
+        a[..n].iter().sum::<f64>() / n as f64,
+        b[..n].iter().sum::<f64>() / n as f64,
+    );
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a[..n].iter().zip(&b[..n]) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma).powi(2);
+        sbb += (y - mb).powi(2);
+    }
+    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
+}
+
 /// Centred moving average over `n` samples (odd n; shorter windows at the ends): how trial ROS traces are read
 /// (a load cell's noise on one sample is not a change of stability).
 pub fn moving_average(values: &[f64], n: usize) -> Vec<f64> {
@@ -158,12 +181,45 @@ pub fn moving_average(values: &[f64], n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// FLAT (section 7.1.5): the lateral force (body y, > 0 to starboard) which, acting at the CoG, has the roll moment
+/// the wheels resist, from deck-normal wheel loads N, P, S (N) and the deck-normal load m·a_z at the CoG.
+///
+/// Derivation (body frame: x aft, y starboard, z up, origin N). Quasi-statically every load on the helicopter sums to
+/// no moment about the body x axis. The deck-normal reactions R_i at wheel points (x_i, y_i, 0) give Σ y_i·R_i; the
+/// in-plane friction forces act in the deck plane, on points of the deck plane, and give none; the gravitational and
+/// inertial load m·f at the CoG gives CGY·m·f_z − CGZ·m·f_y = −CGY·m·a_z − CGZ·m·f_y. Everything else (drag, rotor
+/// forces, the rotational-inertia moment) is collected as an equivalent lateral force F_lat at the CoG, moment
+/// −CGZ·F_lat, the lateral inertial load m·f_y included: Σ y_i·R_i − CGY·m·a_z − CGZ·F_lat = 0, so
+///
+/// ```text
+/// F_lat = (Σ y_i·R_i − CGY·m·a_z) / CGZ  = ((R_S − R_P)·LY − CGY·m·a_z) / CGZ  for the symmetric tricycle.
+/// ```
+///
+/// Fed with measured loads it is FLAT_exp; with the modelled reactions, FLAT_mod; a side force the model lacks at
+/// height h appears in FLAT_exp − FLAT_mod as F·h/CGZ.
+pub fn lateral_force_equivalent(geometry: &Geometry, loads: [f64; 3], mass: f64, a_z: f64) -> f64 {
+    let roll: f64 = Wheel::ALL
+        .iter()
+        .map(|&w| geometry.p_wheel_body(w).y * loads[w.index()])
+        .sum();
+    (roll - geometry.cgy() * mass * a_z) / geometry.cgz()
+}
+
+/// The analytic model at one trial instant ([`model_at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Modelled {
+    /// ROS_mod of NS, NP, PS.
+    pub ros: [f64; 3],
+    /// The modelled deck-normal reactions N, P, S, N.
+    pub reactions: [f64; 3],
+}
+
 /// ROS_mod (Fig. 14): the analytic model fed with the measured motion and wind instead of the measured loads — the
 /// specific force at the CoG `f_body`, the angular velocity and acceleration `w_body`, `alpha_body` (for the
 /// rigid-body moment −(I·α + ω × I·ω)), the relative air velocity `v_air_body` (for the force models) and the
-/// rotor state. Body frame. NS, NP, PS; `None` where a_z ≤ 0.
+/// rotor state. Body frame. `None` where a_z ≤ 0.
 #[allow(clippy::too_many_arguments)]
-pub fn ros_mod(
+pub fn model_at(
     model: &helistab_models::HelicopterModel,
     mass: f64,
     f_body: &Vector3<f64>,
@@ -172,7 +228,7 @@ pub fn ros_mod(
     v_air_body: &Vector3<f64>,
     mpog: bool,
     rho: f64,
-) -> Option<[f64; 3]> {
+) -> Option<Modelled> {
     let i = &model.inertia_cog_body;
     let inertial = -(i * alpha_body + w_body.cross(&(i * w_body)));
     let aero = model.aero.as_ref()?;
@@ -188,7 +244,9 @@ pub fn ros_mod(
         forces: &loads.forces,
         moments_body: &moments,
     };
-    helistab_analytic::tipping::ros_all(model.geometry(), &load)
-        .ok()
-        .map(|r| r.ros)
+    let ros = helistab_analytic::tipping::ros_all(model.geometry(), &load).ok()?;
+    Some(Modelled {
+        ros: ros.ros,
+        reactions: normal_reactions_unchecked(model.geometry(), &load).f_r,
+    })
 }

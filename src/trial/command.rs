@@ -7,7 +7,7 @@
 //! | `[placement] heading_deg` | nose relative to the bow, > 0 to starboard (default 0) |
 //! | `[loads] file` | CSV `time_s, load_N_n, load_P_n, load_S_n`: vertical wheel loads, N. Its clock is the reference |
 //! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s`: specific force at the MRU and angular rates, deck axes; the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
-//! | `[anemometer] file`, `time_offset_s` | CSV `time_s, speed_m_s, from_deg, w_m_s`: horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up) |
+//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, speed_m_s, from_deg, w_m_s`: the air's velocity relative to the deck at the anemometer (as a ship's anemometer measures it), horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up); the lever arm runs from the anemometer to the CoG (deck frame, m) |
 //! | `[[mpog]] start_s, end_s` | intervals (loads' clock) with the rotors at MPOG; stationary elsewhere |
 //! | `air_density_kg_m3` | ρ for the force models in ROS_mod, kg/m³ (default 1.225) |
 //!
@@ -15,18 +15,26 @@
 //! Each channel's times are shifted by its offset; only the span all three cover is analysed (an error if they do
 //! not overlap); the MRU and the anemometer are interpolated linearly at the loads' sample times. Angular
 //! accelerations are central differences of the interpolated rates. The specific force at the CoG is the MRU's
-//! less the rigid-body transfer terms: f_G = f_MRU − (α × r + ω × (ω × r)), and a_z = −f_G,z.
+//! less the rigid-body transfer terms: f_G = f_MRU − (α × r + ω × (ω × r)), and a_z = −f_G,z. The relative air
+//! velocity at the CoG is the anemometer's less the deck's rotation between them, v_G = v_A − ω × r (the same wind
+//! at both points).
 //!
 //! ## Outputs (`out/<trial>/`)
-//! `trial_summary.json` (mass fit, lift statistics, updraft angle, per axis the statistics of ROS_exp and of
-//! ROS_mod — the analytic model fed with the measured motion and wind, Fig. 14 — and their difference) and
-//! `trial.csv` (t, FZT_exp, FGZ_mod, LIFT_exp, ROS_exp and ROS_mod per axis through a 1 s moving average, mpog).
+//! - `trial_summary.json`: the mass fit, the lift statistics, the updraft angle; per axis the statistics of ROS_exp
+//!   and of ROS_mod (the analytic model fed with the measured motion and wind, Fig. 14) and their difference; per
+//!   rotor state the lateral force FLAT_exp (from S − P) against FLAT_mod and their residual, with the residual's
+//!   correlation with the inferred lift over MPOG (Figs. 11–13).
+//! - `trial.csv`: t, FZT_exp, FGZ_mod, LIFT_exp (raw); ROS_exp and ROS_mod per axis, FLAT_exp, FLAT_mod (1 s
+//!   moving averages); mpog.
+//! - `plots/*.svg` ([`super::plots`]) and `recording.rrd` ([`super::recording`]), written last: the summary and the
+//!   CSV are on disk before either starts.
 
 use super::analysis::{
-    fit_mass, inferred_lift, lift_stats, moving_average, ros_exp, ros_mod, updraft_for_lift,
-    LiftStats, MassFit, TrialSample,
+    correlation, fit_mass, inferred_lift, lateral_force_equivalent, lift_stats, model_at,
+    moving_average, ros_exp, updraft_for_lift, LiftStats, MassFit, TrialSample,
 };
 use super::resample::{linear_at, overlap};
+use super::series::TrialSeries;
 use crate::error::HarnessError;
 use crate::summary::write_atomic;
 use helistab_analytic::point_acceleration;
@@ -45,7 +53,7 @@ struct TrialFile {
     placement: PlacementFile,
     loads: ChannelFile,
     mru: MruFile,
-    anemometer: ChannelFile,
+    anemometer: MruFile,
     #[serde(default)]
     mpog: Vec<IntervalFile>,
     /// Air density ρ for the force models, kg/m³ (default 1.225).
@@ -66,14 +74,14 @@ struct PlacementFile {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// The wheel loads: their clock is the reference, so they take no offset.
 struct ChannelFile {
     file: PathBuf,
-    #[serde(default)]
-    time_offset_s: f64,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// A channel measured at a point of the deck away from the helicopter (the MRU, the anemometer).
 struct MruFile {
     file: PathBuf,
     #[serde(default)]
@@ -119,10 +127,27 @@ pub struct TrialSummary {
     pub updraft_deg: Option<f64>,
     /// ROS_exp (1 s moving average) per axis.
     pub ros_exp: Vec<RosStats>,
+    /// The lateral force per rotor state (stationary, then MPOG when there is any).
+    pub lateral: Vec<LateralStats>,
+}
+
+/// FLAT_exp against FLAT_mod over one rotor state (1 s moving averages; section 7.1.5, Figs. 11–13).
+#[derive(Debug, Serialize)]
+pub struct LateralStats {
+    pub rotors: &'static str,
+    pub samples: usize,
+    /// Mean FLAT_exp, N (> 0 to starboard).
+    pub exp_mean_n: f64,
+    pub mod_mean_n: f64,
+    /// FLAT_exp − FLAT_mod: mean, standard deviation, N.
+    pub residual_mean_n: f64,
+    pub residual_std_n: f64,
+    /// Pearson correlation of the residual with LIFT_exp (MPOG only; the paper saw them vary together).
+    pub residual_lift_correlation: Option<f64>,
 }
 
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
-    let (raw, _): (TrialFile, String) = crate::calibration::read_toml(file)?;
+    let (raw, text): (TrialFile, String) = crate::calibration::read_toml(file)?;
     let base = file.parent().unwrap_or(Path::new("."));
     let bad = |key: &str, message: String| HarnessError::ScenarioValue {
         file: file.to_path_buf(),
@@ -209,14 +234,16 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let speed = at(&t_wind, &wind.columns[1]);
     let from = at(&t_wind, &wind.columns[2]);
     let r = Vector3::from(raw.mru.lever_arm_deck_m);
+    let r_wind = Vector3::from(raw.anemometer.lever_arm_deck_m);
     let heading = raw.placement.heading_deg.to_radians();
     let n = t.len();
     let mut samples = Vec::with_capacity(n);
     let w_wind = at(&t_wind, &wind.columns[3]);
-    // Per sample, body frame: specific force at the CoG, ω, α, relative air velocity (for ROS_mod).
+    // Per sample, body frame: specific force at the CoG, ω, α, relative air velocity at the CoG (for ROS_mod).
     let q_body_deck =
         nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading).inverse();
     let mut motion: Vec<[Vector3<f64>; 4]> = Vec::with_capacity(n);
+    let mut v_air_cog_deck: Vec<Vector3<f64>> = Vec::with_capacity(n);
     for j in 0..n {
         let w = Vector3::new(rates[0][j], rates[1][j], rates[2][j]);
         let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
@@ -226,13 +253,19 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         // f_G = f_MRU − (a_G − a_MRU): the rigid-body transfer from the MRU to the CoG.
         let f = Vector3::new(f_mru[0][j], f_mru[1][j], f_mru[2][j])
             - point_acceleration(&Vector3::zeros(), &w, &alpha, &r);
-        let beta = from[j].to_radians() - heading;
-        let v_air_body = Vector3::new(speed[j] * beta.cos(), -speed[j] * beta.sin(), w_wind[j]);
+        let from_bow = from[j].to_radians();
+        let v_air_anemometer_deck = Vector3::new(
+            speed[j] * from_bow.cos(),
+            -speed[j] * from_bow.sin(),
+            w_wind[j],
+        );
+        let v_air_deck = v_air_anemometer_deck - w.cross(&r_wind);
+        v_air_cog_deck.push(v_air_deck);
         motion.push([
             q_body_deck * f,
             q_body_deck * w,
             q_body_deck * alpha,
-            v_air_body,
+            q_body_deck * v_air_deck,
         ]);
         let i = idx[j];
         samples.push(TrialSample {
@@ -249,16 +282,17 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let mass_fit = fit_mass(&samples);
     let mass = mass_fit.map_or(model.mass, |m| m.mass_kg);
     let lift = lift_stats(&inferred_lift(&samples, mass));
-    // Mean relative wind over the MPOG samples (vector mean of the horizontal wind, turned into the body frame).
+    // Mean relative wind at the CoG over the MPOG samples (vector mean of the horizontal air velocity), body frame.
     let mpog_idx: Vec<usize> = (0..n).filter(|&j| samples[j].mpog).collect();
     let (mut mean_u, mut mean_beta, mut updraft) = (None, None, None);
     if !mpog_idx.is_empty() {
-        let (sx, sy) = mpog_idx.iter().fold((0.0, 0.0), |(x, y), &j| {
-            let beta = from[j].to_radians() - heading;
-            (x + speed[j] * beta.cos(), y + speed[j] * beta.sin())
-        });
-        let m = mpog_idx.len() as f64;
-        let (u, beta) = ((sx / m).hypot(sy / m), (sy / m).atan2(sx / m));
+        let sum: Vector3<f64> = mpog_idx
+            .iter()
+            .map(|&j| q_body_deck * v_air_cog_deck[j])
+            .sum();
+        let v = sum / mpog_idx.len() as f64;
+        // v_air_body = U·(cos β, −sin β, ·).
+        let (u, beta) = (v.x.hypot(v.y), (-v.y).atan2(v.x));
         mean_u = Some(u);
         mean_beta = Some(beta.to_degrees());
         updraft = lift
@@ -282,14 +316,60 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .iter()
         .map(|s| moving_average(s, window))
         .collect();
-    // ROS_mod: the analytic model on the measured motion and wind (the lift model without its fluctuation).
+    // ROS_mod and FLAT_mod: the analytic model on the measured motion and wind (the lift model without its
+    // fluctuation); FLAT_exp from the measured loads.
     let mut mod_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    let (mut flat_exp, mut flat_mod) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
-        let r = ros_mod(&model, mass, f, w, alpha, v, s.mpog, rho).unwrap_or([f64::NAN; 3]);
+        let m = model_at(&model, mass, f, w, alpha, v, s.mpog, rho);
         for k in 0..3 {
-            mod_series[k].push(r[k]);
+            mod_series[k].push(m.map_or(f64::NAN, |m| m.ros[k]));
         }
+        flat_exp.push(lateral_force_equivalent(g, s.loads, mass, s.a_z));
+        flat_mod.push(m.map_or(f64::NAN, |m| {
+            lateral_force_equivalent(g, m.reactions, mass, s.a_z)
+        }));
     }
+    let (flat_exp, flat_mod) = (
+        moving_average(&flat_exp, window),
+        moving_average(&flat_mod, window),
+    );
+    let lift_avg = moving_average(
+        &samples
+            .iter()
+            .map(|s| mass * s.a_z - s.total_load())
+            .collect::<Vec<_>>(),
+        window,
+    );
+    let lateral = [(false, "stationary"), (true, "mpog")]
+        .iter()
+        .filter_map(|&(on, rotors)| {
+            let js: Vec<usize> = (0..n).filter(|&j| samples[j].mpog == on).collect();
+            if js.len() < 2 {
+                return None;
+            }
+            let mean = |v: &[f64]| js.iter().map(|&j| v[j]).sum::<f64>() / js.len() as f64;
+            let residual: Vec<f64> = js.iter().map(|&j| flat_exp[j] - flat_mod[j]).collect();
+            let r_mean = residual.iter().sum::<f64>() / residual.len() as f64;
+            let r_std = (residual.iter().map(|r| (r - r_mean).powi(2)).sum::<f64>()
+                / (residual.len() as f64 - 1.0))
+                .sqrt();
+            let lift_here: Vec<f64> = js.iter().map(|&j| lift_avg[j]).collect();
+            Some(LateralStats {
+                rotors,
+                samples: js.len(),
+                exp_mean_n: mean(&flat_exp),
+                mod_mean_n: mean(&flat_mod),
+                residual_mean_n: r_mean,
+                residual_std_n: r_std,
+                residual_lift_correlation: if on {
+                    correlation(&residual, &lift_here)
+                } else {
+                    None
+                },
+            })
+        })
+        .collect();
     let mod_avg: Vec<Vec<f64>> = mod_series
         .iter()
         .map(|s| moving_average(s, window))
@@ -337,32 +417,21 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         mpog_wind_beta_deg: mean_beta,
         updraft_deg: updraft,
         ros_exp: ros_stats,
+        lateral,
     };
     let json = serde_json::to_string_pretty(&summary).expect("serialises");
     write_atomic(&out_dir.join("trial_summary.json"), json.as_bytes())?;
-    let mut csv =
-        String::from("t_s,fzt_exp_n,fgz_mod_n,lift_exp_n,ros_exp_NS,ros_exp_NP,ros_exp_PS,ros_mod_NS,ros_mod_NP,ros_mod_PS,mpog\n");
-    for (j, s) in samples.iter().enumerate() {
-        let fgz = mass * s.a_z;
-        csv.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{}\n",
-            s.t,
-            s.total_load(),
-            fgz,
-            if s.mpog {
-                (fgz - s.total_load()).to_string()
-            } else {
-                String::new()
-            },
-            ros_avg[0][j],
-            ros_avg[1][j],
-            ros_avg[2][j],
-            mod_avg[0][j],
-            mod_avg[1][j],
-            mod_avg[2][j],
-            u8::from(s.mpog)
-        ));
-    }
-    write_atomic(&out_dir.join("trial.csv"), csv.as_bytes())?;
+    let series = TrialSeries {
+        name: summary.trial.clone(),
+        mass_kg: mass,
+        samples: &samples,
+        ros_exp: &ros_avg,
+        ros_mod: &mod_avg,
+        flat_exp: &flat_exp,
+        flat_mod: &flat_mod,
+    };
+    write_atomic(&out_dir.join("trial.csv"), series.csv().as_bytes())?;
+    super::plots::write_all(&out_dir.join("plots"), &series)?;
+    super::recording::write(&out_dir.join("recording.rrd"), &series, &text)?;
     Ok(summary)
 }

@@ -1,0 +1,136 @@
+//! The Rerun recording of an analysed trial (`recording.rrd`, Rerun 0.36), on the timeline `trial_time` (the loads'
+//! clock, s) and `sample`: the wheel loads, FZT_exp against FGZ_mod, LIFT_exp, ROS_exp against ROS_mod per axis,
+//! FLAT_exp against FLAT_mod and their residual, the rotor state; the trial file as static text. Every sample is
+//! logged, in columns.
+
+use super::series::{TrialSeries, AXES};
+use crate::error::HarnessError;
+use crate::recording::{close, open, send_series};
+use rerun::archetypes::TextDocument;
+use rerun::{RecordingStream, TimeColumn};
+use std::path::Path;
+
+const EXP: [u8; 3] = [220, 50, 40];
+const MODEL: [u8; 3] = [40, 110, 220];
+
+/// Writes the recording; what was logged is flushed even when logging fails part way.
+pub fn write(path: &Path, s: &TrialSeries, trial_text: &str) -> Result<(), HarnessError> {
+    let rec = open(path, &format!("helistab-trial-{}", s.name))?;
+    let logged = log_all(&rec, s, trial_text);
+    close(rec, path, logged)
+}
+
+fn log_all(
+    rec: &RecordingStream,
+    s: &TrialSeries,
+    trial_text: &str,
+) -> rerun::RecordingStreamResult<()> {
+    rec.log_static(
+        "trial",
+        &TextDocument::from_markdown(format!(
+            "# trial {}\n\nmass used for FGZ_mod: {:.1} kg\n\n```toml\n{trial_text}\n```",
+            s.name, s.mass_kg
+        )),
+    )?;
+    let t_ns: Vec<i64> = s
+        .samples
+        .iter()
+        .map(|x| (x.t * 1e9).round() as i64)
+        .collect();
+    let times = || {
+        [
+            TimeColumn::new_duration_nanos("trial_time", t_ns.iter().copied()),
+            TimeColumn::new_sequence("sample", 0..t_ns.len() as i64),
+        ]
+    };
+    for (i, wheel) in ["N", "P", "S"].iter().enumerate() {
+        let loads = s.samples.iter().map(|x| x.loads[i]).collect();
+        send_series(
+            rec,
+            &format!("plots/wheel_load/{wheel}"),
+            wheel,
+            None,
+            times(),
+            loads,
+        )?;
+    }
+    send_series(
+        rec,
+        "plots/vertical/FZT_exp",
+        "FZT_exp",
+        Some(EXP),
+        times(),
+        s.fzt_exp(),
+    )?;
+    send_series(
+        rec,
+        "plots/vertical/FGZ_mod",
+        "FGZ_mod",
+        Some(MODEL),
+        times(),
+        s.fgz_mod(),
+    )?;
+    send_series(
+        rec,
+        "plots/lift/LIFT_exp",
+        "LIFT_exp",
+        Some(EXP),
+        times(),
+        s.lift_exp(),
+    )?;
+    for (k, axis) in AXES.iter().enumerate() {
+        let base = format!("plots/ros_{axis}");
+        send_series(
+            rec,
+            &format!("{base}/exp"),
+            "ROS_exp",
+            Some(EXP),
+            times(),
+            s.ros_exp[k].clone(),
+        )?;
+        send_series(
+            rec,
+            &format!("{base}/mod"),
+            "ROS_mod",
+            Some(MODEL),
+            times(),
+            s.ros_mod[k].clone(),
+        )?;
+    }
+    send_series(
+        rec,
+        "plots/lateral/FLAT_exp",
+        "FLAT_exp",
+        Some(EXP),
+        times(),
+        s.flat_exp.to_vec(),
+    )?;
+    send_series(
+        rec,
+        "plots/lateral/FLAT_mod",
+        "FLAT_mod",
+        Some(MODEL),
+        times(),
+        s.flat_mod.to_vec(),
+    )?;
+    let residual = s
+        .flat_exp
+        .iter()
+        .zip(s.flat_mod)
+        .map(|(e, m)| e - m)
+        .collect();
+    send_series(
+        rec,
+        "plots/lateral_residual",
+        "FLAT_exp − FLAT_mod",
+        None,
+        times(),
+        residual,
+    )?;
+    let mpog = s
+        .samples
+        .iter()
+        .map(|x| f64::from(u8::from(x.mpog)))
+        .collect();
+    send_series(rec, "plots/mpog", "rotors at MPOG", None, times(), mpog)
+}

@@ -18,6 +18,11 @@ fn harness(c: &mut Criterion) {
             1.0,
         ),
         (
+            "dynamic_roll_deck_frame_240hz_x1",
+            "scenarios/reference/dynamic_roll_deck_frame.toml",
+            1.0,
+        ),
+        (
             "tilt_ramp_tip_240hz_x4",
             "scenarios/reference/tilt_ramp_tip.toml",
             4.0,
@@ -43,5 +48,41 @@ fn harness(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, harness);
+/// What a user waits for: `helistab run SCENARIO --no-rrd` in-process — the scenario and the type loaded, the
+/// lockstep, the comparison, summary.json and timeseries.csv written. The real-time factor is the simulated time
+/// (the summary's `duration_s`, or until 0.5 s after a capsize) over this.
+fn whole_run(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = std::env::temp_dir().join("helistab-bench-whole-run");
+    let mut group = c.benchmark_group("whole_run");
+    group.sample_size(10);
+    for (name, file) in [
+        (
+            "dynamic_roll_960hz_x1",
+            "scenarios/reference/dynamic_roll.toml",
+        ),
+        (
+            "dynamic_roll_deck_frame_240hz_x1",
+            "scenarios/reference/dynamic_roll_deck_frame.toml",
+        ),
+    ] {
+        let opts = helistab::run_command::RunOptions {
+            scenario: root.join(file),
+            out_dir: Some(out.clone()),
+            rrd: None,
+            no_rrd: true,
+        };
+        let summary = helistab::run_command::run_scenario(&opts)
+            .expect("runs")
+            .summary;
+        let simulated = summary.steps as f64 * summary.dt_s;
+        eprintln!("{name}: {simulated:.4} s simulated per iteration");
+        group.bench_function(name, |b| {
+            b.iter(|| helistab::run_command::run_scenario(&opts).expect("runs"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, harness, whole_run);
 criterion_main!(benches);

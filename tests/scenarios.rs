@@ -96,15 +96,8 @@ fn tilt_ramp_slide_slides_in_translation_at_atan_mu() {
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }
 
-#[test]
-fn dynamic_roll_unload_matches_the_rigid_body_model_within_2ms() {
-    let s = run("dynamic_roll");
-    // Hand derivation of the N–S crossing. φ(t) = A·sin(Ωt) about the deck's forward axis through a pivot 10 m
-    // below N; the CoG is h = 11.6 m above the pivot. In the deck frame the CoG accelerates by (0, h·φ̈, −h·φ̇²),
-    // so the specific force is f = (0, g·sin φ − h·φ̈, −g·cos φ + h·φ̇²). The rigid-body model adds the moment
-    // −I·α; with α = −φ̈ about x (aft) and ω along a principal axis, that is +I_xx·φ̈ about x. Moments about the
-    // N–S axis (e = (FR, LY, 0)/L, CGY = 0) give ROS_NS = 0 where
-    //   m·LY·CGX·a_z = m·FR·CGZ·f_y − k·I_xx·FR·φ̈,  k = 1 (rigid body) or 0 (point mass).
+/// The hand-derived N–S crossing of the dynamic roll, rigid body and point mass (see the test below).
+fn dynamic_roll_crossings() -> (f64, f64) {
     let (g, a, om, h) = (
         helistab_analytic::STANDARD_GRAVITY,
         25f64.to_radians(),
@@ -122,8 +115,52 @@ fn dynamic_roll_unload_matches_the_rigid_body_model_within_2ms() {
         let a_z = g * phi.cos() - h * dphi * dphi;
         m * ly * cgx * a_z - m * fr * cgz * f_y + k * ixx * fr * ddphi
     };
-    let t_rb = bisect(|t| residual(t, 1.0), 0.5, 1.5);
-    let t_pm = bisect(|t| residual(t, 0.0), 0.5, 1.5);
+    (
+        bisect(|t| residual(t, 1.0), 0.5, 1.5),
+        bisect(|t| residual(t, 0.0), 0.5, 1.5),
+    )
+}
+
+/// The same dynamic roll simulated in the deck's own frame (a fixed deck, the moving frame's loads on the bodies)
+/// at 240 Hz × 1: its unload meets the hand-derived rigid-body crossing within 2 ms, as the kinematic deck does at
+/// 960 Hz, and the two simulations agree with each other within 0.5 ms; its measured ROS follows the rigid-body
+/// model within 2e-4 before the onset (the kinematic deck at 960 Hz: within 1e-3).
+#[test]
+fn dynamic_roll_in_the_deck_frame_matches_the_kinematic_deck() {
+    let (t_rb, _) = dynamic_roll_crossings();
+    let world = crossing(&run("dynamic_roll").sim.zero_crossings, "tip_NS", "sim").t;
+    let s = run("dynamic_roll_deck_frame");
+    let deck = crossing(&s.sim.zero_crossings, "tip_NS", "sim").t;
+    eprintln!(
+        "unload: deck frame {:+.3} ms, kinematic deck {:+.3} ms from the rigid-body crossing",
+        (deck - t_rb) * 1e3,
+        (world - t_rb) * 1e3
+    );
+    assert!((deck - t_rb).abs() < 0.002, "deck frame {deck} vs {t_rb}");
+    assert!(
+        (deck - world).abs() < 0.0005,
+        "deck frame {deck} vs kinematic deck {world}"
+    );
+    let tip = s
+        .agreement
+        .modes
+        .iter()
+        .find(|m| m.mode == "tip_NS")
+        .unwrap();
+    assert!(tip.ros_max_abs_diff < 2e-4, "{:?}", tip);
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}
+
+#[test]
+fn dynamic_roll_unload_matches_the_rigid_body_model_within_2ms() {
+    let s = run("dynamic_roll");
+    // Hand derivation of the N–S crossing. φ(t) = A·sin(Ωt) about the deck's forward axis through a pivot 10 m
+    // below N; the CoG is h = 11.6 m above the pivot. In the deck frame the CoG accelerates by (0, h·φ̈, −h·φ̇²),
+    // so the specific force is f = (0, g·sin φ − h·φ̈, −g·cos φ + h·φ̇²). The rigid-body model adds the moment
+    // −I·α; with α = −φ̈ about x (aft) and ω along a principal axis, that is +I_xx·φ̈ about x. Moments about the
+    // N–S axis (e = (FR, LY, 0)/L, CGY = 0) give ROS_NS = 0 where
+    //   m·LY·CGX·a_z = m·FR·CGZ·f_y − k·I_xx·FR·φ̈,  k = 1 (rigid body) or 0 (point mass).
+    let (t_rb, t_pm) = dynamic_roll_crossings();
     let z_rb = crossing(&s.analytic.zero_crossings, "tip_NS", "rigid_body");
     let z_pm = crossing(&s.analytic.zero_crossings, "tip_NS", "point_mass");
     // 1e-6 s: the harness refines crossings to 1e-9 s; the hand formula is exact.

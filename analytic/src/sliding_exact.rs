@@ -240,10 +240,15 @@ fn newton(
         for _ in 0..60 {
             let trial = z + step * alpha;
             let dt = d_of(&trial);
-            let (g_t, h_t) = grad_hess(&trial);
-            if dt <= d + 1e-4 * alpha * slope
-                || (dt <= d * (1.0 + 4.0 * f64::EPSILON) && g_t.norm() < grad.norm())
-            {
+            // The gradient and Hessian only where the trial can be accepted (a rejected trial needs neither).
+            let accept = if dt <= d + 1e-4 * alpha * slope {
+                Some(grad_hess(&trial))
+            } else if dt <= d * (1.0 + 4.0 * f64::EPSILON) {
+                Some(grad_hess(&trial)).filter(|(g_t, _)| g_t.norm() < grad.norm())
+            } else {
+                None
+            };
+            if let Some((g_t, h_t)) = accept {
                 z = trial;
                 d = dt;
                 grad = g_t;

@@ -11,6 +11,7 @@
 //! [`HelicopterModel`]: helistab_models::HelicopterModel
 
 pub mod convert;
+pub mod deck_frame;
 pub mod onset;
 pub mod readout;
 pub mod scene;

@@ -8,6 +8,9 @@
 //! - The deck is a box whose top face is the deck frame's z = 0 plane; it is moved with
 //!   `set_next_kinematic_position` before every step to the pose at the end of that step, so the contacts see the
 //!   deck's velocity (teleporting it would not).
+//! - Or, with [`SolverSettings::deck_frame`], rapier's frame is the deck frame: the deck is a fixed body and every
+//!   dynamic body carries gravity and the fictitious loads of [`crate::deck_frame`], averaged over the step. The
+//!   API is the same (world poses and forces in, world poses and deck-frame wheel readings out).
 //! - Friction: both colliders carry μ with the `Min` combine rule, so the μ that acts is exactly the scenario's.
 //!   During the first `frictionless_settle_steps` steps μ is 0, so that the normal impulses are warm before
 //!   friction acts (see [`SolverSettings`]); slip is measured from the end of those steps.
@@ -15,12 +18,14 @@
 //!   points.
 
 use crate::convert::{
-    iso_from_rapier, iso_to_rapier, point_from_rapier, vec_from_rapier, vec_to_rapier,
+    iso_from_rapier, iso_to_rapier, point_from_rapier, rot_from_rapier, vec_from_rapier,
+    vec_to_rapier,
 };
+use crate::deck_frame::DeckFrameField;
 use crate::readout::{StepReadout, WheelReading};
 use crate::settings::SolverSettings;
 use helistab_models::{DeckState, HelicopterModel, Placement};
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use rapier3d_f64::prelude::*;
 use rapier3d_f64::utils::OrthonormalBasis;
 
@@ -61,6 +66,13 @@ pub struct Scene {
     p_contact0_deck: [Vector3<f64>; 3],
     /// Friction coefficient of the wheel contacts.
     mu: f64,
+    /// rapier's frame is the deck frame ([`SolverSettings::deck_frame`]).
+    deck_frame: bool,
+    /// The deck's state at the end of the last step (at the start before the first).
+    deck_now: DeckState,
+    g_world: Vector3<f64>,
+    /// The dynamic bodies (fuselage, oleo wheels): handle, mass, inertia about the CoG in the body's own axes.
+    riders: Vec<(RigidBodyHandle, f64, Matrix3<f64>)>,
     settle_steps: u32,
     step: u64,
     t: f64,
@@ -99,9 +111,27 @@ impl Scene {
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
 
-        let deck = bodies.insert(
-            RigidBodyBuilder::kinematic_position_based().pose(iso_to_rapier(&deck0.iso_world_deck)),
-        );
+        // The deck's pose in rapier's frame, and the velocity field the helicopter starts with there (riding).
+        let deck_frame = settings.deck_frame;
+        let (iso_frame_deck0, frame_deck0) = if deck_frame {
+            (
+                Isometry3::identity(),
+                DeckState {
+                    iso_world_deck: Isometry3::identity(),
+                    w_world: Vector3::zeros(),
+                    alpha_world: Vector3::zeros(),
+                    v_o_world: Vector3::zeros(),
+                    a_o_world: Vector3::zeros(),
+                },
+            )
+        } else {
+            (deck0.iso_world_deck, *deck0)
+        };
+        let deck = bodies.insert(if deck_frame {
+            RigidBodyBuilder::fixed()
+        } else {
+            RigidBodyBuilder::kinematic_position_based().pose(iso_to_rapier(&iso_frame_deck0))
+        });
         let [hx, hy, hz] = DECK_HALF_EXTENTS_M;
         let deck_collider = colliders.insert_with_parent(
             ColliderBuilder::cuboid(hx, hy, hz)
@@ -113,10 +143,13 @@ impl Scene {
             &mut bodies,
         );
 
-        let iso_world_body = deck0.iso_world_deck * placement.iso_deck_body();
+        // In rapier's frame (the world, or the deck with --deck-frame).
+        let deck0_frame = &frame_deck0;
+        let iso_world_body = iso_frame_deck0 * placement.iso_deck_body();
         let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
-        let p_o_world = Point3::from(deck0.iso_world_deck.translation.vector);
-        let v_cog_world = deck0.v_o_world + deck0.w_world.cross(&(p_cog_world - p_o_world));
+        let p_o_world = Point3::from(iso_frame_deck0.translation.vector);
+        let v_cog_world =
+            deck0_frame.v_o_world + deck0_frame.w_world.cross(&(p_cog_world - p_o_world));
         let split = model.oleos.map(|_| crate::undercarriage::split_mass(model));
         let (mass, p_cog_local, inertia_cog) = match &split {
             None => (model.mass, model.p_cog_body, model.inertia_cog_body),
@@ -136,9 +169,10 @@ impl Scene {
                 .pose(iso_to_rapier(&iso_world_body))
                 .additional_mass_properties(mass_props)
                 .linvel(vec_to_rapier(&v_cog_world))
-                .angvel(vec_to_rapier(&deck0.w_world))
+                .angvel(vec_to_rapier(&deck0_frame.w_world))
                 .can_sleep(settings.can_sleep),
         );
+        let mut riders = vec![(heli, mass, inertia_cog)];
         let mut impulse_joints = ImpulseJointSet::new();
         let mut multibody_joints = MultibodyJointSet::new();
         let mut wheel_colliders = [deck_collider; 3];
@@ -158,7 +192,7 @@ impl Scene {
             match (&model.oleos, &split, &deflections) {
                 (Some(oleos), Some(split), Some(deflections)) => {
                     let p_world = iso_world_body * Point3::from(w.p_centre_body());
-                    let v_world = v_cog_world + deck0.w_world.cross(&(p_world - p_cog_world));
+                    let v_world = v_cog_world + deck0_frame.w_world.cross(&(p_world - p_cog_world));
                     let wheel = bodies.insert(
                         RigidBodyBuilder::dynamic()
                             .pose(iso_to_rapier(&Isometry3::from_parts(
@@ -171,9 +205,14 @@ impl Scene {
                                 Vector::splat(split.wheel_inertia[i]),
                             ))
                             .linvel(vec_to_rapier(&v_world))
-                            .angvel(vec_to_rapier(&deck0.w_world))
+                            .angvel(vec_to_rapier(&deck0_frame.w_world))
                             .can_sleep(settings.can_sleep),
                     );
+                    riders.push((
+                        wheel,
+                        split.wheel_mass,
+                        Matrix3::from_diagonal_element(split.wheel_inertia[i]),
+                    ));
                     let joint = crate::undercarriage::strut_joint(
                         w.p_centre_body(),
                         &oleos[i],
@@ -199,7 +238,12 @@ impl Scene {
         }
         let mut scene = Scene {
             params,
-            gravity: vec_to_rapier(&g_world),
+            // In the deck frame gravity turns with the deck: it is part of each body's field load.
+            gravity: if deck_frame {
+                Vector::ZERO
+            } else {
+                vec_to_rapier(&g_world)
+            },
             pipeline: PhysicsPipeline::new(),
             islands: IslandManager::new(),
             broad_phase: DefaultBroadPhase::new(),
@@ -219,6 +263,10 @@ impl Scene {
             wheel_radii,
             p_contact0_deck: [Vector3::zeros(); 3],
             mu,
+            deck_frame,
+            deck_now: *deck0,
+            g_world,
+            riders,
             settle_steps: settings.frictionless_settle_steps,
             step: 0,
             t: 0.0,
@@ -266,20 +314,46 @@ impl Scene {
                 self.p_contact0_deck[i] = self.contact_point_deck(i);
             }
         }
-        self.bodies[self.deck]
-            .set_next_kinematic_position(iso_to_rapier(&deck_next.iso_world_deck));
-        {
+        // The external loads, from the world into rapier's frame.
+        let iso_frame_world = self.iso_world_frame().inverse();
+        if self.deck_frame {
+            let field = DeckFrameField::new(&self.deck_now, &self.g_world)
+                .mean(&DeckFrameField::new(deck_next, &self.g_world));
+            for &(h, mass, inertia_local) in &self.riders {
+                let b = &mut self.bodies[h];
+                b.reset_forces(false);
+                b.reset_torques(false);
+                let r = rot_from_rapier(b.position().rotation).to_rotation_matrix();
+                let inertia = r * inertia_local * r.transpose();
+                let f = field.force(
+                    mass,
+                    &vec_from_rapier(b.center_of_mass()),
+                    &vec_from_rapier(b.linvel()),
+                );
+                let tau = field.torque(&inertia, &vec_from_rapier(b.angvel()));
+                b.add_force(vec_to_rapier(&f), false);
+                b.add_torque(vec_to_rapier(&tau), false);
+            }
+        } else {
+            self.bodies[self.deck]
+                .set_next_kinematic_position(iso_to_rapier(&deck_next.iso_world_deck));
             let heli = &mut self.bodies[self.heli];
             heli.reset_forces(false);
             heli.reset_torques(false);
+        }
+        {
+            let heli = &mut self.bodies[self.heli];
             for f in forces {
                 heli.add_force_at_point(
-                    vec_to_rapier(&f.force_world),
-                    vec_to_rapier(&f.p_world),
+                    vec_to_rapier(&(iso_frame_world.rotation * f.force_world)),
+                    vec_to_rapier(&(iso_frame_world * Point3::from(f.p_world)).coords),
                     false,
                 );
             }
-            heli.add_torque(vec_to_rapier(&torque_world), false);
+            heli.add_torque(
+                vec_to_rapier(&(iso_frame_world.rotation * torque_world)),
+                false,
+            );
         }
         self.pipeline.step(
             self.gravity,
@@ -297,26 +371,41 @@ impl Scene {
             &(),
         );
         self.step += 1;
+        self.deck_now = *deck_next;
         let t_start = self.t;
         self.t = t_start + self.params.dt;
         self.readout(t_start)
     }
 
-    fn iso_world_deck(&self) -> Isometry3<f64> {
+    /// The pose of rapier's frame in the world: the identity, or the deck's pose (deck frame).
+    fn iso_world_frame(&self) -> Isometry3<f64> {
+        if self.deck_frame {
+            self.deck_now.iso_world_deck
+        } else {
+            Isometry3::identity()
+        }
+    }
+
+    /// The deck's pose in rapier's frame.
+    fn iso_frame_deck(&self) -> Isometry3<f64> {
         iso_from_rapier(self.bodies[self.deck].position())
+    }
+
+    fn iso_world_deck(&self) -> Isometry3<f64> {
+        self.iso_world_frame() * self.iso_frame_deck()
     }
 
     /// Lowest point of wheel `i`'s sphere towards the deck, deck frame.
     fn contact_point_deck(&self, i: usize) -> Vector3<f64> {
-        let iso_world_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
-        let centre_deck = self.iso_world_deck().inverse()
-            * iso_world_wheel
+        let iso_frame_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
+        let centre_deck = self.iso_frame_deck().inverse()
+            * iso_frame_wheel
             * Point3::from(self.wheel_centres_local[i]);
         centre_deck.coords - Vector3::new(0.0, 0.0, self.wheel_radii[i])
     }
 
-    /// Total contact force of the deck on wheel `i` over the last step, world frame, N.
-    fn wheel_contact_force_world(&self, i: usize) -> Vector3<f64> {
+    /// Total contact force of the deck on wheel `i` over the last step, rapier's frame, N.
+    fn wheel_contact_force_frame(&self, i: usize) -> Vector3<f64> {
         let wheel = self.wheel_colliders[i];
         let Some(pair) = self.narrow_phase.contact_pair(wheel, self.deck_collider) else {
             return Vector3::zeros();
@@ -342,12 +431,12 @@ impl Scene {
 
     fn readout(&self, t_start: f64) -> StepReadout {
         let iso_world_deck = self.iso_world_deck();
-        let heli = &self.bodies[self.heli];
+        let iso_frame_deck = self.iso_frame_deck();
         let mut wheels = [WheelReading::default(); 3];
         for (i, w) in wheels.iter_mut().enumerate() {
-            let f_deck = iso_world_deck
+            let f_deck = iso_frame_deck
                 .rotation
-                .inverse_transform_vector(&self.wheel_contact_force_world(i));
+                .inverse_transform_vector(&self.wheel_contact_force_frame(i));
             let p_contact_deck = self.contact_point_deck(i);
             let mut slip = p_contact_deck - self.p_contact0_deck[i];
             slip.z = 0.0;
@@ -359,29 +448,50 @@ impl Scene {
                 slip_deck: slip,
             };
         }
+        let (iso_world_body, v_cog_world, w_world) = self.heli_state_world();
         StepReadout {
             step: self.step,
             t: self.t,
             t_mid: 0.5 * (t_start + self.t),
-            iso_world_body: iso_from_rapier(heli.position()),
+            iso_world_body,
             iso_world_deck,
-            v_cog_world: vec_from_rapier(heli.linvel()),
-            w_world: vec_from_rapier(heli.angvel()),
+            v_cog_world,
+            w_world,
             wheels,
         }
     }
 
-    /// The helicopter's body pose (origin N) in the world frame and its CoG velocity (world, m/s), now.
-    pub fn body_state(&self) -> (Isometry3<f64>, Vector3<f64>) {
+    /// The fuselage's body pose, CoG velocity and angular velocity, world frame (in the deck frame: the deck's
+    /// motion composed with the motion relative to it).
+    fn heli_state_world(&self) -> (Isometry3<f64>, Vector3<f64>, Vector3<f64>) {
         let heli = &self.bodies[self.heli];
-        (
+        let (iso, v, w) = (
             iso_from_rapier(heli.position()),
             vec_from_rapier(heli.linvel()),
+            vec_from_rapier(heli.angvel()),
+        );
+        if !self.deck_frame {
+            return (iso, v, w);
+        }
+        let d = &self.deck_now;
+        let q = d.iso_world_deck.rotation;
+        let p_cog_world = d.iso_world_deck * point_from_rapier(heli.center_of_mass());
+        let r = p_cog_world.coords - d.iso_world_deck.translation.vector;
+        (
+            d.iso_world_deck * iso,
+            d.v_o_world + d.w_world.cross(&r) + q * v,
+            d.w_world + q * w,
         )
+    }
+
+    /// The helicopter's body pose (origin N) in the world frame and its CoG velocity (world, m/s), now.
+    pub fn body_state(&self) -> (Isometry3<f64>, Vector3<f64>) {
+        let (iso, v, _) = self.heli_state_world();
+        (iso, v)
     }
 
     /// The helicopter's CoG in the world frame, m.
     pub fn p_cog_world(&self) -> Point3<f64> {
-        point_from_rapier(self.bodies[self.heli].center_of_mass())
+        self.iso_world_frame() * point_from_rapier(self.bodies[self.heli].center_of_mass())
     }
 }

@@ -34,6 +34,10 @@ pub struct SolverSettings {
     /// than impulse joints (constraints the iterative solver meets only approximately; with a wheel body 1 % of the
     /// fuselage's mass they let the fuselage rock). On here.
     pub oleo_multibody: bool,
+    /// Simulate in the deck's own frame (a fixed deck, gravity and the fictitious loads of the moving frame on
+    /// each body, [`crate::deck_frame`]) rather than on a kinematically driven deck in the world. Off here: the
+    /// kinematic deck is the reference; see `docs/convergence.md` for what the deck frame buys on accelerating decks.
+    pub deck_frame: bool,
 }
 
 impl Default for SolverSettings {
@@ -47,6 +51,7 @@ impl Default for SolverSettings {
             can_sleep: false,
             frictionless_settle_steps: 1,
             oleo_multibody: true,
+            deck_frame: false,
         }
     }
 }
@@ -77,10 +82,16 @@ impl SolverSettings {
         if self.can_sleep != d.can_sleep {
             out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());
         }
+        if self.deck_frame {
+            out.push("deck_frame = true: the deck is fixed and the moving frame's loads act on the bodies (validated for tipping; 1 mm slip onsets come later than on the kinematic deck, see docs/convergence.md)".into());
+        }
+        // The validated substep: 1/960 s on the kinematic deck (its velocity jumps at every step), 1/240 s in the
+        // deck frame (a smooth field).
+        let validated_hz = if self.deck_frame { 240.0 } else { 960.0 };
         let substep = self.dt / self.num_solver_iterations.max(1) as f64;
-        if substep > 1.0 / 960.0 + 1e-12 {
+        if substep > 1.0 / validated_hz + 1e-12 {
             out.push(format!(
-                "substep dt/iterations = 1/{:.0} s is coarser than the validated 1/960 s",
+                "substep dt/iterations = 1/{:.0} s is coarser than the validated 1/{validated_hz:.0} s",
                 1.0 / substep
             ));
         }

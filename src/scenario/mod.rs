@@ -151,6 +151,7 @@ pub struct SolverFile {
     pub can_sleep: bool,
     pub frictionless_settle_steps: u32,
     pub oleo_multibody: bool,
+    pub deck_frame: bool,
 }
 
 impl Default for SolverFile {
@@ -165,6 +166,7 @@ impl Default for SolverFile {
             can_sleep: d.can_sleep,
             frictionless_settle_steps: d.frictionless_settle_steps,
             oleo_multibody: d.oleo_multibody,
+            deck_frame: d.deck_frame,
         }
     }
 }
@@ -344,6 +346,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         can_sleep: raw.solver.can_sleep,
         frictionless_settle_steps: raw.solver.frictionless_settle_steps,
         oleo_multibody: raw.solver.oleo_multibody,
+        deck_frame: raw.solver.deck_frame,
     };
     let agreement = raw.agreement;
     positive("agreement.onset_angle_deg", agreement.onset_angle_deg)?;

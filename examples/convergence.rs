@@ -3,7 +3,9 @@
 //!
 //!   cargo run --release --example convergence > docs/convergence.md
 //!
-//! Also the dynamic roll (a deck that accelerates continuously), where the step itself matters.
+//! Also the dynamic roll (a deck that accelerates continuously), where the step itself matters, and both again in
+//! the deck's own frame (`[solver] deck_frame`). The reading of the tables is `examples/convergence_reading.md`,
+//! appended as it is.
 
 use helistab::{comparison, runner, scenario};
 use std::path::Path;
@@ -14,19 +16,38 @@ fn main() {
     println!(
         "Regenerate with `cargo run --release --example convergence > docs/convergence.md`.\n"
     );
-    for (name, mode, what) in [
+    for (name, mode, what, deck_frame) in [
         (
             "tilt_ramp_tip",
             "tip_NS",
             "deck inclination at the sim onset − at the analytic crossing (°)",
+            false,
         ),
         (
             "dynamic_roll",
             "tip_NS",
             "sim onset time − analytic crossing time (ms)",
+            false,
+        ),
+        (
+            "tilt_ramp_tip",
+            "tip_NS",
+            "deck inclination at the sim onset − at the analytic crossing (°)",
+            true,
+        ),
+        (
+            "dynamic_roll",
+            "tip_NS",
+            "sim onset time − analytic crossing time (ms)",
+            true,
         ),
     ] {
-        println!("## {name}: {what}\n");
+        let frame = if deck_frame {
+            "deck frame"
+        } else {
+            "kinematic deck"
+        };
+        println!("## {name}, {frame}: {what}\n");
         let hz_list = [120.0, 240.0, 480.0, 960.0];
         let iters = [1usize, 2, 4, 8];
         print!("| step \\ iterations |");
@@ -41,6 +62,7 @@ fn main() {
                 let mut sc = scenario::load(&file).expect("scenario loads");
                 sc.solver.dt = 1.0 / hz;
                 sc.solver.num_solver_iterations = it;
+                sc.solver.deck_frame = deck_frame;
                 let model = helistab::run_command::helicopter_of(&sc).expect("model loads");
                 let run = runner::run(&sc, &model);
                 let analytic = helistab::quasi_static::QuasiStatic::new(&model, &sc);
@@ -67,4 +89,5 @@ fn main() {
         }
         println!();
     }
+    print!("{}", include_str!("convergence_reading.md"));
 }

@@ -89,6 +89,12 @@ pub fn inclination(attitude: &DeckAttitude) -> f64 {
     z.z.clamp(-1.0, 1.0).acos()
 }
 
+/// The friction-derived sliding ROS at which the simulation is taken to slide: friction at its cone reads 0 only to
+/// within rapier's projection onto the cone — measured on `reference/tilt_ramp_slide` at the onset: −1.3e-4 on the
+/// kinematic deck (the friction impulses slightly outside the cone), +4e-8 in the deck frame (on it), where a
+/// threshold of 0 was never crossed. 1e-5 of ROS is 0.3 ms on that ramp.
+pub const SLIDE_SATURATION: f64 = 1e-5;
+
 pub fn compare(
     run: &Run,
     analytic: &QuasiStatic,
@@ -105,6 +111,7 @@ pub fn compare(
     };
     let mut zero_crossings = Vec::new();
     let mut sim_crossings = Vec::new();
+    let is_tip = |m: Mode| matches!(m, Mode::Tip(_));
     for fidelity in Fidelity::ALL {
         for mode in Mode::ALL {
             if let Some(t) = first_analytic_crossing(run, analytic, mode, fidelity, &settled) {
@@ -118,8 +125,13 @@ pub fn compare(
         }
     }
     for mode in Mode::ALL {
+        // Friction on its cone reads a sliding ROS of 0 only to within the solver's projection, from either side.
+        let floor = if is_tip(mode) { 0.0 } else { SLIDE_SATURATION };
         if let Some(t) = first_crossing_of(&run.samples, |s| {
-            s.ros_sim.get(mode).filter(|_| settled(s.sim.t_mid))
+            s.ros_sim
+                .get(mode)
+                .filter(|_| settled(s.sim.t_mid))
+                .map(|r| r - floor)
         }) {
             sim_crossings.push(ZeroCrossing {
                 mode,
@@ -131,7 +143,6 @@ pub fn compare(
     }
     // Sliding modes: the first settled slip event, when it comes before the friction-derived crossing — and before
     // any tipping onset on either side: a helicopter already tipping slides as a consequence, not a failure mode.
-    let is_tip = |m: Mode| matches!(m, Mode::Tip(_));
     let t_first_tip = zero_crossings
         .iter()
         .filter(|z| z.fidelity == Fidelity::RigidBody)

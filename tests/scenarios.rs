@@ -46,7 +46,34 @@ fn crossing<'a>(
 
 #[test]
 fn tilt_ramp_slide_slides_in_translation_at_atan_mu() {
-    let s = run("tilt_ramp_slide");
+    check_tilt_ramp_slide(&run("tilt_ramp_slide"));
+}
+
+/// The same slide simulated in the deck frame: its friction sits on the cone (the friction-derived ROS reads
+/// +4e-8 there, not below 0), and the saturation floor of the comparison still dates the slide from the friction,
+/// within the same 0.02°, before the 1 mm slip.
+#[test]
+fn tilt_ramp_slide_in_the_deck_frame_dates_the_slide_from_the_friction() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(repo("scenarios/reference/tilt_ramp_slide.toml"))
+        .unwrap()
+        .replace(
+            "../helicopters/",
+            &format!("{}/", repo("scenarios/helicopters").display()),
+        )
+        .replace("[agreement]", "[solver]\ndeck_frame = true\n\n[agreement]");
+    let file = dir.path().join("tilt_ramp_slide_deck_frame.toml");
+    std::fs::write(&file, text).unwrap();
+    let opts = RunOptions {
+        scenario: file,
+        out_dir: Some(dir.path().join("out")),
+        no_rrd: true,
+        ..RunOptions::default()
+    };
+    check_tilt_ramp_slide(&run_scenario(&opts).unwrap().summary);
+}
+
+fn check_tilt_ramp_slide(s: &Summary) {
     // Hand derivation: deck motion alone slides in pure translation when a_h/a_z = μ. The deck turns at
     // ω = 0.5°/s about the x axis through N, so a_h = g·sin φ and a_z = g·cos φ − ω²·CGZ.
     let (g, w, cgz, mu) = (

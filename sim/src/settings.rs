@@ -83,10 +83,10 @@ impl SolverSettings {
             out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());
         }
         if self.deck_frame {
-            out.push("deck_frame = true: the deck is fixed and the moving frame's loads act on the bodies (validated for tipping; 1 mm slip onsets come later than on the kinematic deck, see docs/convergence.md)".into());
+            out.push("deck_frame = true: the deck is fixed and the moving frame's loads act on the bodies (validated for tipping at 240 Hz × 1 and sliding at 240 Hz × 4, see docs/convergence.md)".into());
         }
         // The validated substep: 1/960 s on the kinematic deck (its velocity jumps at every step), 1/240 s in the
-        // deck frame (a smooth field).
+        // deck frame (a smooth field) for tipping.
         let validated_hz = if self.deck_frame { 240.0 } else { 960.0 };
         let substep = self.dt / self.num_solver_iterations.max(1) as f64;
         if substep > 1.0 / validated_hz + 1e-12 {

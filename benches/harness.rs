@@ -18,7 +18,7 @@ fn harness(c: &mut Criterion) {
             1.0,
         ),
         (
-            "dynamic_roll_deck_frame_240hz_x1",
+            "dynamic_roll_deck_frame_120hz_x1",
             "scenarios/reference/dynamic_roll_deck_frame.toml",
             1.0,
         ),
@@ -62,7 +62,7 @@ fn whole_run(c: &mut Criterion) {
             "scenarios/reference/dynamic_roll.toml",
         ),
         (
-            "dynamic_roll_deck_frame_240hz_x1",
+            "dynamic_roll_deck_frame_120hz_x1",
             "scenarios/reference/dynamic_roll_deck_frame.toml",
         ),
     ] {

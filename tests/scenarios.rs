@@ -149,9 +149,9 @@ fn dynamic_roll_crossings() -> (f64, f64) {
 }
 
 /// The same dynamic roll simulated in the deck's own frame (a fixed deck, the moving frame's loads on the bodies)
-/// at 240 Hz × 1: its unload meets the hand-derived rigid-body crossing within 2 ms, as the kinematic deck does at
+/// at 120 Hz × 1: its unload meets the hand-derived rigid-body crossing within 2 ms, as the kinematic deck does at
 /// 960 Hz, and the two simulations agree with each other within 0.5 ms; its measured ROS follows the rigid-body
-/// model within 2e-4 before the onset (the kinematic deck at 960 Hz: within 1e-3).
+/// model about N–S within 2e-4 before the onset (the kinematic deck at 960 Hz: 3.8e-4).
 #[test]
 fn dynamic_roll_in_the_deck_frame_matches_the_kinematic_deck() {
     let (t_rb, _) = dynamic_roll_crossings();

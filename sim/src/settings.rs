@@ -83,15 +83,24 @@ impl SolverSettings {
             out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());
         }
         if self.deck_frame {
-            out.push("deck_frame = true: the deck is fixed and the moving frame's loads act on the bodies (validated for tipping at 240 Hz × 1 and sliding at 240 Hz × 4, see docs/convergence.md)".into());
+            out.push("deck_frame = true: the deck is fixed and the moving frame's loads act on the bodies (validated for tipping at 120 Hz × 1 and 240 Hz × any, sliding at 240 Hz × 4, see docs/convergence.md)".into());
         }
-        // The validated substep: 1/960 s on the kinematic deck (its velocity jumps at every step), 1/240 s in the
-        // deck frame (a smooth field) for tipping.
-        let validated_hz = if self.deck_frame { 240.0 } else { 960.0 };
+        // Validated (docs/convergence.md): on the kinematic deck a substep of 1/960 s (its velocity jumps at every
+        // step); in the deck frame (a smooth field) steps of 1/240 s, or 1/120 s with one iteration (with more, the
+        // step-averaged wheel force of the step in which the wheel lifts dates the unload 2.5 ms late).
         let substep = self.dt / self.num_solver_iterations.max(1) as f64;
-        if substep > 1.0 / validated_hz + 1e-12 {
+        if self.deck_frame {
+            let one = self.num_solver_iterations <= 1;
+            if self.dt > 1.0 / 120.0 + 1e-12 || (!one && self.dt > 1.0 / 240.0 + 1e-12) {
+                out.push(format!(
+                    "deck frame: step 1/{:.0} s × {} iterations is outside the validated 1/240 s, or 1/120 s × 1",
+                    1.0 / self.dt,
+                    self.num_solver_iterations
+                ));
+            }
+        } else if substep > 1.0 / 960.0 + 1e-12 {
             out.push(format!(
-                "substep dt/iterations = 1/{:.0} s is coarser than the validated 1/{validated_hz:.0} s",
+                "substep dt/iterations = 1/{:.0} s is coarser than the validated 1/960 s",
                 1.0 / substep
             ));
         }

@@ -9,11 +9,15 @@ use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
 const G: Vector3<f64> = Vector3::new(0.0, 0.0, -9.80665);
 
-/// A scripted motion: the deck turns about the fixed deck axis `e_d` by θ_d(t); the body turns relative to the deck
-/// about its own axis `e_b` by θ_b(t); the body's CoG sits at r(t) in the deck frame.
+/// A scripted motion: the deck turns about the deck axis `e_d` by θ_d(t) and then about `e_d2` by θ_d2(t) (so its
+/// angular velocity changes direction: Ω̇ is not parallel to Ω); the body turns relative to the deck about its axes
+/// `e_b`, `e_b2` likewise; the body's CoG sits at r(t) in the deck frame. The angular velocities and accelerations
+/// are taken from the rotations themselves by finite differences, independently of any formula under test.
 struct Motion {
     e_d: Unit<Vector3<f64>>,
+    e_d2: Unit<Vector3<f64>>,
     e_b: Unit<Vector3<f64>>,
+    e_b2: Unit<Vector3<f64>>,
     q_d0: UnitQuaternion<f64>,
     q_r0: UnitQuaternion<f64>,
 }
@@ -28,7 +32,16 @@ fn poly(c: [f64; 4], t: f64) -> [f64; 3] {
 }
 
 const TH_D: [f64; 4] = [0.1, 0.3, -0.4, 0.2];
+const TH_D2: [f64; 4] = [-0.3, -0.2, 0.5, 0.1];
 const TH_B: [f64; 4] = [-0.2, 0.5, 0.7, -0.3];
+const TH_B2: [f64; 4] = [0.4, -0.6, 0.2, 0.3];
+/// Finite-difference step for rates, s.
+const H: f64 = 1e-4;
+
+/// The angular velocity of q(t), in the frame q maps into: log(q(t+h)·q(t−h)⁻¹) / 2h.
+fn rate(q: impl Fn(f64) -> UnitQuaternion<f64>, t: f64) -> Vector3<f64> {
+    (q(t + H) * q(t - H).inverse()).scaled_axis() / (2.0 * H)
+}
 
 fn o_world(t: f64) -> [Vector3<f64>; 3] {
     let (x, y, z) = (
@@ -50,21 +63,30 @@ fn r_deck(t: f64) -> [Vector3<f64>; 3] {
 
 impl Motion {
     fn q_d(&self, t: f64) -> UnitQuaternion<f64> {
-        self.q_d0 * UnitQuaternion::from_axis_angle(&self.e_d, poly(TH_D, t)[0])
+        self.q_d0
+            * UnitQuaternion::from_axis_angle(&self.e_d, poly(TH_D, t)[0])
+            * UnitQuaternion::from_axis_angle(&self.e_d2, poly(TH_D2, t)[0])
     }
     fn q_r(&self, t: f64) -> UnitQuaternion<f64> {
-        self.q_r0 * UnitQuaternion::from_axis_angle(&self.e_b, poly(TH_B, t)[0])
+        self.q_r0
+            * UnitQuaternion::from_axis_angle(&self.e_b, poly(TH_B, t)[0])
+            * UnitQuaternion::from_axis_angle(&self.e_b2, poly(TH_B2, t)[0])
     }
-    /// Ω, Ω̇ (deck axes).
+    /// Ω in deck axes: the world angular velocity of the deck turned into the deck.
+    fn w_deck(&self, t: f64) -> Vector3<f64> {
+        self.q_d(t).inverse() * rate(|t| self.q_d(t), t)
+    }
+    /// Ω, Ω̇ (deck axes; Ω̇ the rate of the deck-axis components).
     fn deck_rates(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let p = poly(TH_D, t);
-        (self.e_d.into_inner() * p[1], self.e_d.into_inner() * p[2])
+        (
+            self.w_deck(t),
+            (self.w_deck(t + H) - self.w_deck(t - H)) / (2.0 * H),
+        )
     }
-    /// ω_r and its deck-frame rate (deck axes).
+    /// ω_r (deck axes: q_r maps the body into the deck) and the rate of its deck-axis components.
     fn rel_rates(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let p = poly(TH_B, t);
-        let axis = self.q_r(t) * self.e_b.into_inner();
-        (axis * p[1], axis * p[2])
+        let w = |t: f64| rate(|t| self.q_r(t), t);
+        (w(t), (w(t + H) - w(t - H)) / (2.0 * H))
     }
     fn deck_state(&self, t: f64) -> DeckState {
         let q = self.q_d(t);
@@ -83,7 +105,9 @@ impl Motion {
 fn motion() -> Motion {
     Motion {
         e_d: Unit::new_normalize(Vector3::new(0.3, -0.8, 0.5)),
+        e_d2: Unit::new_normalize(Vector3::new(0.9, 0.1, -0.2)),
         e_b: Unit::new_normalize(Vector3::new(-0.6, 0.2, 0.9)),
+        e_b2: Unit::new_normalize(Vector3::new(0.1, 0.95, 0.3)),
         q_d0: UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7),
         q_r0: UnitQuaternion::from_euler_angles(-0.05, 0.1, 1.2),
     }
@@ -110,8 +134,16 @@ fn the_field_force_is_the_inertial_law_seen_from_the_deck() {
         let field = DeckFrameField::new(&m.deck_state(t), &G);
         let got = field.force(mass, &r[0], &r[1]);
         let err = (got - expected).norm() / expected.norm();
+        eprintln!("t = {t}: relative error {err:e}");
         assert!(err < 1e-6, "t = {t}: {got} vs {expected} ({err:e})");
     }
+}
+
+#[test]
+fn the_scripted_deck_turns_about_a_moving_axis() {
+    // Otherwise the moment test could not see a wrong Ω × Ω̇-type term.
+    let (w, alpha) = motion().deck_rates(0.37);
+    assert!(w.cross(&alpha).norm() > 0.1 * w.norm() * alpha.norm());
 }
 
 #[test]
@@ -131,7 +163,7 @@ fn the_field_moment_is_the_inertial_law_seen_from_the_deck() {
             let (wr, _) = m.rel_rates(t);
             r_w * i_body * r_w.transpose() * (m.q_d(t) * (w + wr))
         };
-        let tau_ext_world = first_difference(h_world, t, 1e-4);
+        let tau_ext_world = first_difference(h_world, t, 2e-4);
         let r_r = m.q_r(t).to_rotation_matrix().into_inner();
         let i_deck = r_r * i_body * r_r.transpose();
         let (wr, wr_dot) = m.rel_rates(t);
@@ -140,6 +172,7 @@ fn the_field_moment_is_the_inertial_law_seen_from_the_deck() {
         let field = DeckFrameField::new(&m.deck_state(t), &G);
         let got = field.torque(&i_deck, &wr);
         let err = (got - expected).norm() / expected.norm();
+        eprintln!("t = {t}: relative error {err:e}");
         assert!(err < 1e-6, "t = {t}: {got} vs {expected} ({err:e})");
     }
 }

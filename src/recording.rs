@@ -10,7 +10,7 @@
 use crate::comparison::Comparison;
 use crate::error::HarnessError;
 use crate::modes::Mode;
-use crate::runner::Run;
+use crate::runner::{Run, Sample};
 use crate::scenario::Scenario;
 use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
@@ -21,9 +21,11 @@ use rerun::archetypes::{
 };
 use rerun::components::{FillMode, TextLogLevel};
 use rerun::datatypes::Quaternion;
+use rerun::external::re_log_encoding::{Encoder, EncodingOptions};
 use rerun::log::ChunkBatcherConfig;
-use rerun::{RecordingStream, RecordingStreamBuilder, TimeCell, TimeColumn};
-use std::path::Path;
+use rerun::sink::MemorySinkStorage;
+use rerun::{RecordingStream, RecordingStreamBuilder, TimeColumn};
+use std::path::{Path, PathBuf};
 
 /// Arrow length per newton of wheel reaction, m/N (10 kN ↔ 1 m).
 const ARROW_M_PER_N: f64 = 1e-4;
@@ -54,9 +56,11 @@ pub fn write(
     run: &Run,
     cmp: &Comparison,
 ) -> Result<(), HarnessError> {
-    let rec = open(path, &format!("helistab-{}", scenario.name))?;
-    let logged = log_all(&rec, scenario, model, run, cmp);
-    close(rec, path, logged)
+    let mut recorder = RunRecorder::open(path, scenario, model)?;
+    match recorder.log_batch(&run.samples) {
+        Ok(()) => recorder.finish(run, cmp),
+        Err(e) => Err(recorder.abandon(e)),
+    }
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
@@ -66,33 +70,87 @@ fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
     }
 }
 
-/// Opens a recording file, its folder created; `recording_id` is fixed by the caller so two runs on the same input
-/// carry the same content. Wall-clock log times are off.
-pub(crate) fn open(path: &Path, recording_id: &str) -> Result<RecordingStream, HarnessError> {
+/// A recording being logged: the stream, the memory it logs into, and the encoder that drains that memory into the
+/// file (beside its final name until [`close`] renames it).
+///
+/// Why not rerun's file sink: it compresses every chunk with LZ4 on a writer thread, which on our f64 columns costs
+/// more than it saves (LZ4 was 6 % of beam_wind_ramp's whole CPU time), and it encodes only when the stream is
+/// flushed at the end; here [`Recording::drain`] encodes what is logged so far, uncompressed
+/// (`EncodingOptions::PROTOBUF_UNCOMPRESSED`, which every 0.36 viewer reads), on the thread that logs it.
+pub(crate) struct Recording {
+    pub(crate) stream: RecordingStream,
+    storage: MemorySinkStorage,
+    encoder: Encoder<std::io::BufWriter<std::fs::File>>,
+    tmp: PathBuf,
+}
+
+impl Recording {
+    /// Encodes into the file what has been logged since the last drain.
+    pub(crate) fn drain(&mut self) -> Result<(), String> {
+        // `take` flushes the stream first.
+        for m in self.storage.take() {
+            self.encoder.append(&m).map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+}
+
+/// Opens a recording for the file `path` (its folder created); `recording_id` is fixed by the caller so two runs on
+/// the same input carry the same content. Wall-clock log times are off.
+pub(crate) fn open(path: &Path, recording_id: &str) -> Result<Recording, HarnessError> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| write_error(path, &e))?;
     }
-    let rec = RecordingStreamBuilder::new("helistab")
+    let (stream, storage) = RecordingStreamBuilder::new("helistab")
         .recording_id(recording_id)
         .enabled(true)
         .batcher_config(ChunkBatcherConfig::DEFAULT)
-        .save(path)
+        .memory()
         .map_err(|e| write_error(path, &e))?;
-    rec.set_log_time_enabled(false);
-    Ok(rec)
+    stream.set_log_time_enabled(false);
+    let tmp = path.with_extension("rrd.tmp");
+    let file = std::fs::File::create(&tmp).map_err(|e| write_error(path, &e))?;
+    let mut encoder = Encoder::new_eager(
+        rerun::build_info().version,
+        EncodingOptions::PROTOBUF_UNCOMPRESSED,
+        std::io::BufWriter::new(file),
+    )
+    .map_err(|e| write_error(path, &e))?;
+    // No footer (its chunk manifest lets a viewer open large files lazily; computing it cost 1.5 ms per file,
+    // a quarter of a short run's recording): the stream without it is a complete recording.
+    encoder.do_not_emit_footer();
+    Ok(Recording {
+        stream,
+        storage,
+        encoder,
+        tmp,
+    })
 }
 
-/// Flushes and closes a recording, whether or not its logging (`logged`) succeeded: what was logged is kept. The
-/// file is complete when this returns `Ok`.
+/// Encodes what was logged into `path`, whether or not the logging (`logged`) succeeded: what was logged is kept.
+/// The file is renamed into place when complete, so it is complete whenever it exists.
 pub(crate) fn close(
-    rec: RecordingStream,
+    mut rec: Recording,
     path: &Path,
     logged: rerun::RecordingStreamResult<()>,
 ) -> Result<(), HarnessError> {
-    let flushed = rec.flush_blocking();
-    rec.disconnect();
+    let drained = rec.drain();
+    rec.stream.disconnect();
+    let Recording {
+        mut encoder, tmp, ..
+    } = rec;
+    let encoded = drained.and_then(|()| {
+        encoder.finish().map_err(|e| e.to_string())?;
+        let mut w = encoder.into_inner().map_err(|e| e.to_string())?;
+        std::io::Write::flush(&mut w).map_err(|e| e.to_string())?;
+        drop(w);
+        std::fs::rename(&tmp, path).map_err(|e| e.to_string())
+    });
+    if encoded.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
     logged.map_err(|e| write_error(path, &e))?;
-    flushed.map_err(|e| write_error(path, &e))
+    encoded.map_err(|e| write_error(path, &e))
 }
 
 /// A named scalar series on `entity`, one value per time row (NaN: a gap in the line).
@@ -104,26 +162,129 @@ pub(crate) fn send_series<const N: usize>(
     times: [TimeColumn; N],
     values: Vec<f64>,
 ) -> rerun::RecordingStreamResult<()> {
-    let lines = SeriesLines::new().with_names([name]);
-    let lines = match color {
-        Some(c) => lines.with_colors([c]),
+    style_series(rec, entity, name, color)?;
+    send_values(rec, entity, times, values)
+}
+
+/// The static style (name, colour) of the series on `entity`.
+fn style_series(
+    rec: &RecordingStream,
+    entity: &str,
+    name: &str,
+    color: Option<[u8; 3]>,
+) -> rerun::RecordingStreamResult<()> {
+    style_lines(
+        rec,
+        entity,
+        &[name],
+        color.as_ref().map(std::slice::from_ref),
+    )
+}
+
+/// The static style of the series on `entity`, one name (and colour) per instance.
+fn style_lines(
+    rec: &RecordingStream,
+    entity: &str,
+    names: &[&str],
+    colors: Option<&[[u8; 3]]>,
+) -> rerun::RecordingStreamResult<()> {
+    let lines = SeriesLines::new().with_names(names.iter().copied());
+    let lines = match colors {
+        Some(c) => lines.with_colors(c.iter().copied()),
         None => lines,
     };
-    rec.log_static(entity, &lines)?;
+    rec.log_static(entity, &lines)
+}
+
+/// Values of the series on `entity`, one per time row.
+fn send_values<const N: usize>(
+    rec: &RecordingStream,
+    entity: &str,
+    times: [TimeColumn; N],
+    values: Vec<f64>,
+) -> rerun::RecordingStreamResult<()> {
+    send_rows(rec, entity, times, values, 1)
+}
+
+/// Rows of `per_row` values (the instances of the series on `entity`), row-major, one row per time.
+fn send_rows<const N: usize>(
+    rec: &RecordingStream,
+    entity: &str,
+    times: [TimeColumn; N],
+    values: Vec<f64>,
+    per_row: usize,
+) -> rerun::RecordingStreamResult<()> {
+    let rows = values.len() / per_row;
     rec.send_columns(
         entity,
         times,
-        Scalars::new(values).columns_of_unit_batches()?,
-    )?;
-    Ok(())
+        Scalars::new(values).columns(std::iter::repeat_n(per_row, rows))?,
+    )
 }
 
-fn log_all(
+/// What a batch has already styled (static components logged once per recording).
+#[derive(Debug, Default)]
+struct Styled {
+    series: bool,
+    aero: bool,
+    air: bool,
+}
+
+/// A run's recording logged while the run goes on: [`RunRecorder::open`] logs the static scene, every
+/// [`RunRecorder::log_batch`] the temporal columns of a batch of steps (on whatever thread owns the recorder), and
+/// [`RunRecorder::finish`] the events, which need the whole run, before encoding the file.
+pub struct RunRecorder<'a> {
+    rec: Recording,
+    path: PathBuf,
+    scenario: &'a Scenario,
+    styled: Styled,
+}
+
+impl<'a> RunRecorder<'a> {
+    pub fn open(
+        path: &Path,
+        scenario: &'a Scenario,
+        model: &HelicopterModel,
+    ) -> Result<Self, HarnessError> {
+        let rec = open(path, &format!("helistab-{}", scenario.name))?;
+        if let Err(e) = log_statics(&rec.stream, scenario, model) {
+            close(rec, path, Err(e))?;
+            unreachable!("close reports the logging error");
+        }
+        Ok(RunRecorder {
+            rec,
+            path: path.to_path_buf(),
+            scenario,
+            styled: Styled::default(),
+        })
+    }
+
+    /// Logs the steps `samples` (consecutive, in order).
+    /// The batch is encoded into the file before this returns (on the caller's thread).
+    pub fn log_batch(&mut self, samples: &[Sample]) -> Result<(), HarnessError> {
+        let logged = log_samples(&self.rec.stream, self.scenario, samples, &mut self.styled);
+        let path = &self.path;
+        logged.map_err(|e| write_error(path, &e))?;
+        self.rec.drain().map_err(|e| write_error(path, &e))
+    }
+
+    /// Logs the events of the whole run and writes the file; what was logged is kept even when this fails.
+    pub fn finish(self, run: &Run, cmp: &Comparison) -> Result<(), HarnessError> {
+        let logged = log_events(&self.rec.stream, self.scenario, run, cmp);
+        close(self.rec, &self.path, logged)
+    }
+
+    /// Writes what was logged and reports `error` (a batch that failed to log).
+    pub fn abandon(self, error: HarnessError) -> HarnessError {
+        let _ = close(self.rec, &self.path, Ok(()));
+        error
+    }
+}
+
+fn log_statics(
     rec: &RecordingStream,
     scenario: &Scenario,
     model: &HelicopterModel,
-    run: &Run,
-    cmp: &Comparison,
 ) -> rerun::RecordingStreamResult<()> {
     rec.log_static(
         "scenario",
@@ -160,14 +321,35 @@ fn log_all(
         )
         .with_fill_mode(FillMode::Solid),
     )?;
+    rec.log_static(
+        "world/deck/critical_centre",
+        &Points3D::update_fields().with_radii([0.15f32]),
+    )?;
+    Ok(())
+}
 
-    let samples = &run.samples;
-    if samples.is_empty() {
-        return Ok(());
-    }
+/// Every `every`-th step (steps 1, 1 + every, …) of `samples`.
+fn decimated(samples: &[Sample], every: usize) -> Vec<&Sample> {
+    samples
+        .iter()
+        .filter(|s| s.sim.step.saturating_sub(1) % every as u64 == 0)
+        .collect()
+}
+
+fn log_samples(
+    rec: &RecordingStream,
+    scenario: &Scenario,
+    samples: &[Sample],
+    styled: &mut Styled,
+) -> rerun::RecordingStreamResult<()> {
     // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
     let plot_every = ((1.0 / scenario.solver.dt) / PLOT_HZ).round().max(1.0) as usize;
-    let plotted: Vec<&crate::runner::Sample> = samples.iter().step_by(plot_every).collect();
+    let plotted = decimated(samples, plot_every);
+    if plotted.is_empty() {
+        return Ok(());
+    }
+    let style = !styled.series;
+    styled.series = true;
     let t_ns: Vec<i64> = plotted.iter().map(|s| nanos(s.sim.t)).collect();
     let steps: Vec<i64> = plotted.iter().map(|s| s.sim.step as i64).collect();
     let times = || {
@@ -179,7 +361,7 @@ fn log_all(
     // The 3D scene at ≤ SCENE_HZ (a viewer shows no more; at 960 Hz every step would make the recording four times
     // larger and its writing a quarter of the run); the plots below keep every step.
     let every = ((1.0 / scenario.solver.dt) / SCENE_HZ).round().max(1.0) as usize;
-    let scene: Vec<&crate::runner::Sample> = samples.iter().step_by(every).collect();
+    let scene = decimated(samples, every);
     let scene_times = || {
         [
             TimeColumn::new_duration_nanos("sim_time", scene.iter().map(|s| nanos(s.sim.t))),
@@ -276,12 +458,15 @@ fn log_all(
                     .map(|f| f32x3(&(f.force_world * ARROW_M_PER_N)))
             })
             .collect();
-        rec.log_static(
-            "world/aero",
-            &TextDocument::new(
-                "drag at the centre of pressure, lift at the hub, tail-rotor force, control force",
-            ),
-        )?;
+        if !styled.aero {
+            rec.log_static(
+                "world/aero",
+                &TextDocument::new(
+                    "drag at the centre of pressure, lift at the hub, tail-rotor force, control force",
+                ),
+            )?;
+            styled.aero = true;
+        }
         rec.send_columns(
             "world/aero/forces",
             scene_times(),
@@ -301,10 +486,6 @@ fn log_all(
                 .map(|c| f32x3(&(iso_deck_body * Point3::new(c.x, c.y, 0.0)).coords))
         })
         .collect();
-    rec.log_static(
-        "world/deck/critical_centre",
-        &Points3D::update_fields().with_radii([0.15f32]),
-    )?;
     rec.send_columns(
         "world/deck/critical_centre",
         scene_times(),
@@ -333,47 +514,46 @@ fn log_all(
             ),
             ("sim", [230, 60, 40], Box::new(move |s| s.ros_sim.get(mode))),
         ];
-        for (name, color, f) in series {
-            // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
-            let values: Vec<f64> = plotted
-                .iter()
-                .copied()
-                .map(|s| f(s).unwrap_or(f64::NAN))
-                .collect();
-            send_series(
+        // One entity per mode, its three series as the instances of each row (one chunk, not three).
+        if style {
+            style_lines(
                 rec,
-                &format!("{base}/{name}"),
-                name,
-                Some(color),
-                times(),
-                values,
+                &base,
+                &series.each_ref().map(|s| s.0),
+                Some(&series.each_ref().map(|s| s.1)),
             )?;
         }
-    }
-    for (i, name) in ["N", "P", "S"].iter().enumerate() {
+        // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
         let values: Vec<f64> = plotted
             .iter()
             .copied()
-            .map(|s| s.sim.wheels[i].normal)
+            .flat_map(|s| series.iter().map(move |f| (f.2)(s).unwrap_or(f64::NAN)))
             .collect();
-        send_series(
-            rec,
-            &format!("plots/wheel_load/{name}"),
-            name,
-            None,
-            times(),
-            values,
-        )?;
+        send_rows(rec, &base, times(), values, 3)?;
     }
+    if style {
+        style_lines(rec, "plots/wheel_load", &["N", "P", "S"], None)?;
+    }
+    let loads: Vec<f64> = plotted
+        .iter()
+        .copied()
+        .flat_map(|s| s.sim.wheels.map(|w| w.normal))
+        .collect();
+    send_rows(rec, "plots/wheel_load", times(), loads, 3)?;
     let mms = plotted
         .iter()
         .copied()
         .map(|s| s.analytic.severity.mms)
         .collect();
-    send_series(rec, "plots/mms", "MMS", None, times(), mms)?;
+    if style {
+        style_series(rec, "plots/mms", "MMS", None)?;
+    }
+    send_values(rec, "plots/mms", times(), mms)?;
 
     // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
     if plotted.iter().copied().any(|s| s.air.is_some()) {
+        let style_air = !styled.air;
+        styled.air = true;
         for (path, name, f) in [
             (
                 "plots/wind_speed",
@@ -390,66 +570,126 @@ fn log_all(
                 .copied()
                 .map(|s| s.air.as_ref().map_or(f64::NAN, f))
                 .collect();
-            send_series(rec, path, name, None, times(), values)?;
+            if style_air {
+                style_series(rec, path, name, None)?;
+            }
+            send_values(rec, path, times(), values)?;
         }
     }
 
-    // Events: text log entries, and a marker in the 3D view at the wheel of each simulated onset (deck frame).
+    Ok(())
+}
+
+/// Events: text log entries, and a marker in the 3D view at the wheel of each simulated onset (deck frame). Sent as
+/// columns, like the rest: a row-by-row `log` would wait for rerun's batcher thread when the file is closed.
+fn log_events(
+    rec: &RecordingStream,
+    scenario: &Scenario,
+    run: &Run,
+    cmp: &Comparison,
+) -> rerun::RecordingStreamResult<()> {
+    /// Rows of one entity: (sim_time ns, step), and what each row holds.
+    struct Rows<T> {
+        times: Vec<(i64, i64)>,
+        items: Vec<T>,
+    }
+    impl<T> Rows<T> {
+        fn new() -> Self {
+            Rows {
+                times: Vec::new(),
+                items: Vec::new(),
+            }
+        }
+        fn push(&mut self, t: f64, step: i64, item: T) {
+            self.times.push((nanos(t), step));
+            self.items.push(item);
+        }
+        fn columns(&self) -> [TimeColumn; 2] {
+            [
+                TimeColumn::new_duration_nanos("sim_time", self.times.iter().map(|t| t.0)),
+                TimeColumn::new_sequence("step", self.times.iter().map(|t| t.1)),
+            ]
+        }
+    }
+    let samples = &run.samples;
+    let mut markers: std::collections::BTreeMap<String, Rows<([f32; 3], String)>> =
+        std::collections::BTreeMap::new();
+    let mut sim_log: Rows<(String, TextLogLevel)> = Rows::new();
     for o in &cmp.onsets {
-        let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) else {
-            continue;
-        };
-        let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
-        rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(o.event.t)));
-        rec.set_time_sequence("step", o.event.step as i64);
-        rec.log(
-            format!(
-                "world/deck/onsets/{}_{}",
-                o.event.kind.name(),
-                o.event.wheel.name()
+        let (kind, wheel) = (o.event.kind.name(), o.event.wheel.name());
+        if let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) {
+            let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
+            markers
+                .entry(format!("world/deck/onsets/{kind}_{wheel}"))
+                .or_insert_with(Rows::new)
+                .push(
+                    o.event.t,
+                    o.event.step as i64,
+                    (f32x3(&p), format!("{kind} {wheel}")),
+                );
+        }
+        sim_log.push(
+            o.event.t,
+            o.event.step as i64,
+            (
+                format!(
+                    "sim {kind} of wheel {wheel} at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                    o.event.t,
+                    o.attitude.roll.to_degrees(),
+                    o.attitude.pitch.to_degrees()
+                ),
+                TextLogLevel::from(TextLogLevel::WARN),
             ),
-            &Points3D::new([f32x3(&p)])
-                .with_radii([0.25f32])
-                .with_colors([rerun::Color::from_rgb(230, 40, 40)])
-                .with_labels([format!("{} {}", o.event.kind.name(), o.event.wheel.name())]),
-        )?;
+        );
     }
+    if let (Some(f), Some(last)) = (&run.failure, samples.last()) {
+        sim_log.push(
+            last.sim.t,
+            last.sim.step as i64,
+            (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
+        );
+    }
+    let mut analytic_log: Rows<(String, TextLogLevel)> = Rows::new();
     for z in &cmp.zero_crossings {
-        rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(z.t)));
-        rec.set_time_sequence("step", (z.t / scenario.solver.dt).ceil() as i64);
-        rec.log(
-            "events/analytic",
-            &TextLog::new(format!(
-                "analytic ROS {} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
-                z.mode.name(),
-                z.fidelity.name(),
-                z.t,
-                z.attitude.roll.to_degrees(),
-                z.attitude.pitch.to_degrees()
-            ))
-            .with_level(TextLogLevel::INFO),
+        analytic_log.push(
+            z.t,
+            (z.t / scenario.solver.dt).ceil() as i64,
+            (
+                format!(
+                    "analytic ROS {} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                    z.mode.name(),
+                    z.fidelity.name(),
+                    z.t,
+                    z.attitude.roll.to_degrees(),
+                    z.attitude.pitch.to_degrees()
+                ),
+                TextLogLevel::from(TextLogLevel::INFO),
+            ),
+        );
+    }
+    for (entity, rows) in &markers {
+        let n = rows.items.len();
+        rec.send_columns(
+            entity.as_str(),
+            rows.columns(),
+            Points3D::new(rows.items.iter().map(|i| i.0))
+                .with_radii(std::iter::repeat_n(0.25f32, n))
+                .with_colors(std::iter::repeat_n(rerun::Color::from_rgb(230, 40, 40), n))
+                .with_labels(rows.items.iter().map(|i| i.1.clone()))
+                .columns_of_unit_batches()?,
         )?;
     }
-    for o in &cmp.onsets {
-        rec.set_time("sim_time", TimeCell::from_duration_nanos(nanos(o.event.t)));
-        rec.set_time_sequence("step", o.event.step as i64);
-        rec.log(
-            "events/sim",
-            &TextLog::new(format!(
-                "sim {} of wheel {} at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
-                o.event.kind.name(),
-                o.event.wheel.name(),
-                o.event.t,
-                o.attitude.roll.to_degrees(),
-                o.attitude.pitch.to_degrees()
-            ))
-            .with_level(TextLogLevel::WARN),
-        )?;
-    }
-    if let Some(f) = &run.failure {
-        rec.log(
-            "events/sim",
-            &TextLog::new(f.to_string()).with_level(TextLogLevel::ERROR),
+    for (entity, rows) in [("events/analytic", &analytic_log), ("events/sim", &sim_log)] {
+        if rows.items.is_empty() {
+            continue;
+        }
+        rec.send_columns(
+            entity,
+            rows.columns(),
+            TextLog::update_fields()
+                .with_many_text(rows.items.iter().map(|i| i.0.clone()))
+                .with_many_level(rows.items.iter().map(|i| i.1.clone()))
+                .columns_of_unit_batches()?,
         )?;
     }
     Ok(())

@@ -58,6 +58,15 @@ pub const CAPSIZE_MARGIN_S: f64 = 0.5;
 
 /// Runs the scenario to its end, to the first failure, or to just after a capsize.
 pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
+    run_observed(scenario, model, &mut |_| ())
+}
+
+/// As [`run`], handing every step's sample to `on_step` as soon as it is made (a recorder on another thread).
+pub fn run_observed(
+    scenario: &Scenario,
+    model: &HelicopterModel,
+    on_step: &mut dyn FnMut(&Sample),
+) -> Run {
     let motion = scenario.deck_motion.as_ref();
     let analytic = QuasiStatic::new(model, scenario);
     let iso_deck_body = scenario.placement.iso_deck_body();
@@ -154,13 +163,15 @@ pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
                 .find(|e| e.kind == helistab_sim::OnsetKind::Capsize)
                 .map(|e| e.t);
         }
-        run.samples.push(Sample {
+        let sample = Sample {
             sim: readout,
             analytic: a,
             ros_sim,
             aero_world: forces_world,
             air,
-        });
+        };
+        on_step(&sample);
+        run.samples.push(sample);
         if run
             .capsized_at
             .is_some_and(|t| readout.t >= t + CAPSIZE_MARGIN_S)

@@ -10,8 +10,14 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
 
-/// (time → value) of the scalar entity `entity` in the recording at `rrd`, on the sequence timeline `timeline`.
-fn scalar_series(rrd: &Path, entity: &str, timeline: &'static str) -> BTreeMap<i64, f64> {
+/// (time → value) of instance `instance` of the scalar entity `entity` (rows of `per_row` scalars) in the
+/// recording at `rrd`, on the sequence timeline `timeline`.
+fn scalar_series(
+    rrd: &Path,
+    entity: &str,
+    timeline: &'static str,
+    (instance, per_row): (usize, usize),
+) -> BTreeMap<i64, f64> {
     let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
     let component = Scalars::descriptor_scalars().component;
     let mut out = BTreeMap::new();
@@ -30,8 +36,8 @@ fn scalar_series(rrd: &Path, entity: &str, timeline: &'static str) -> BTreeMap<i
         let values: Vec<&[f64]> = chunk.iter_slices::<f64>(component).collect();
         assert_eq!(values.len(), chunk.num_rows());
         for (step, v) in steps.times_raw().iter().zip(values) {
-            assert_eq!(v.len(), 1, "one scalar per row");
-            out.insert(*step, v[0]);
+            assert_eq!(v.len(), per_row, "{per_row} scalars per row");
+            out.insert(*step, v[instance]);
             rows += 1;
         }
     }
@@ -55,19 +61,20 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-    for (entity, column) in [
-        ("plots/ros_tip_NS/sim", "ros_tip_NS_sim"),
-        (
-            "plots/ros_tip_NS/analytic_rigid_body",
-            "ros_tip_NS_rigid_body",
-        ),
-        (
-            "plots/ros_slide_exact/analytic_point_mass",
-            "ros_slide_exact_point_mass",
-        ),
-        ("plots/wheel_load/P", "normal_P_n"),
+    // Each mode's entity holds its three series as the instances of a row: analytic rigid body, analytic point
+    // mass, sim; the wheel loads N, P, S.
+    for (entity, instance, column) in [
+        ("plots/ros_tip_NS", 2, "ros_tip_NS_sim"),
+        ("plots/ros_tip_NS", 0, "ros_tip_NS_rigid_body"),
+        ("plots/ros_slide_exact", 1, "ros_slide_exact_point_mass"),
+        ("plots/wheel_load", 1, "normal_P_n"),
     ] {
-        let series = scalar_series(&out.path().join("recording.rrd"), entity, "step");
+        let series = scalar_series(
+            &out.path().join("recording.rrd"),
+            entity,
+            "step",
+            (instance, 3),
+        );
         let (i_step, i_val) = (col("step"), col(column));
         // Steps 1, 5, 9, …: every 4th (960 Hz plotted at 240 Hz).
         let expected: Vec<i64> = rows
@@ -124,7 +131,7 @@ fn the_trial_recording_holds_every_sample_with_the_csv_values() {
         ("plots/lift/LIFT_exp", "lift_exp_n"),
     ] {
         let i = header.iter().position(|h| *h == column).unwrap();
-        let series = scalar_series(&out.path().join("recording.rrd"), entity, "sample");
+        let series = scalar_series(&out.path().join("recording.rrd"), entity, "sample", (0, 1));
         assert_eq!(series.len(), rows.len(), "{entity}: one row per sample");
         for (k, r) in rows.iter().enumerate() {
             let logged = series[&(k as i64)];

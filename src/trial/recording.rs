@@ -16,7 +16,7 @@ const MODEL: [u8; 3] = [40, 110, 220];
 /// Writes the recording; what was logged is flushed even when logging fails part way.
 pub fn write(path: &Path, s: &TrialSeries, trial_text: &str) -> Result<(), HarnessError> {
     let rec = open(path, &format!("helistab-trial-{}", s.name))?;
-    let logged = log_all(&rec, s, trial_text);
+    let logged = log_all(&rec.stream, s, trial_text);
     close(rec, path, logged)
 }
 

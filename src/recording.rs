@@ -22,9 +22,9 @@ use rerun::archetypes::{
 use rerun::components::{FillMode, TextLogLevel};
 use rerun::datatypes::Quaternion;
 use rerun::external::re_log_encoding::{Encoder, EncodingOptions};
-use rerun::log::ChunkBatcherConfig;
-use rerun::sink::MemorySinkStorage;
-use rerun::{RecordingStream, RecordingStreamBuilder, TimeColumn};
+use rerun::external::re_log_types::{SetStoreInfo, StoreId, StoreInfo, StoreSource};
+use rerun::log::{Chunk, ChunkComponents, ChunkId, LogMsg, RowId};
+use rerun::{AsComponents, EntityPath, SerializedComponentColumn, TimeColumn, TimePoint};
 use std::path::{Path, PathBuf};
 
 /// Arrow length per newton of wheel reaction, m/N (10 kN ↔ 1 m).
@@ -70,44 +70,84 @@ fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
     }
 }
 
-/// A recording being logged: the stream, the memory it logs into, and the encoder that drains that memory into the
-/// file (beside its final name until [`close`] renames it).
+/// What logging into a recording can fail with (serialising a column, building a chunk, encoding it).
+pub(crate) type RecError = Box<dyn std::error::Error + Send + Sync>;
+pub(crate) type RecResult = Result<(), RecError>;
+
+/// A recording being written: chunks are built and encoded into the file (beside its final name until [`close`]
+/// renames it) on the caller's thread, as they are logged.
 ///
-/// Why not rerun's file sink: it compresses every chunk with LZ4 on a writer thread, which on our f64 columns costs
-/// more than it saves (LZ4 was 6 % of beam_wind_ramp's whole CPU time), and it encodes only when the stream is
-/// flushed at the end; here [`Recording::drain`] encodes what is logged so far, uncompressed
-/// (`EncodingOptions::PROTOBUF_UNCOMPRESSED`, which every 0.36 viewer reads), on the thread that logs it.
+/// Why not rerun's `RecordingStream`: every log call crosses to its batcher and sink threads, and each flush waits
+/// for them (1–4 ms per flush, measured: most of a short run's recording cost), and its file sink compresses every
+/// chunk with LZ4, which on our f64 columns costs more than it saves (6 % of beam_wind_ramp's CPU time). Here the
+/// store is announced (`SetStoreInfo`) as the stream announces it, the chunks are built as its `send_columns` and
+/// `log_static` build them, and they are encoded uncompressed (`PROTOBUF_UNCOMPRESSED`, which every 0.36 viewer
+/// reads) and without a footer (its chunk manifest only lets a viewer open large files lazily).
 pub(crate) struct Recording {
-    pub(crate) stream: RecordingStream,
-    storage: MemorySinkStorage,
+    store_id: StoreId,
     encoder: Encoder<std::io::BufWriter<std::fs::File>>,
     tmp: PathBuf,
 }
 
 impl Recording {
-    /// Encodes into the file what has been logged since the last drain.
-    pub(crate) fn drain(&mut self) -> Result<(), String> {
-        // `take` flushes the stream first.
-        for m in self.storage.take() {
-            self.encoder.append(&m).map_err(|e| e.to_string())?;
-        }
+    fn append(&mut self, chunk: Chunk) -> RecResult {
+        let msg = LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?);
+        self.encoder.append(&msg)?;
         Ok(())
+    }
+
+    /// Temporal columns on `entity`, one row per entry of the time columns.
+    pub(crate) fn send_columns(
+        &mut self,
+        entity: impl Into<EntityPath>,
+        indexes: impl IntoIterator<Item = TimeColumn>,
+        columns: impl IntoIterator<Item = SerializedComponentColumn>,
+    ) -> RecResult {
+        let indexes = indexes
+            .into_iter()
+            .map(|col| (*col.timeline().name(), col))
+            .collect();
+        let components: ChunkComponents = columns
+            .into_iter()
+            .map(|column| (column.descriptor, column.list_array))
+            .collect();
+        let chunk = Chunk::from_auto_row_ids(ChunkId::new(), entity.into(), indexes, components)?;
+        self.append(chunk)
+    }
+
+    /// Static components on `entity` (on every timeline).
+    pub(crate) fn log_static(
+        &mut self,
+        entity: impl Into<EntityPath>,
+        components: &dyn AsComponents,
+    ) -> RecResult {
+        let chunk = Chunk::builder(entity)
+            .with_archetype(RowId::new(), TimePoint::default(), components)
+            .build()?;
+        self.append(chunk)
     }
 }
 
 /// Opens a recording for the file `path` (its folder created); `recording_id` is fixed by the caller so two runs on
-/// the same input carry the same content. Wall-clock log times are off.
+/// the same input carry the same content.
 pub(crate) fn open(path: &Path, recording_id: &str) -> Result<Recording, HarnessError> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| write_error(path, &e))?;
     }
-    let (stream, storage) = RecordingStreamBuilder::new("helistab")
-        .recording_id(recording_id)
-        .enabled(true)
-        .batcher_config(ChunkBatcherConfig::DEFAULT)
-        .memory()
-        .map_err(|e| write_error(path, &e))?;
-    stream.set_log_time_enabled(false);
+    // The store's identity, announced first as a stream announces it.
+    let store_id = StoreId::recording("helistab", recording_id);
+    let announce = LogMsg::SetStoreInfo(SetStoreInfo {
+        row_id: *RowId::new(),
+        info: StoreInfo {
+            store_id: store_id.clone(),
+            cloned_from: None,
+            store_source: StoreSource::RustSdk {
+                rustc_version: String::new(),
+                llvm_version: String::new(),
+            },
+            store_version: Some(rerun::build_info().version),
+        },
+    });
     let tmp = path.with_extension("rrd.tmp");
     let file = std::fs::File::create(&tmp).map_err(|e| write_error(path, &e))?;
     let mut encoder = Encoder::new_eager(
@@ -116,36 +156,30 @@ pub(crate) fn open(path: &Path, recording_id: &str) -> Result<Recording, Harness
         std::io::BufWriter::new(file),
     )
     .map_err(|e| write_error(path, &e))?;
-    // No footer (its chunk manifest lets a viewer open large files lazily; computing it cost 1.5 ms per file,
-    // a quarter of a short run's recording): the stream without it is a complete recording.
     encoder.do_not_emit_footer();
+    encoder
+        .append(&announce)
+        .map_err(|e| write_error(path, &e))?;
     Ok(Recording {
-        stream,
-        storage,
+        store_id,
         encoder,
         tmp,
     })
 }
 
-/// Encodes what was logged into `path`, whether or not the logging (`logged`) succeeded: what was logged is kept.
-/// The file is renamed into place when complete, so it is complete whenever it exists.
-pub(crate) fn close(
-    mut rec: Recording,
-    path: &Path,
-    logged: rerun::RecordingStreamResult<()>,
-) -> Result<(), HarnessError> {
-    let drained = rec.drain();
-    rec.stream.disconnect();
+/// Finishes the file `path`, whether or not the logging (`logged`) succeeded: what was logged is kept. The file is
+/// renamed into place when complete, so it is complete whenever it exists.
+pub(crate) fn close(rec: Recording, path: &Path, logged: RecResult) -> Result<(), HarnessError> {
     let Recording {
         mut encoder, tmp, ..
     } = rec;
-    let encoded = drained.and_then(|()| {
+    let encoded = (|| -> Result<(), String> {
         encoder.finish().map_err(|e| e.to_string())?;
         let mut w = encoder.into_inner().map_err(|e| e.to_string())?;
         std::io::Write::flush(&mut w).map_err(|e| e.to_string())?;
         drop(w);
         std::fs::rename(&tmp, path).map_err(|e| e.to_string())
-    });
+    })();
     if encoded.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
@@ -155,24 +189,24 @@ pub(crate) fn close(
 
 /// A named scalar series on `entity`, one value per time row (NaN: a gap in the line).
 pub(crate) fn send_series<const N: usize>(
-    rec: &RecordingStream,
+    rec: &mut Recording,
     entity: &str,
     name: &str,
     color: Option<[u8; 3]>,
     times: [TimeColumn; N],
     values: Vec<f64>,
-) -> rerun::RecordingStreamResult<()> {
+) -> RecResult {
     style_series(rec, entity, name, color)?;
     send_values(rec, entity, times, values)
 }
 
 /// The static style (name, colour) of the series on `entity`.
 fn style_series(
-    rec: &RecordingStream,
+    rec: &mut Recording,
     entity: &str,
     name: &str,
     color: Option<[u8; 3]>,
-) -> rerun::RecordingStreamResult<()> {
+) -> RecResult {
     style_lines(
         rec,
         entity,
@@ -183,11 +217,11 @@ fn style_series(
 
 /// The static style of the series on `entity`, one name (and colour) per instance.
 fn style_lines(
-    rec: &RecordingStream,
+    rec: &mut Recording,
     entity: &str,
     names: &[&str],
     colors: Option<&[[u8; 3]]>,
-) -> rerun::RecordingStreamResult<()> {
+) -> RecResult {
     let lines = SeriesLines::new().with_names(names.iter().copied());
     let lines = match colors {
         Some(c) => lines.with_colors(c.iter().copied()),
@@ -198,22 +232,22 @@ fn style_lines(
 
 /// Values of the series on `entity`, one per time row.
 fn send_values<const N: usize>(
-    rec: &RecordingStream,
+    rec: &mut Recording,
     entity: &str,
     times: [TimeColumn; N],
     values: Vec<f64>,
-) -> rerun::RecordingStreamResult<()> {
+) -> RecResult {
     send_rows(rec, entity, times, values, 1)
 }
 
 /// Rows of `per_row` values (the instances of the series on `entity`), row-major, one row per time.
 fn send_rows<const N: usize>(
-    rec: &RecordingStream,
+    rec: &mut Recording,
     entity: &str,
     times: [TimeColumn; N],
     values: Vec<f64>,
     per_row: usize,
-) -> rerun::RecordingStreamResult<()> {
+) -> RecResult {
     let rows = values.len() / per_row;
     rec.send_columns(
         entity,
@@ -246,8 +280,8 @@ impl<'a> RunRecorder<'a> {
         scenario: &'a Scenario,
         model: &HelicopterModel,
     ) -> Result<Self, HarnessError> {
-        let rec = open(path, &format!("helistab-{}", scenario.name))?;
-        if let Err(e) = log_statics(&rec.stream, scenario, model) {
+        let mut rec = open(path, &format!("helistab-{}", scenario.name))?;
+        if let Err(e) = log_statics(&mut rec, scenario, model) {
             close(rec, path, Err(e))?;
             unreachable!("close reports the logging error");
         }
@@ -262,15 +296,13 @@ impl<'a> RunRecorder<'a> {
     /// Logs the steps `samples` (consecutive, in order).
     /// The batch is encoded into the file before this returns (on the caller's thread).
     pub fn log_batch(&mut self, samples: &[Sample]) -> Result<(), HarnessError> {
-        let logged = log_samples(&self.rec.stream, self.scenario, samples, &mut self.styled);
-        let path = &self.path;
-        logged.map_err(|e| write_error(path, &e))?;
-        self.rec.drain().map_err(|e| write_error(path, &e))
+        log_samples(&mut self.rec, self.scenario, samples, &mut self.styled)
+            .map_err(|e| write_error(&self.path, &e))
     }
 
     /// Logs the events of the whole run and writes the file; what was logged is kept even when this fails.
-    pub fn finish(self, run: &Run, cmp: &Comparison) -> Result<(), HarnessError> {
-        let logged = log_events(&self.rec.stream, self.scenario, run, cmp);
+    pub fn finish(mut self, run: &Run, cmp: &Comparison) -> Result<(), HarnessError> {
+        let logged = log_events(&mut self.rec, self.scenario, run, cmp);
         close(self.rec, &self.path, logged)
     }
 
@@ -281,11 +313,7 @@ impl<'a> RunRecorder<'a> {
     }
 }
 
-fn log_statics(
-    rec: &RecordingStream,
-    scenario: &Scenario,
-    model: &HelicopterModel,
-) -> rerun::RecordingStreamResult<()> {
+fn log_statics(rec: &mut Recording, scenario: &Scenario, model: &HelicopterModel) -> RecResult {
     rec.log_static(
         "scenario",
         &TextDocument::from_markdown(format!(
@@ -337,11 +365,11 @@ fn decimated(samples: &[Sample], every: usize) -> Vec<&Sample> {
 }
 
 fn log_samples(
-    rec: &RecordingStream,
+    rec: &mut Recording,
     scenario: &Scenario,
     samples: &[Sample],
     styled: &mut Styled,
-) -> rerun::RecordingStreamResult<()> {
+) -> RecResult {
     // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
     let plot_every = ((1.0 / scenario.solver.dt) / PLOT_HZ).round().max(1.0) as usize;
     let plotted = decimated(samples, plot_every);
@@ -582,12 +610,7 @@ fn log_samples(
 
 /// Events: text log entries, and a marker in the 3D view at the wheel of each simulated onset (deck frame). Sent as
 /// columns, like the rest: a row-by-row `log` would wait for rerun's batcher thread when the file is closed.
-fn log_events(
-    rec: &RecordingStream,
-    scenario: &Scenario,
-    run: &Run,
-    cmp: &Comparison,
-) -> rerun::RecordingStreamResult<()> {
+fn log_events(rec: &mut Recording, scenario: &Scenario, run: &Run, cmp: &Comparison) -> RecResult {
     /// Rows of one entity: (sim_time ns, step), and what each row holds.
     struct Rows<T> {
         times: Vec<(i64, i64)>,

@@ -5,9 +5,9 @@
 
 use super::series::{TrialSeries, AXES};
 use crate::error::HarnessError;
-use crate::recording::{close, open, send_series};
+use crate::recording::{close, open, send_series, RecResult, Recording};
 use rerun::archetypes::TextDocument;
-use rerun::{RecordingStream, TimeColumn};
+use rerun::TimeColumn;
 use std::path::Path;
 
 const EXP: [u8; 3] = [220, 50, 40];
@@ -15,16 +15,12 @@ const MODEL: [u8; 3] = [40, 110, 220];
 
 /// Writes the recording; what was logged is flushed even when logging fails part way.
 pub fn write(path: &Path, s: &TrialSeries, trial_text: &str) -> Result<(), HarnessError> {
-    let rec = open(path, &format!("helistab-trial-{}", s.name))?;
-    let logged = log_all(&rec.stream, s, trial_text);
+    let mut rec = open(path, &format!("helistab-trial-{}", s.name))?;
+    let logged = log_all(&mut rec, s, trial_text);
     close(rec, path, logged)
 }
 
-fn log_all(
-    rec: &RecordingStream,
-    s: &TrialSeries,
-    trial_text: &str,
-) -> rerun::RecordingStreamResult<()> {
+fn log_all(rec: &mut Recording, s: &TrialSeries, trial_text: &str) -> RecResult {
     rec.log_static(
         "trial",
         &TextDocument::from_markdown(format!(

@@ -301,7 +301,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     }
     let g = model.geometry();
     let axes = ["NS", "NP", "PS"];
-    let mut ros_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    let mut ros_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
     for s in &samples {
         let r = ros_exp(g, s.loads, mass, s.a_z);
         for k in 0..3 {
@@ -318,7 +318,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .collect();
     // ROS_mod and FLAT_mod: the analytic model on the measured motion and wind (the lift model without its
     // fluctuation); FLAT_exp from the measured loads.
-    let mut mod_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    let mut mod_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
     let (mut flat_exp, mut flat_mod) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
         let m = model_at(&model, mass, f, w, alpha, v, s.mpog, rho);

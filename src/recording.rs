@@ -187,17 +187,28 @@ pub(crate) fn close(rec: Recording, path: &Path, logged: RecResult) -> Result<()
     encoded.map_err(|e| write_error(path, &e))
 }
 
-/// A named scalar series on `entity`, one value per time row (NaN: a gap in the line).
-pub(crate) fn send_series<const N: usize>(
+/// Keeps what was logged into `rec` before `error` (writing the file as far as it goes) and returns the error.
+fn abandon(rec: Recording, path: &Path, error: HarnessError) -> HarnessError {
+    let _ = close(rec, path, Ok(()));
+    error
+}
+
+/// Named scalar series on `entity`, one line per name: `series[k]` holds line k's value at each time row (NaN: a gap
+/// in the line); sent as the instances of one row per time (one chunk, whatever the number of lines).
+pub(crate) fn send_lines<const N: usize>(
     rec: &mut Recording,
     entity: &str,
-    name: &str,
-    color: Option<[u8; 3]>,
+    names: &[&str],
+    colors: Option<&[[u8; 3]]>,
     times: [TimeColumn; N],
-    values: Vec<f64>,
+    series: &[&[f64]],
 ) -> RecResult {
-    style_series(rec, entity, name, color)?;
-    send_values(rec, entity, times, values)
+    style_lines(rec, entity, names, colors)?;
+    let rows = series.first().map_or(0, |s| s.len());
+    let values = (0..rows)
+        .flat_map(|r| series.iter().map(move |s| s[r]))
+        .collect();
+    send_rows(rec, entity, times, values, series.len())
 }
 
 /// The static style (name, colour) of the series on `entity`.
@@ -282,8 +293,7 @@ impl<'a> RunRecorder<'a> {
     ) -> Result<Self, HarnessError> {
         let mut rec = open(path, &format!("helistab-{}", scenario.name))?;
         if let Err(e) = log_statics(&mut rec, scenario, model) {
-            close(rec, path, Err(e))?;
-            unreachable!("close reports the logging error");
+            return Err(abandon(rec, path, write_error(path, &e)));
         }
         Ok(RunRecorder {
             rec,
@@ -308,8 +318,7 @@ impl<'a> RunRecorder<'a> {
 
     /// Writes what was logged and reports `error` (a batch that failed to log).
     pub fn abandon(self, error: HarnessError) -> HarnessError {
-        let _ = close(self.rec, &self.path, Ok(()));
-        error
+        abandon(self.rec, &self.path, error)
     }
 }
 

@@ -123,15 +123,21 @@ fn the_trial_recording_holds_every_sample_with_the_csv_values() {
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    for (entity, column) in [
-        ("plots/ros_NS/exp", "ros_exp_NS"),
-        ("plots/ros_PS/mod", "ros_mod_PS"),
-        ("plots/lateral/FLAT_exp", "flat_exp_n"),
-        ("plots/vertical/FGZ_mod", "fgz_mod_n"),
-        ("plots/lift/LIFT_exp", "lift_exp_n"),
+    // (entity, instance, instances per row, column): each plot's lines are the instances of one entity.
+    for (entity, instance, per_row, column) in [
+        ("plots/ros_NS", 0, 2, "ros_exp_NS"),
+        ("plots/ros_PS", 1, 2, "ros_mod_PS"),
+        ("plots/lateral", 0, 2, "flat_exp_n"),
+        ("plots/vertical", 1, 2, "fgz_mod_n"),
+        ("plots/lift", 0, 1, "lift_exp_n"),
     ] {
         let i = header.iter().position(|h| *h == column).unwrap();
-        let series = scalar_series(&out.path().join("recording.rrd"), entity, "sample", (0, 1));
+        let series = scalar_series(
+            &out.path().join("recording.rrd"),
+            entity,
+            "sample",
+            (instance, per_row),
+        );
         assert_eq!(series.len(), rows.len(), "{entity}: one row per sample");
         for (k, r) in rows.iter().enumerate() {
             let logged = series[&(k as i64)];

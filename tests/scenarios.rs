@@ -163,6 +163,8 @@ fn dynamic_roll_in_the_deck_frame_matches_the_kinematic_deck() {
         (deck - t_rb) * 1e3,
         (world - t_rb) * 1e3
     );
+    // 2 ms: the sim issue's requirement. 0.5 ms between the frames: each is within 0.25 ms of the rigid-body crossing
+    // at its step (docs/convergence.md: −0.15 ms and +0.22 ms measured), so 0.5 ms bounds their difference.
     assert!((deck - t_rb).abs() < 0.002, "deck frame {deck} vs {t_rb}");
     assert!(
         (deck - world).abs() < 0.0005,
@@ -174,6 +176,7 @@ fn dynamic_roll_in_the_deck_frame_matches_the_kinematic_deck() {
         .iter()
         .find(|m| m.mode == "tip_NS")
         .unwrap();
+    // Measured 7.6e-5; the kinematic deck reads 3.8e-4 at 960 Hz: 2e-4 asserts the deck frame does better.
     assert!(tip.ros_max_abs_diff < 2e-4, "{:?}", tip);
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }

@@ -68,8 +68,10 @@ pub struct Scene {
     mu: f64,
     /// rapier's frame is the deck frame ([`SolverSettings::deck_frame`]).
     deck_frame: bool,
-    /// The deck's state at the end of the last step (at the start before the first).
+    /// The deck's state at the end of the last step (at the start before the first), and the deck-frame field it
+    /// makes (used in the deck frame only).
     deck_now: DeckState,
+    field_now: DeckFrameField,
     g_world: Vector3<f64>,
     /// The dynamic bodies (fuselage, oleo wheels): handle, mass, inertia about the CoG in the body's own axes.
     riders: Vec<(RigidBodyHandle, f64, Matrix3<f64>)>,
@@ -111,21 +113,13 @@ impl Scene {
         let mut bodies = RigidBodySet::new();
         let mut colliders = ColliderSet::new();
 
-        // The deck's pose in rapier's frame, and the velocity field the helicopter starts with there (riding).
+        // In rapier's frame ("frame": the world, or the deck itself with `deck_frame`): the deck's pose, and the
+        // velocity of its origin and its angular velocity, which the helicopter starts with (riding).
         let deck_frame = settings.deck_frame;
-        let (iso_frame_deck0, frame_deck0) = if deck_frame {
-            (
-                Isometry3::identity(),
-                DeckState {
-                    iso_world_deck: Isometry3::identity(),
-                    w_world: Vector3::zeros(),
-                    alpha_world: Vector3::zeros(),
-                    v_o_world: Vector3::zeros(),
-                    a_o_world: Vector3::zeros(),
-                },
-            )
+        let (iso_frame_deck0, v_o_frame, w_frame) = if deck_frame {
+            (Isometry3::identity(), Vector3::zeros(), Vector3::zeros())
         } else {
-            (deck0.iso_world_deck, *deck0)
+            (deck0.iso_world_deck, deck0.v_o_world, deck0.w_world)
         };
         let deck = bodies.insert(if deck_frame {
             RigidBodyBuilder::fixed()
@@ -143,13 +137,10 @@ impl Scene {
             &mut bodies,
         );
 
-        // In rapier's frame (the world, or the deck with --deck-frame).
-        let deck0_frame = &frame_deck0;
-        let iso_world_body = iso_frame_deck0 * placement.iso_deck_body();
-        let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
-        let p_o_world = Point3::from(iso_frame_deck0.translation.vector);
-        let v_cog_world =
-            deck0_frame.v_o_world + deck0_frame.w_world.cross(&(p_cog_world - p_o_world));
+        let iso_frame_body = iso_frame_deck0 * placement.iso_deck_body();
+        let p_cog_frame = iso_frame_body * Point3::from(model.p_cog_body);
+        let p_o_frame = Point3::from(iso_frame_deck0.translation.vector);
+        let v_cog_frame = v_o_frame + w_frame.cross(&(p_cog_frame - p_o_frame));
         let split = model.oleos.map(|_| crate::undercarriage::split_mass(model));
         let (mass, p_cog_local, inertia_cog) = match &split {
             None => (model.mass, model.p_cog_body, model.inertia_cog_body),
@@ -166,10 +157,10 @@ impl Scene {
         );
         let heli = bodies.insert(
             RigidBodyBuilder::dynamic()
-                .pose(iso_to_rapier(&iso_world_body))
+                .pose(iso_to_rapier(&iso_frame_body))
                 .additional_mass_properties(mass_props)
-                .linvel(vec_to_rapier(&v_cog_world))
-                .angvel(vec_to_rapier(&deck0_frame.w_world))
+                .linvel(vec_to_rapier(&v_cog_frame))
+                .angvel(vec_to_rapier(&w_frame))
                 .can_sleep(settings.can_sleep),
         );
         let mut riders = vec![(heli, mass, inertia_cog)];
@@ -191,21 +182,21 @@ impl Scene {
                 .restitution(0.0);
             match (&model.oleos, &split, &deflections) {
                 (Some(oleos), Some(split), Some(deflections)) => {
-                    let p_world = iso_world_body * Point3::from(w.p_centre_body());
-                    let v_world = v_cog_world + deck0_frame.w_world.cross(&(p_world - p_cog_world));
+                    let p_frame = iso_frame_body * Point3::from(w.p_centre_body());
+                    let v_frame = v_cog_frame + w_frame.cross(&(p_frame - p_cog_frame));
                     let wheel = bodies.insert(
                         RigidBodyBuilder::dynamic()
                             .pose(iso_to_rapier(&Isometry3::from_parts(
-                                p_world.coords.into(),
-                                iso_world_body.rotation,
+                                p_frame.coords.into(),
+                                iso_frame_body.rotation,
                             )))
                             .additional_mass_properties(MassProperties::new(
                                 Vector::ZERO,
                                 split.wheel_mass,
                                 Vector::splat(split.wheel_inertia[i]),
                             ))
-                            .linvel(vec_to_rapier(&v_world))
-                            .angvel(vec_to_rapier(&deck0_frame.w_world))
+                            .linvel(vec_to_rapier(&v_frame))
+                            .angvel(vec_to_rapier(&w_frame))
                             .can_sleep(settings.can_sleep),
                     );
                     riders.push((
@@ -265,6 +256,7 @@ impl Scene {
             mu,
             deck_frame,
             deck_now: *deck0,
+            field_now: DeckFrameField::new(deck0, &g_world),
             g_world,
             riders,
             settle_steps: settings.frictionless_settle_steps,
@@ -317,8 +309,9 @@ impl Scene {
         // The external loads, from the world into rapier's frame.
         let iso_frame_world = self.iso_world_frame().inverse();
         if self.deck_frame {
-            let field = DeckFrameField::new(&self.deck_now, &self.g_world)
-                .mean(&DeckFrameField::new(deck_next, &self.g_world));
+            let field_next = DeckFrameField::new(deck_next, &self.g_world);
+            let field = self.field_now.mean(&field_next);
+            self.field_now = field_next;
             for &(h, mass, inertia_local) in &self.riders {
                 let b = &mut self.bodies[h];
                 b.reset_forces(false);

@@ -40,6 +40,12 @@ impl TrialSample {
     pub fn total_load(&self) -> f64 {
         self.loads.iter().sum()
     }
+
+    /// LIFT_exp = FGZ_mod − FZT_exp = m·a_z − Σ F_R for a mass `mass` (kg), N: the deck-normal load the wheels do
+    /// not carry (the rotor lift when the rotors turn).
+    pub fn lift(&self, mass: f64) -> f64 {
+        mass * self.a_z - self.total_load()
+    }
 }
 
 /// The least-squares mass.
@@ -92,7 +98,7 @@ pub fn inferred_lift(samples: &[TrialSample], mass: f64) -> Vec<(f64, f64)> {
     samples
         .iter()
         .filter(|s| s.mpog)
-        .map(|s| (s.t, mass * s.a_z - s.total_load()))
+        .map(|s| (s.t, s.lift(mass)))
         .collect()
 }
 
@@ -203,6 +209,58 @@ pub fn lateral_force_equivalent(geometry: &Geometry, loads: [f64; 3], mass: f64,
         .map(|&w| geometry.p_wheel_body(w).y * loads[w.index()])
         .sum();
     (roll - geometry.cgy() * mass * a_z) / geometry.cgz()
+}
+
+/// FLAT_exp against FLAT_mod over one rotor state (section 7.1.5, Figs. 11–13).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LateralStats {
+    /// "stationary" or "mpog".
+    pub rotors: &'static str,
+    pub samples: usize,
+    /// Mean FLAT_exp and FLAT_mod, N (> 0 to starboard).
+    pub exp_mean_n: f64,
+    pub mod_mean_n: f64,
+    /// FLAT_exp − FLAT_mod: mean, standard deviation, N.
+    pub residual_mean_n: f64,
+    pub residual_std_n: f64,
+    /// Pearson correlation of the residual with LIFT_exp (MPOG only; the paper saw them vary together).
+    pub residual_lift_correlation: Option<f64>,
+}
+
+/// [`LateralStats`] over the samples with the rotors at MPOG (`mpog`) or stationary, from the per-sample series
+/// `flat_exp`, `flat_mod` and `lift` (as read, e.g. 1 s moving averages); `None` with fewer than two samples.
+pub fn lateral_stats(
+    samples: &[TrialSample],
+    flat_exp: &[f64],
+    flat_mod: &[f64],
+    lift: &[f64],
+    mpog: bool,
+) -> Option<LateralStats> {
+    let js: Vec<usize> = (0..samples.len())
+        .filter(|&j| samples[j].mpog == mpog)
+        .collect();
+    if js.len() < 2 {
+        return None;
+    }
+    let n = js.len() as f64;
+    let mean = |v: &[f64]| js.iter().map(|&j| v[j]).sum::<f64>() / n;
+    let residual: Vec<f64> = js.iter().map(|&j| flat_exp[j] - flat_mod[j]).collect();
+    let r_mean = residual.iter().sum::<f64>() / n;
+    let r_std = (residual.iter().map(|r| (r - r_mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let lift_here: Vec<f64> = js.iter().map(|&j| lift[j]).collect();
+    Some(LateralStats {
+        rotors: if mpog { "mpog" } else { "stationary" },
+        samples: js.len(),
+        exp_mean_n: mean(flat_exp),
+        mod_mean_n: mean(flat_mod),
+        residual_mean_n: r_mean,
+        residual_std_n: r_std,
+        residual_lift_correlation: if mpog {
+            correlation(&residual, &lift_here)
+        } else {
+            None
+        },
+    })
 }
 
 /// The analytic model at one trial instant ([`model_at`]).

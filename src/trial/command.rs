@@ -30,8 +30,8 @@
 //!   CSV are on disk before either starts.
 
 use super::analysis::{
-    correlation, fit_mass, inferred_lift, lateral_force_equivalent, lift_stats, model_at,
-    moving_average, ros_exp, updraft_for_lift, LiftStats, MassFit, TrialSample,
+    fit_mass, inferred_lift, lateral_force_equivalent, lateral_stats, lift_stats, model_at,
+    moving_average, ros_exp, updraft_for_lift, LateralStats, LiftStats, MassFit, TrialSample,
 };
 use super::resample::{linear_at, overlap};
 use super::series::TrialSeries;
@@ -51,9 +51,9 @@ struct TrialFile {
     helicopter_params: PathBuf,
     #[serde(default)]
     placement: PlacementFile,
-    loads: ChannelFile,
-    mru: MruFile,
-    anemometer: MruFile,
+    loads: LoadsFile,
+    mru: RemoteChannelFile,
+    anemometer: RemoteChannelFile,
     #[serde(default)]
     mpog: Vec<IntervalFile>,
     /// Air density ρ for the force models, kg/m³ (default 1.225).
@@ -75,14 +75,14 @@ struct PlacementFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 /// The wheel loads: their clock is the reference, so they take no offset.
-struct ChannelFile {
+struct LoadsFile {
     file: PathBuf,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 /// A channel measured at a point of the deck away from the helicopter (the MRU, the anemometer).
-struct MruFile {
+struct RemoteChannelFile {
     file: PathBuf,
     #[serde(default)]
     time_offset_s: f64,
@@ -127,23 +127,8 @@ pub struct TrialSummary {
     pub updraft_deg: Option<f64>,
     /// ROS_exp (1 s moving average) per axis.
     pub ros_exp: Vec<RosStats>,
-    /// The lateral force per rotor state (stationary, then MPOG when there is any).
+    /// The lateral force per rotor state (stationary, then MPOG when there is any), 1 s moving averages.
     pub lateral: Vec<LateralStats>,
-}
-
-/// FLAT_exp against FLAT_mod over one rotor state (1 s moving averages; section 7.1.5, Figs. 11–13).
-#[derive(Debug, Serialize)]
-pub struct LateralStats {
-    pub rotors: &'static str,
-    pub samples: usize,
-    /// Mean FLAT_exp, N (> 0 to starboard).
-    pub exp_mean_n: f64,
-    pub mod_mean_n: f64,
-    /// FLAT_exp − FLAT_mod: mean, standard deviation, N.
-    pub residual_mean_n: f64,
-    pub residual_std_n: f64,
-    /// Pearson correlation of the residual with LIFT_exp (MPOG only; the paper saw them vary together).
-    pub residual_lift_correlation: Option<f64>,
 }
 
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
@@ -243,7 +228,6 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let q_body_deck =
         nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading).inverse();
     let mut motion: Vec<[Vector3<f64>; 4]> = Vec::with_capacity(n);
-    let mut v_air_cog_deck: Vec<Vector3<f64>> = Vec::with_capacity(n);
     for j in 0..n {
         let w = Vector3::new(rates[0][j], rates[1][j], rates[2][j]);
         let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
@@ -260,7 +244,6 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             w_wind[j],
         );
         let v_air_deck = v_air_anemometer_deck - w.cross(&r_wind);
-        v_air_cog_deck.push(v_air_deck);
         motion.push([
             q_body_deck * f,
             q_body_deck * w,
@@ -286,10 +269,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let mpog_idx: Vec<usize> = (0..n).filter(|&j| samples[j].mpog).collect();
     let (mut mean_u, mut mean_beta, mut updraft) = (None, None, None);
     if !mpog_idx.is_empty() {
-        let sum: Vector3<f64> = mpog_idx
-            .iter()
-            .map(|&j| q_body_deck * v_air_cog_deck[j])
-            .sum();
+        let sum: Vector3<f64> = mpog_idx.iter().map(|&j| motion[j][3]).sum();
         let v = sum / mpog_idx.len() as f64;
         // v_air_body = U·(cos β, −sin β, ·).
         let (u, beta) = (v.x.hypot(v.y), (-v.y).atan2(v.x));
@@ -335,40 +315,12 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         moving_average(&flat_mod, window),
     );
     let lift_avg = moving_average(
-        &samples
-            .iter()
-            .map(|s| mass * s.a_z - s.total_load())
-            .collect::<Vec<_>>(),
+        &samples.iter().map(|s| s.lift(mass)).collect::<Vec<_>>(),
         window,
     );
-    let lateral = [(false, "stationary"), (true, "mpog")]
-        .iter()
-        .filter_map(|&(on, rotors)| {
-            let js: Vec<usize> = (0..n).filter(|&j| samples[j].mpog == on).collect();
-            if js.len() < 2 {
-                return None;
-            }
-            let mean = |v: &[f64]| js.iter().map(|&j| v[j]).sum::<f64>() / js.len() as f64;
-            let residual: Vec<f64> = js.iter().map(|&j| flat_exp[j] - flat_mod[j]).collect();
-            let r_mean = residual.iter().sum::<f64>() / residual.len() as f64;
-            let r_std = (residual.iter().map(|r| (r - r_mean).powi(2)).sum::<f64>()
-                / (residual.len() as f64 - 1.0))
-                .sqrt();
-            let lift_here: Vec<f64> = js.iter().map(|&j| lift_avg[j]).collect();
-            Some(LateralStats {
-                rotors,
-                samples: js.len(),
-                exp_mean_n: mean(&flat_exp),
-                mod_mean_n: mean(&flat_mod),
-                residual_mean_n: r_mean,
-                residual_std_n: r_std,
-                residual_lift_correlation: if on {
-                    correlation(&residual, &lift_here)
-                } else {
-                    None
-                },
-            })
-        })
+    let lateral = [false, true]
+        .into_iter()
+        .filter_map(|mpog| lateral_stats(&samples, &flat_exp, &flat_mod, &lift_avg, mpog))
         .collect();
     let mod_avg: Vec<Vec<f64>> = mod_series
         .iter()

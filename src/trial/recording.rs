@@ -1,11 +1,11 @@
 //! The Rerun recording of an analysed trial (`recording.rrd`, Rerun 0.36), on the timeline `trial_time` (the loads'
 //! clock, s) and `sample`: the wheel loads, FZT_exp against FGZ_mod, LIFT_exp, ROS_exp against ROS_mod per axis,
 //! FLAT_exp against FLAT_mod and their residual, the rotor state; the trial file as static text. Every sample is
-//! logged, in columns.
+//! logged, in columns; the lines of a plot are the instances of one entity (`plots/ros_NS`: ROS_exp, ROS_mod).
 
 use super::series::{TrialSeries, AXES};
 use crate::error::HarnessError;
-use crate::recording::{close, open, send_series, RecResult, Recording};
+use crate::recording::{close, open, send_lines, RecResult, Recording};
 use rerun::archetypes::TextDocument;
 use rerun::TimeColumn;
 use std::path::Path;
@@ -39,94 +39,77 @@ fn log_all(rec: &mut Recording, s: &TrialSeries, trial_text: &str) -> RecResult 
             TimeColumn::new_sequence("sample", 0..t_ns.len() as i64),
         ]
     };
-    for (i, wheel) in ["N", "P", "S"].iter().enumerate() {
-        let loads = s.samples.iter().map(|x| x.loads[i]).collect();
-        send_series(
-            rec,
-            &format!("plots/wheel_load/{wheel}"),
-            wheel,
-            None,
-            times(),
-            loads,
-        )?;
-    }
-    send_series(
+    // One entity per plot, its lines as the instances of each row (as in a run's recording).
+    let loads: Vec<Vec<f64>> = (0..3)
+        .map(|i| s.samples.iter().map(|x| x.loads[i]).collect())
+        .collect();
+    send_lines(
         rec,
-        "plots/vertical/FZT_exp",
-        "FZT_exp",
-        Some(EXP),
+        "plots/wheel_load",
+        &["N", "P", "S"],
+        None,
         times(),
-        s.fzt_exp(),
+        &[&loads[0], &loads[1], &loads[2]],
     )?;
-    send_series(
+    send_lines(
         rec,
-        "plots/vertical/FGZ_mod",
-        "FGZ_mod",
-        Some(MODEL),
+        "plots/vertical",
+        &["FZT_exp", "FGZ_mod"],
+        Some(&[EXP, MODEL]),
         times(),
-        s.fgz_mod(),
+        &[&s.fzt_exp(), &s.fgz_mod()],
     )?;
-    send_series(
+    send_lines(
         rec,
-        "plots/lift/LIFT_exp",
-        "LIFT_exp",
-        Some(EXP),
+        "plots/lift",
+        &["LIFT_exp"],
+        Some(&[EXP]),
         times(),
-        s.lift_exp(),
+        &[&s.lift_exp()],
     )?;
     for (k, axis) in AXES.iter().enumerate() {
-        let base = format!("plots/ros_{axis}");
-        send_series(
+        send_lines(
             rec,
-            &format!("{base}/exp"),
-            "ROS_exp",
-            Some(EXP),
+            &format!("plots/ros_{axis}"),
+            &["ROS_exp", "ROS_mod"],
+            Some(&[EXP, MODEL]),
             times(),
-            s.ros_exp[k].clone(),
-        )?;
-        send_series(
-            rec,
-            &format!("{base}/mod"),
-            "ROS_mod",
-            Some(MODEL),
-            times(),
-            s.ros_mod[k].clone(),
+            &[&s.ros_exp[k], &s.ros_mod[k]],
         )?;
     }
-    send_series(
+    send_lines(
         rec,
-        "plots/lateral/FLAT_exp",
-        "FLAT_exp",
-        Some(EXP),
+        "plots/lateral",
+        &["FLAT_exp", "FLAT_mod"],
+        Some(&[EXP, MODEL]),
         times(),
-        s.flat_exp.to_vec(),
+        &[s.flat_exp, s.flat_mod],
     )?;
-    send_series(
-        rec,
-        "plots/lateral/FLAT_mod",
-        "FLAT_mod",
-        Some(MODEL),
-        times(),
-        s.flat_mod.to_vec(),
-    )?;
-    let residual = s
+    let residual: Vec<f64> = s
         .flat_exp
         .iter()
         .zip(s.flat_mod)
         .map(|(e, m)| e - m)
         .collect();
-    send_series(
+    send_lines(
         rec,
         "plots/lateral_residual",
-        "FLAT_exp − FLAT_mod",
+        &["FLAT_exp − FLAT_mod"],
         None,
         times(),
-        residual,
+        &[&residual],
     )?;
-    let mpog = s
+    let mpog: Vec<f64> = s
         .samples
         .iter()
         .map(|x| f64::from(u8::from(x.mpog)))
         .collect();
-    send_series(rec, "plots/mpog", "rotors at MPOG", None, times(), mpog)
+    send_lines(
+        rec,
+        "plots/mpog",
+        &["rotors at MPOG"],
+        None,
+        times(),
+        &[&mpog],
+    )
 }

@@ -41,7 +41,7 @@ impl TrialSeries<'_> {
             .iter()
             .map(|s| {
                 if s.mpog {
-                    self.mass_kg * s.a_z - s.total_load()
+                    s.lift(self.mass_kg)
                 } else {
                     f64::NAN
                 }

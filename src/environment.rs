@@ -14,6 +14,12 @@ pub struct AeroAt {
     pub wind: RelativeWind,
 }
 
+/// Whether the helicopter carries aerodynamic loads in this scenario: it has force models, and there is wind or the
+/// rotors turn (what makes [`aero_loads`] `Some`).
+pub fn has_aero_loads(model: &HelicopterModel, scenario: &Scenario) -> bool {
+    model.aero.is_some() && (scenario.wind.is_some() || scenario.rotors.mpog)
+}
+
 /// Aerodynamic loads (body frame) at time `t` for a helicopter with attitude `q_world_body` whose CoG moves at
 /// `v_cog_world`; `None` when the scenario has no wind and the rotors are stationary (or no force models).
 pub fn aero_loads(
@@ -23,10 +29,10 @@ pub fn aero_loads(
     q_world_body: &UnitQuaternion<f64>,
     v_cog_world: &Vector3<f64>,
 ) -> Option<AeroAt> {
-    let aero = model.aero.as_ref()?;
-    if scenario.wind.is_none() && !scenario.rotors.mpog {
+    if !has_aero_loads(model, scenario) {
         return None;
     }
+    let aero = model.aero.as_ref()?;
     let v_air_world = scenario
         .wind
         .as_ref()

@@ -20,6 +20,7 @@ pub mod run_command;
 pub mod runner;
 pub mod scenario;
 pub mod summary;
+pub mod thread_placement;
 pub mod timeseries;
 pub mod trial;
 pub mod validate_command;

@@ -8,6 +8,7 @@
 //! averages belonging to the step midpoint; they are plotted at the step's `sim_time`.
 
 use crate::comparison::Comparison;
+use crate::environment::has_aero_loads;
 use crate::error::HarnessError;
 use crate::modes::Mode;
 use crate::runner::{Run, Sample};
@@ -46,21 +47,6 @@ pub const PLOT_HZ: f64 = 240.0;
 
 fn nanos(t: f64) -> i64 {
     (t * 1e9).round() as i64
-}
-
-/// Writes the recording of a (possibly partial) run. The file is complete when this returns `Ok`.
-pub fn write(
-    path: &Path,
-    scenario: &Scenario,
-    model: &HelicopterModel,
-    run: &Run,
-    cmp: &Comparison,
-) -> Result<(), HarnessError> {
-    let mut recorder = RunRecorder::open(path, scenario, model)?;
-    match recorder.log_batch(&run.samples) {
-        Ok(()) => recorder.finish(run, cmp),
-        Err(e) => Err(recorder.abandon(e)),
-    }
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
@@ -148,6 +134,13 @@ pub(crate) fn open(path: &Path, recording_id: &str) -> Result<Recording, Harness
             store_version: Some(rerun::build_info().version),
         },
     });
+    // A recording left by an earlier run is removed now, while the run goes on, rather than replaced by the rename in
+    // `close`: ext4 (auto_da_alloc) writes a file back before a rename that replaces another, and that wait
+    // (0.5–1 ms measured) would come after the run.
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(write_error(path, &e)),
+        _ => {}
+    }
     let tmp = path.with_extension("rrd.tmp");
     let file = std::fs::File::create(&tmp).map_err(|e| write_error(path, &e))?;
     let mut encoder = Encoder::new_eager(
@@ -267,22 +260,15 @@ fn send_rows<const N: usize>(
     )
 }
 
-/// What a batch has already styled (static components logged once per recording).
-#[derive(Debug, Default)]
-struct Styled {
-    series: bool,
-    aero: bool,
-    air: bool,
-}
-
 /// A run's recording logged while the run goes on: [`RunRecorder::open`] logs the static scene, every
 /// [`RunRecorder::log_batch`] the temporal columns of a batch of steps (on whatever thread owns the recorder), and
-/// [`RunRecorder::finish`] the events, which need the whole run, before encoding the file.
+/// [`RunRecorder::finish`] the [`Events`], which need the whole run, before closing the file.
 pub struct RunRecorder<'a> {
     rec: Recording,
     path: PathBuf,
     scenario: &'a Scenario,
-    styled: Styled,
+    /// Whether the steps carry aerodynamic loads (and the air at the helicopter).
+    aero: bool,
 }
 
 impl<'a> RunRecorder<'a> {
@@ -292,28 +278,34 @@ impl<'a> RunRecorder<'a> {
         model: &HelicopterModel,
     ) -> Result<Self, HarnessError> {
         let mut rec = open(path, &format!("helistab-{}", scenario.name))?;
-        if let Err(e) = log_statics(&mut rec, scenario, model) {
+        let aero = has_aero_loads(model, scenario);
+        if let Err(e) = log_statics(&mut rec, scenario, model, aero) {
             return Err(abandon(rec, path, write_error(path, &e)));
         }
         Ok(RunRecorder {
             rec,
             path: path.to_path_buf(),
             scenario,
-            styled: Styled::default(),
+            aero,
         })
     }
 
     /// Logs the steps `samples` (consecutive, in order).
     /// The batch is encoded into the file before this returns (on the caller's thread).
     pub fn log_batch(&mut self, samples: &[Sample]) -> Result<(), HarnessError> {
-        log_samples(&mut self.rec, self.scenario, samples, &mut self.styled)
+        log_samples(&mut self.rec, self.scenario, samples, self.aero)
             .map_err(|e| write_error(&self.path, &e))
     }
 
-    /// Logs the events of the whole run and writes the file; what was logged is kept even when this fails.
-    pub fn finish(mut self, run: &Run, cmp: &Comparison) -> Result<(), HarnessError> {
-        let logged = log_events(&mut self.rec, self.scenario, run, cmp);
+    /// Logs the events of the whole run and closes the file; what was logged is kept even when this fails.
+    pub fn finish(mut self, events: &Events) -> Result<(), HarnessError> {
+        let logged = log_events(&mut self.rec, events);
         close(self.rec, &self.path, logged)
+    }
+
+    /// Closes the file without events (the run's comparison never came): what was logged is kept.
+    pub fn close(self) -> Result<(), HarnessError> {
+        close(self.rec, &self.path, Ok(()))
     }
 
     /// Writes what was logged and reports `error` (a batch that failed to log).
@@ -322,7 +314,13 @@ impl<'a> RunRecorder<'a> {
     }
 }
 
-fn log_statics(rec: &mut Recording, scenario: &Scenario, model: &HelicopterModel) -> RecResult {
+/// The scene's static geometry and the plots' styles (a series' name and colour), logged once, before the steps.
+fn log_statics(
+    rec: &mut Recording,
+    scenario: &Scenario,
+    model: &HelicopterModel,
+    aero: bool,
+) -> RecResult {
     rec.log_static(
         "scenario",
         &TextDocument::from_markdown(format!(
@@ -362,8 +360,58 @@ fn log_statics(rec: &mut Recording, scenario: &Scenario, model: &HelicopterModel
         "world/deck/critical_centre",
         &Points3D::update_fields().with_radii([0.15f32]),
     )?;
+    rec.log_static(
+        "world/deck/onsets",
+        &Points3D::update_fields()
+            .with_radii([0.25f32])
+            .with_colors([rerun::Color::from_rgb(230, 40, 40)]),
+    )?;
+    for mode in Mode::ALL {
+        style_lines(
+            rec,
+            &format!("plots/ros_{}", mode.name()),
+            &ROS_SERIES.map(|s| s.0),
+            Some(&ROS_SERIES.map(|s| s.1)),
+        )?;
+    }
+    style_lines(rec, "plots/wheel_load", &["N", "P", "S"], None)?;
+    style_series(rec, "plots/mms", "MMS", None)?;
+    if aero {
+        rec.log_static(
+            "world/aero",
+            &TextDocument::new(
+                "drag at the centre of pressure, lift at the hub, tail-rotor force, control force",
+            ),
+        )?;
+        for (path, name, _) in AIR_SERIES {
+            style_series(rec, path, name, None)?;
+        }
+    }
     Ok(())
 }
+
+/// The three series of each mode's ROS plot (the instances of its rows, in this order): name and colour.
+const ROS_SERIES: [(&str, [u8; 3]); 3] = [
+    ("analytic_rigid_body", [40, 120, 230]),
+    ("analytic_point_mass", [150, 150, 150]),
+    ("sim", [230, 60, 40]),
+];
+
+/// A plot of the air at the helicopter: entity, series name, value.
+type AirSeries = (
+    &'static str,
+    &'static str,
+    fn(&crate::runner::AirSample) -> f64,
+);
+
+/// The plots of the air at the helicopter (with aerodynamic loads).
+const AIR_SERIES: [AirSeries; 3] = [
+    ("plots/wind_speed", "relative wind, m/s", |a| a.speed),
+    ("plots/wind_beta", "relative wind from the nose, °", |a| {
+        a.beta.to_degrees()
+    }),
+    ("plots/lift", "main-rotor lift, N", |a| a.lift),
+];
 
 /// Every `every`-th step (steps 1, 1 + every, …) of `samples`.
 fn decimated(samples: &[Sample], every: usize) -> Vec<&Sample> {
@@ -377,7 +425,7 @@ fn log_samples(
     rec: &mut Recording,
     scenario: &Scenario,
     samples: &[Sample],
-    styled: &mut Styled,
+    aero: bool,
 ) -> RecResult {
     // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
     let plot_every = ((1.0 / scenario.solver.dt) / PLOT_HZ).round().max(1.0) as usize;
@@ -385,8 +433,6 @@ fn log_samples(
     if plotted.is_empty() {
         return Ok(());
     }
-    let style = !styled.series;
-    styled.series = true;
     let t_ns: Vec<i64> = plotted.iter().map(|s| nanos(s.sim.t)).collect();
     let steps: Vec<i64> = plotted.iter().map(|s| s.sim.step as i64).collect();
     let times = || {
@@ -478,11 +524,7 @@ fn log_samples(
             .with_origins(f_origins)
             .columns(std::iter::repeat_n(3usize, scene.len()))?,
     )?;
-    if scene.iter().copied().any(|s| {
-        s.aero_world
-            .iter()
-            .any(|f| f.force_world != Vector3::zeros())
-    }) {
+    if aero {
         let origins: Vec<[f32; 3]> = scene
             .iter()
             .flat_map(|s| s.aero_world.iter().map(|f| f32x3(&f.p_world)))
@@ -495,15 +537,6 @@ fn log_samples(
                     .map(|f| f32x3(&(f.force_world * ARROW_M_PER_N)))
             })
             .collect();
-        if !styled.aero {
-            rec.log_static(
-                "world/aero",
-                &TextDocument::new(
-                    "drag at the centre of pressure, lift at the hub, tail-rotor force, control force",
-                ),
-            )?;
-            styled.aero = true;
-        }
         rec.send_columns(
             "world/aero/forces",
             scene_times(),
@@ -533,43 +566,19 @@ fn log_samples(
     // Plots.
     for mode in Mode::ALL {
         let base = format!("plots/ros_{}", mode.name());
-        type Series<'s> = (
-            &'s str,
-            [u8; 3],
-            Box<dyn Fn(&crate::runner::Sample) -> Option<f64>>,
-        );
-        let series: [Series; 3] = [
-            (
-                "analytic_rigid_body",
-                [40, 120, 230],
-                Box::new(move |s| s.analytic.ros[Fidelity::RigidBody as usize].get(mode)),
-            ),
-            (
-                "analytic_point_mass",
-                [150, 150, 150],
-                Box::new(move |s| s.analytic.ros[Fidelity::PointMass as usize].get(mode)),
-            ),
-            ("sim", [230, 60, 40], Box::new(move |s| s.ros_sim.get(mode))),
+        // One entity per mode, its three series (ROS_SERIES) as the instances of each row (one chunk, not three).
+        let series = [
+            |s: &Sample, mode| s.analytic.ros[Fidelity::RigidBody as usize].get(mode),
+            |s: &Sample, mode| s.analytic.ros[Fidelity::PointMass as usize].get(mode),
+            |s: &Sample, mode| s.ros_sim.get(mode),
         ];
-        // One entity per mode, its three series as the instances of each row (one chunk, not three).
-        if style {
-            style_lines(
-                rec,
-                &base,
-                &series.each_ref().map(|s| s.0),
-                Some(&series.each_ref().map(|s| s.1)),
-            )?;
-        }
         // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
         let values: Vec<f64> = plotted
             .iter()
             .copied()
-            .flat_map(|s| series.iter().map(move |f| (f.2)(s).unwrap_or(f64::NAN)))
+            .flat_map(|s| series.iter().map(move |f| f(s, mode).unwrap_or(f64::NAN)))
             .collect();
         send_rows(rec, &base, times(), values, 3)?;
-    }
-    if style {
-        style_lines(rec, "plots/wheel_load", &["N", "P", "S"], None)?;
     }
     let loads: Vec<f64> = plotted
         .iter()
@@ -582,34 +591,16 @@ fn log_samples(
         .copied()
         .map(|s| s.analytic.severity.mms)
         .collect();
-    if style {
-        style_series(rec, "plots/mms", "MMS", None)?;
-    }
     send_values(rec, "plots/mms", times(), mms)?;
 
     // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
-    if plotted.iter().copied().any(|s| s.air.is_some()) {
-        let style_air = !styled.air;
-        styled.air = true;
-        for (path, name, f) in [
-            (
-                "plots/wind_speed",
-                "relative wind, m/s",
-                (|a: &crate::runner::AirSample| a.speed) as fn(&_) -> f64,
-            ),
-            ("plots/wind_beta", "relative wind from the nose, °", |a| {
-                a.beta.to_degrees()
-            }),
-            ("plots/lift", "main-rotor lift, N", |a| a.lift),
-        ] {
+    if aero {
+        for (path, _, f) in AIR_SERIES {
             let values: Vec<f64> = plotted
                 .iter()
                 .copied()
                 .map(|s| s.air.as_ref().map_or(f64::NAN, f))
                 .collect();
-            if style_air {
-                style_series(rec, path, name, None)?;
-            }
             send_values(rec, path, times(), values)?;
         }
     }
@@ -617,101 +608,126 @@ fn log_samples(
     Ok(())
 }
 
-/// Events: text log entries, and a marker in the 3D view at the wheel of each simulated onset (deck frame). Sent as
-/// columns, like the rest: a row-by-row `log` would wait for rerun's batcher thread when the file is closed.
-fn log_events(rec: &mut Recording, scenario: &Scenario, run: &Run, cmp: &Comparison) -> RecResult {
-    /// Rows of one entity: (sim_time ns, step), and what each row holds.
-    struct Rows<T> {
-        times: Vec<(i64, i64)>,
-        items: Vec<T>,
-    }
-    impl<T> Rows<T> {
-        fn new() -> Self {
-            Rows {
-                times: Vec::new(),
-                items: Vec::new(),
-            }
-        }
-        fn push(&mut self, t: f64, step: i64, item: T) {
-            self.times.push((nanos(t), step));
-            self.items.push(item);
-        }
-        fn columns(&self) -> [TimeColumn; 2] {
-            [
-                TimeColumn::new_duration_nanos("sim_time", self.times.iter().map(|t| t.0)),
-                TimeColumn::new_sequence("step", self.times.iter().map(|t| t.1)),
-            ]
+/// Rows of one entity: (sim_time ns, step), and what each row holds.
+#[derive(Debug)]
+struct Rows<T> {
+    times: Vec<(i64, i64)>,
+    items: Vec<T>,
+}
+
+impl<T> Default for Rows<T> {
+    fn default() -> Self {
+        Rows {
+            times: Vec::new(),
+            items: Vec::new(),
         }
     }
-    let samples = &run.samples;
-    let mut markers: std::collections::BTreeMap<String, Rows<([f32; 3], String)>> =
-        std::collections::BTreeMap::new();
-    let mut sim_log: Rows<(String, TextLogLevel)> = Rows::new();
-    for o in &cmp.onsets {
-        let (kind, wheel) = (o.event.kind.name(), o.event.wheel.name());
-        if let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) {
-            let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
-            markers
-                .entry(format!("world/deck/onsets/{kind}_{wheel}"))
-                .or_insert_with(Rows::new)
-                .push(
+}
+
+impl<T> Rows<T> {
+    fn push(&mut self, t: f64, step: i64, item: T) {
+        self.times.push((nanos(t), step));
+        self.items.push(item);
+    }
+
+    fn columns(&self) -> [TimeColumn; 2] {
+        [
+            TimeColumn::new_duration_nanos("sim_time", self.times.iter().map(|t| t.0)),
+            TimeColumn::new_sequence("step", self.times.iter().map(|t| t.1)),
+        ]
+    }
+}
+
+/// A run's events as the recording shows them: text log entries, and a marker in the 3D view at the wheel of each
+/// simulated onset (deck frame). Made from the whole run and its comparison; owned, so that the thread writing the
+/// recording can log them while the caller writes the other outputs.
+#[derive(Debug, Default)]
+pub struct Events {
+    /// The simulated onsets in time order: the wheel's position on the deck and a label.
+    markers: Rows<([f32; 3], String)>,
+    sim_log: Rows<(String, TextLogLevel)>,
+    analytic_log: Rows<(String, TextLogLevel)>,
+}
+
+impl Events {
+    pub fn of(scenario: &Scenario, run: &Run, cmp: &Comparison) -> Self {
+        let samples = &run.samples;
+        let mut events = Events::default();
+        let mut onsets: Vec<_> = cmp.onsets.iter().collect();
+        onsets.sort_by_key(|o| o.event.step);
+        for o in onsets {
+            let (kind, wheel) = (o.event.kind.name(), o.event.wheel.name());
+            if let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) {
+                let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
+                events.markers.push(
                     o.event.t,
                     o.event.step as i64,
                     (f32x3(&p), format!("{kind} {wheel}")),
                 );
+            }
+            events.sim_log.push(
+                o.event.t,
+                o.event.step as i64,
+                (
+                    format!(
+                        "sim {kind} of wheel {wheel} at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                        o.event.t,
+                        o.attitude.roll.to_degrees(),
+                        o.attitude.pitch.to_degrees()
+                    ),
+                    TextLogLevel::from(TextLogLevel::WARN),
+                ),
+            );
         }
-        sim_log.push(
-            o.event.t,
-            o.event.step as i64,
-            (
-                format!(
-                    "sim {kind} of wheel {wheel} at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
-                    o.event.t,
-                    o.attitude.roll.to_degrees(),
-                    o.attitude.pitch.to_degrees()
+        if let (Some(f), Some(last)) = (&run.failure, samples.last()) {
+            events.sim_log.push(
+                last.sim.t,
+                last.sim.step as i64,
+                (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
+            );
+        }
+        for z in &cmp.zero_crossings {
+            events.analytic_log.push(
+                z.t,
+                (z.t / scenario.solver.dt).ceil() as i64,
+                (
+                    format!(
+                        "analytic ROS {} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
+                        z.mode.name(),
+                        z.fidelity.name(),
+                        z.t,
+                        z.attitude.roll.to_degrees(),
+                        z.attitude.pitch.to_degrees()
+                    ),
+                    TextLogLevel::from(TextLogLevel::INFO),
                 ),
-                TextLogLevel::from(TextLogLevel::WARN),
-            ),
-        );
+            );
+        }
+        events
     }
-    if let (Some(f), Some(last)) = (&run.failure, samples.last()) {
-        sim_log.push(
-            last.sim.t,
-            last.sim.step as i64,
-            (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
-        );
-    }
-    let mut analytic_log: Rows<(String, TextLogLevel)> = Rows::new();
-    for z in &cmp.zero_crossings {
-        analytic_log.push(
-            z.t,
-            (z.t / scenario.solver.dt).ceil() as i64,
-            (
-                format!(
-                    "analytic ROS {} ({}) crosses 0 at t = {:.4} s, roll {:.3}°, pitch {:.3}°",
-                    z.mode.name(),
-                    z.fidelity.name(),
-                    z.t,
-                    z.attitude.roll.to_degrees(),
-                    z.attitude.pitch.to_degrees()
-                ),
-                TextLogLevel::from(TextLogLevel::INFO),
-            ),
-        );
-    }
-    for (entity, rows) in &markers {
+}
+
+/// Sent as columns, like the rest: a row-by-row `log` would wait for rerun's batcher thread when the file is closed.
+///
+/// The markers are one entity, `world/deck/onsets`, whose row at each onset holds every onset so far (one chunk,
+/// and the markers stay on the deck as they accumulate).
+fn log_events(rec: &mut Recording, events: &Events) -> RecResult {
+    let rows = &events.markers;
+    if !rows.items.is_empty() {
         let n = rows.items.len();
+        let so_far = || (1..=n).flat_map(|k| rows.items[..k].iter());
         rec.send_columns(
-            entity.as_str(),
+            "world/deck/onsets",
             rows.columns(),
-            Points3D::new(rows.items.iter().map(|i| i.0))
-                .with_radii(std::iter::repeat_n(0.25f32, n))
-                .with_colors(std::iter::repeat_n(rerun::Color::from_rgb(230, 40, 40), n))
-                .with_labels(rows.items.iter().map(|i| i.1.clone()))
-                .columns_of_unit_batches()?,
+            Points3D::new(so_far().map(|i| i.0))
+                .with_labels(so_far().map(|i| i.1.clone()))
+                .columns(1..=n)?,
         )?;
     }
-    for (entity, rows) in [("events/analytic", &analytic_log), ("events/sim", &sim_log)] {
+    for (entity, rows) in [
+        ("events/analytic", &events.analytic_log),
+        ("events/sim", &events.sim_log),
+    ] {
         if rows.items.is_empty() {
             continue;
         }

@@ -3,16 +3,13 @@
 use crate::comparison::{compare, Comparison};
 use crate::error::HarnessError;
 use crate::quasi_static::QuasiStatic;
-use crate::recording::RunRecorder;
+use crate::recording::{Events, RunRecorder};
 use crate::runner::Sample;
 use crate::scenario::Scenario;
 use crate::summary::{self, Summary};
-use crate::{runner, scenario, timeseries};
+use crate::{runner, scenario, thread_placement, timeseries};
 use helistab_models::{load_urdf, HelicopterModel};
-use std::path::PathBuf;
-
-/// Steps per batch handed to the recording thread during a run.
-const RECORDING_BATCH: usize = 1024;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
@@ -63,77 +60,114 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
             .clone()
             .unwrap_or_else(|| out_dir.join("recording.rrd"))
     });
-    // The recording is logged on a second thread while the run goes on, in batches of RECORDING_BATCH steps, so
-    // that what a user waits for is the run, not the run and then the recording.
-    let (mut run, recorder) = std::thread::scope(|scope| {
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Sample>>(4);
+    // The recording is logged on a second thread while the run goes on, in batches of steps, and its events and
+    // closing while the summary and the time series are written: what a user waits for is the run, not the run and
+    // then the recording.
+    let batch_steps = recording_batch(&scenario);
+    std::thread::scope(|scope| {
+        let (tx, rx) = std::sync::mpsc::sync_channel::<ToRecorder>(4);
         let recorder = rrd.as_ref().map(|path| {
             let (scenario, model) = (&scenario, &model);
-            scope.spawn(move || -> Result<RunRecorder<'_>, HarnessError> {
-                let mut recorder = RunRecorder::open(path, scenario, model)?;
-                for batch in rx {
-                    if let Err(e) = recorder.log_batch(&batch) {
-                        return Err(recorder.abandon(e));
+            let run_cpu = thread_placement::current_cpu();
+            let recorder = std::thread::Builder::new()
+                .name("recorder".into())
+                .spawn_scoped(scope, move || {
+                    if let Some(cpu) = run_cpu {
+                        thread_placement::avoid_cpu(cpu);
                     }
-                }
-                Ok(recorder)
-            })
+                    record(path, scenario, model, rx)
+                });
+            // A recorder placed on this CPU runs now, and leaves it.
+            std::thread::yield_now();
+            recorder
         });
-        let mut batch = Vec::with_capacity(RECORDING_BATCH);
-        let run = runner::run_observed(&scenario, &model, &mut |s| {
+        let mut batch = Vec::with_capacity(batch_steps);
+        let mut run = runner::run_observed(&scenario, &model, &mut |s| {
             if recorder.is_some() {
                 batch.push(*s);
-                if batch.len() == RECORDING_BATCH {
+                if batch.len() == batch_steps {
                     // A recorder that stopped (its error is reported below) no longer listens.
-                    let _ = tx.send(std::mem::replace(
+                    let _ = tx.send(ToRecorder::Steps(std::mem::replace(
                         &mut batch,
-                        Vec::with_capacity(RECORDING_BATCH),
-                    ));
+                        Vec::with_capacity(batch_steps),
+                    )));
                 }
             }
         });
         if !batch.is_empty() {
-            let _ = tx.send(batch);
+            let _ = tx.send(ToRecorder::Steps(batch));
+        }
+        let analytic = QuasiStatic::new(&model, &scenario);
+        let comparison = compare(
+            &run,
+            &analytic,
+            scenario.deck_motion.as_ref(),
+            &scenario.agreement,
+        );
+        if recorder.is_some() {
+            let _ = tx.send(ToRecorder::Events(Events::of(&scenario, &run, &comparison)));
         }
         drop(tx);
-        let recorder = recorder.map(|h| {
-            h.join().unwrap_or_else(|_| {
+        let summary = summary::build(&scenario, &model, &run, &comparison);
+        let written = summary::write_json(&summary, &out_dir.join("summary.json"))
+            .and_then(|()| timeseries::write_csv(&run, &out_dir.join("timeseries.csv")));
+        let recorded = recorder.map_or(Ok(()), |handle| {
+            let handle = handle.map_err(|e| HarnessError::Write {
+                file: rrd.clone().unwrap_or_default(),
+                message: format!("the recording thread did not start: {e}"),
+            })?;
+            handle.join().unwrap_or_else(|_| {
                 Err(HarnessError::Write {
                     file: rrd.clone().unwrap_or_default(),
                     message: "the recording thread panicked".into(),
                 })
             })
         });
-        (run, recorder)
-    });
-    let analytic = QuasiStatic::new(&model, &scenario);
-    let comparison = compare(
-        &run,
-        &analytic,
-        scenario.deck_motion.as_ref(),
-        &scenario.agreement,
-    );
-    let summary = summary::build(&scenario, &model, &run, &comparison);
-    // The recording's events and its encoding run beside the summary and the time series (two threads).
-    std::thread::scope(|scope| -> Result<(), HarnessError> {
-        let recording = recorder.map(|r| {
-            let (run, comparison) = (&run, &comparison);
-            scope.spawn(move || r.and_then(|r| r.finish(run, comparison)))
-        });
-        summary::write_json(&summary, &out_dir.join("summary.json"))?;
-        timeseries::write_csv(&run, &out_dir.join("timeseries.csv"))?;
-        if let Some(handle) = recording {
-            handle.join().map_err(|_| HarnessError::Write {
-                file: rrd.clone().unwrap_or_default(),
-                message: "the recording thread panicked".into(),
-            })??;
-        }
-        Ok(())
-    })?;
-    Ok(RunOutcome {
-        summary,
-        comparison,
-        out_dir,
-        failure: run.failure.take(),
+        written?;
+        recorded?;
+        Ok(RunOutcome {
+            summary,
+            comparison,
+            out_dir,
+            failure: run.failure.take(),
+        })
     })
+}
+
+/// What the run hands the thread writing its recording.
+enum ToRecorder {
+    /// Consecutive steps, in order.
+    Steps(Vec<Sample>),
+    /// The events of the whole run: the last message.
+    Events(Events),
+}
+
+/// Steps per batch handed to the recording thread: half the run, and at most 1024 steps. Every batch costs about
+/// 0.5 ms whatever its length (rerun encodes each entity's columns as a chunk with its own schema): halves let
+/// the first be logged while the run goes on and the last while the other outputs are written.
+fn recording_batch(scenario: &Scenario) -> usize {
+    let steps = (scenario.duration_s / scenario.solver.dt).round();
+    ((steps / 2.0).ceil() as usize).clamp(1, 1024)
+}
+
+/// The recording thread: opens the recording, logs the batches of steps as they come and the events at the end,
+/// and closes the file. What was logged is kept when a batch fails, or when the events never come.
+fn record(
+    path: &Path,
+    scenario: &Scenario,
+    model: &HelicopterModel,
+    rx: std::sync::mpsc::Receiver<ToRecorder>,
+) -> Result<(), HarnessError> {
+    let mut recorder = RunRecorder::open(path, scenario, model)?;
+    for message in rx {
+        match message {
+            ToRecorder::Steps(batch) => {
+                if let Err(e) = recorder.log_batch(&batch) {
+                    return Err(recorder.abandon(e));
+                }
+            }
+            ToRecorder::Events(events) => return recorder.finish(&events),
+        }
+    }
+    recorder.close()
 }

@@ -3,9 +3,10 @@
 //! timeseries.csv (decoded with rerun's own decoder, so the check is about what a viewer will load, not about what
 //! we meant to send).
 
+use rerun::components::Text;
 use rerun::external::re_log_encoding::Decoder;
 use rerun::log::{Chunk, LogMsg};
-use rerun::Scalars;
+use rerun::{ComponentIdentifier, Points3D, Scalars, TextLog};
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
@@ -42,6 +43,29 @@ fn scalar_series(
         }
     }
     assert_eq!(rows, out.len(), "no time logged twice");
+    out
+}
+
+/// (step, texts) of every row of the text component `component` on `entity` in the recording at `rrd`, in order.
+fn text_rows(rrd: &Path, entity: &str, component: ComponentIdentifier) -> Vec<(i64, Vec<String>)> {
+    let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
+    let mut out = Vec::new();
+    for msg in Decoder::<LogMsg>::decode_lazy(file) {
+        let LogMsg::ArrowMsg(_, arrow) = msg.expect("decodes") else {
+            continue;
+        };
+        let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
+        if chunk.entity_path().to_string() != format!("/{entity}") || chunk.is_static() {
+            continue;
+        }
+        let steps = chunk.timelines()[&"step".into()].times_raw().to_vec();
+        let texts: Vec<_> = chunk.iter_component::<Text>(component).collect();
+        assert_eq!(texts.len(), steps.len());
+        for (step, row) in steps.into_iter().zip(texts) {
+            out.push((step, row.iter().map(|t| t.as_str().to_owned()).collect()));
+        }
+    }
+    out.sort_by_key(|r| r.0);
     out
 }
 
@@ -160,5 +184,73 @@ fn the_trial_recording_holds_every_sample_with_the_csv_values() {
         for l in legends {
             assert!(svg.contains(l), "{file} lacks {l}");
         }
+    }
+}
+
+/// The events of a run in its recording: a marker per simulated onset on `world/deck/onsets`, whose row at each onset
+/// holds every onset so far with its label, and one text log entry per onset (`events/sim`) and per analytic zero
+/// crossing (`events/analytic`), at the steps summary.json gives.
+#[test]
+fn the_events_are_the_summarys_onsets_and_crossings() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = tempfile::tempdir().unwrap();
+    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .args(["run", "scenarios/reference/dynamic_roll.toml", "--out"])
+        .arg(out.path())
+        .current_dir(root)
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap())
+            .unwrap();
+    let onsets = summary["sim"]["onsets"].as_array().unwrap();
+    let crossings = summary["analytic"]["zero_crossings"].as_array().unwrap();
+    assert!(
+        onsets.len() >= 3 && !crossings.is_empty(),
+        "a run with events"
+    );
+    let rrd = out.path().join("recording.rrd");
+    let labels: Vec<String> = onsets
+        .iter()
+        .map(|o| {
+            format!(
+                "{} {}",
+                o["kind"].as_str().unwrap(),
+                o["wheel"].as_str().unwrap()
+            )
+        })
+        .collect();
+    let markers = text_rows(
+        &rrd,
+        "world/deck/onsets",
+        Points3D::descriptor_labels().component,
+    );
+    assert_eq!(markers.len(), onsets.len(), "one marker row per onset");
+    for (k, (step, row)) in markers.iter().enumerate() {
+        assert_eq!(*step, onsets[k]["step"].as_i64().unwrap());
+        assert_eq!(row, &labels[..=k], "row {k}: the onsets so far");
+    }
+    let text = TextLog::descriptor_text().component;
+    let sim = text_rows(&rrd, "events/sim", text);
+    assert_eq!(sim.len(), onsets.len());
+    for ((step, row), o) in sim.iter().zip(onsets) {
+        assert_eq!(*step, o["step"].as_i64().unwrap());
+        let wheel = o["wheel"].as_str().unwrap();
+        let expected = format!("sim {} of wheel {wheel}", o["kind"].as_str().unwrap());
+        assert!(row.len() == 1 && row[0].starts_with(&expected), "{row:?}");
+    }
+    let analytic = text_rows(&rrd, "events/analytic", text);
+    assert_eq!(analytic.len(), crossings.len());
+    for (_, row) in &analytic {
+        assert!(
+            crossings.iter().any(|z| row[0].starts_with(&format!(
+                "analytic ROS {} ({})",
+                z["mode"].as_str().unwrap(),
+                z["model"].as_str().unwrap()
+            ))),
+            "{row:?}"
+        );
     }
 }

@@ -49,8 +49,10 @@ fn harness(c: &mut Criterion) {
 }
 
 /// What a user waits for: `helistab run SCENARIO --no-rrd` in-process — the scenario and the type loaded, the
-/// lockstep, the comparison, summary.json and timeseries.csv written. The real-time factor is the simulated time
-/// (the summary's `duration_s`, or until 0.5 s after a capsize) over this.
+/// lockstep, the comparison, summary.json and timeseries.csv written — and (`…/with_rrd`) the same with its
+/// recording. The real-time factor is the simulated time (the summary's `duration_s`, or until 0.5 s after a
+/// capsize) over this. In-process the recording's first-use costs (rerun's lazily built types, the recorder's
+/// fresh heap) are paid once; a `helistab run` process pays them every time.
 fn whole_run(c: &mut Criterion) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let out = std::env::temp_dir().join("helistab-bench-whole-run");
@@ -79,6 +81,14 @@ fn whole_run(c: &mut Criterion) {
         eprintln!("{name}: {simulated:.4} s simulated per iteration");
         group.bench_function(name, |b| {
             b.iter(|| helistab::run_command::run_scenario(&opts).expect("runs"))
+        });
+        // The same with its recording.rrd: the difference is what the recording costs a run.
+        let with_rrd = helistab::run_command::RunOptions {
+            no_rrd: false,
+            ..opts.clone()
+        };
+        group.bench_function(format!("{name}/with_rrd"), |b| {
+            b.iter(|| helistab::run_command::run_scenario(&with_rrd).expect("runs"))
         });
     }
     group.finish();

@@ -3,9 +3,15 @@
 //! ROS plots (analytic vs sim), wheel loads and MMS, onset events as text log entries, the scenario as static text.
 //!
 //! Timelines `sim_time` (the step's end time, integer nanoseconds) and `step`. Everything temporal is sent in
-//! columns (`send_columns`) after the run, and the recording id is fixed, so two runs of a scenario carry the same
-//! content (the file bytes differ: Rerun's row ids embed the wall clock). Contact forces and ROS are step
-//! averages belonging to the step midpoint; they are plotted at the step's `sim_time`.
+//! columns (`send_columns`), a batch of steps at a time while the run goes on ([`RunRecorder`]), and the recording
+//! id is fixed, so two runs of a scenario carry the same content (the file bytes differ: Rerun's row ids embed the
+//! wall clock). Contact forces and ROS are step averages belonging to the step midpoint; they are plotted at the
+//! step's `sim_time`.
+//!
+//! What the recording costs a run is rerun's work per chunk (an entity's columns, encoded as an Arrow IPC stream
+//! with its own schema: 20–140 µs each, measured, whatever its length), so it is kept to few chunks: one per entity
+//! per batch (each plot's lines are the instances of one entity, the onset markers one entity), the styles once, with
+//! the static scene. A 283-step run makes 38.
 
 use crate::comparison::Comparison;
 use crate::environment::has_aero_loads;

@@ -12,6 +12,7 @@
 //!   rates + N(0, 0.01 °/s), its clock 0.35 s behind the loads' (the trial file corrects it);
 //! - anemometer at 10 Hz, 3 m forward of, 10 m to port of and 5 m above the CoG: the air's velocity relative to the
 //!   deck there (what a ship's anemometer measures) + N(0, 0.2 m/s), its clock 0.8 s ahead.
+//!
 //! The truth (mass, mean deck-normal lift over MPOG, updraft, the unmodelled side force's equivalent at the CoG,
 //! F_CY·z_hub/CGZ, and the sim's ROS at the load samples) goes to `truth.json` and `truth_ros.csv`.
 

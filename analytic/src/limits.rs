@@ -79,6 +79,7 @@ pub fn tipping_load_scale(ros: f64) -> Option<f64> {
 
 /// Critical MMS for sliding (exact ROS) in orientation `theta_h`, searched in [0, `mms_max`]. A state in which a
 /// wheel unloads first (tipping) ends the search: `None`.
+#[allow(clippy::too_many_arguments)] // the load state's parts, as `critical_mms_tip` takes them
 pub fn critical_mms_slide(
     geometry: &Geometry,
     theta_h: f64,

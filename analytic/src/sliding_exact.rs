@@ -128,7 +128,7 @@ pub fn ros_slide_exact_from(
 
     // 1. The kinks (rotation about wheel k): where v_k = 0, with the subgradient multiplier q_k that would balance
     //    the other two wheels' terms there. A kink with |q_k| ≤ 1 is the minimum.
-    let mut kinks: [Option<(Vector2<f64>, f64, Vector2<f64>)>; 3] = [None; 3];
+    let mut kinks: [Option<Kink>; 3] = [None; 3];
     for k in 0..3 {
         let Some(ck_inv) = c_i[k].try_inverse() else {
             continue;
@@ -184,13 +184,17 @@ pub fn ros_slide_exact_from(
     ))
 }
 
+/// A kink of the sliding distance function (rotation about wheel k): the point z_k, the value there, and the
+/// subgradient multiplier q_k that balances the other two wheels (|q_k| ≤ 1: the kink is the minimum).
+type Kink = (Vector2<f64>, f64, Vector2<f64>);
+
 /// Damped Newton on D over the plane, from the best of z = 0 and points just off the kinks.
 fn newton(
     d_of: &dyn Fn(&Vector2<f64>) -> f64,
     b_i: &[Vector2<f64>; 3],
     c_i: &[Matrix2<f64>; 3],
     c: &[f64; 3],
-    kinks: &[Option<(Vector2<f64>, f64, Vector2<f64>)>; 3],
+    kinks: &[Option<Kink>; 3],
 ) -> Vector2<f64> {
     let mut z = Vector2::zeros();
     let mut d = d_of(&z);

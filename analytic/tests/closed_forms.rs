@@ -185,7 +185,7 @@ fn orientation_factor_max_is_one() {
             .fold(f64::NEG_INFINITY, f64::max);
         // Never above 1 beyond an ulp; a grid step of 3e-5 rad misses the peak by at most (3e-5)²/2 ≈ 5e-10.
         assert!(
-            max <= 1.0 + 1e-15 && max >= 1.0 - 1e-9,
+            (1.0 - 1e-9..=1.0 + 1e-15).contains(&max),
             "{}: max O_f {max}",
             axis.name()
         );
@@ -226,6 +226,7 @@ fn np_orientation_factor_is_ns_mirrored() {
 /// - lift destabilises by L · d_hub, d_hub = d(CGX, 0) = LY·CGX/L (its height does not matter);
 /// - F_y has the component F_y·n_y = −F_y·FR/L along the normal n = (LY, −FR)/L pointing at P, i.e. it pushes away
 ///   from P with lever arm h: destabilising F_y·h·FR/L.
+///
 /// ROS = 1 − (L·LY·CGX + F_y·h·FR) / (m g (LY·CGX − FR·CGY)).
 fn beam_wind_hand(cgy: f64, f_y: f64, h: f64, lift: f64) -> f64 {
     1.0 - (lift * LY * CGX + f_y * h * FR) / (M * G * (LY * CGX - FR * cgy))

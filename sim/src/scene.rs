@@ -91,15 +91,17 @@ impl Scene {
         settings: &SolverSettings,
         g_world: Vector3<f64>,
     ) -> Scene {
-        let mut params = IntegrationParameters::default();
-        params.dt = settings.dt;
-        params.num_solver_iterations = settings.num_solver_iterations.max(1);
-        params.contact_recycling = settings.contact_recycling;
-        params.friction_in_bias_pass = settings.friction_in_bias_pass;
-        params.friction_model = if settings.coulomb_friction {
-            FrictionModel::Coulomb
-        } else {
-            FrictionModel::Simplified
+        let mut params = IntegrationParameters {
+            dt: settings.dt,
+            num_solver_iterations: settings.num_solver_iterations.max(1),
+            contact_recycling: settings.contact_recycling,
+            friction_in_bias_pass: settings.friction_in_bias_pass,
+            friction_model: if settings.coulomb_friction {
+                FrictionModel::Coulomb
+            } else {
+                FrictionModel::Simplified
+            },
+            ..IntegrationParameters::default()
         };
 
         if model.oleos.is_some() {

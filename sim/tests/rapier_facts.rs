@@ -92,14 +92,13 @@ fn level_deck_wheel_loads_match_statics() {
     );
     let last = r.last().unwrap();
     let expected = level_statics(&model);
-    for i in 0..3 {
+    for (i, (wheel, expected)) in last.wheels.iter().zip(expected).enumerate() {
         // 1e-4 relative (sim issue): the contact transient of the first step has died out after 2 s.
-        let rel = (last.wheels[i].normal - expected[i]).abs() / expected[i];
+        let rel = (wheel.normal - expected).abs() / expected;
         assert!(
             rel < 1e-4,
-            "wheel {i}: {} N vs statics {} N (rel {rel:.2e})",
-            last.wheels[i].normal,
-            expected[i]
+            "wheel {i}: {} N vs statics {expected} N (rel {rel:.2e})",
+            wheel.normal,
         );
     }
 }

@@ -89,19 +89,14 @@ fn struts_start_at_their_static_deflection_and_settle_on_the_statics() {
     // The first steps ring (the contacts take up their compliance); after 12 s the loads are the statics within
     // 1e-4 relative (sim issue), and the wheels sit on the deck within 0.5 mm.
     let last = r.last().unwrap();
-    for i in 0..3 {
-        let rel = (last.wheels[i].normal - expected[i]).abs() / expected[i];
+    for (i, (wheel, expected)) in last.wheels.iter().zip(expected).enumerate() {
+        let rel = (wheel.normal - expected).abs() / expected;
         assert!(
             rel < 1e-4,
-            "wheel {i}: {} vs {} (rel {rel:.1e})",
-            last.wheels[i].normal,
-            expected[i]
+            "wheel {i}: {} vs {expected} (rel {rel:.1e})",
+            wheel.normal,
         );
-        assert!(
-            last.wheels[i].gap.abs() < 5e-4,
-            "wheel {i} gap {}",
-            last.wheels[i].gap
-        );
+        assert!(wheel.gap.abs() < 5e-4, "wheel {i} gap {}", wheel.gap);
     }
     // The contacts are as stiff as the rigid-wheel scene's, not ≈ 1 cm soft (rapier's softness is mass-relative;
     // the scene raises the frequency for the light wheel bodies).

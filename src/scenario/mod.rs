@@ -260,8 +260,7 @@ pub(crate) fn one_line(text: &str, e: &toml::de::Error) -> String {
         let table = text[..line_end]
             .lines()
             .map(str::trim)
-            .filter(|l| l.starts_with('['))
-            .last()
+            .rfind(|l| l.starts_with('['))
             .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
         return match table {
             Some(t) => format!("table [{t}]: {message}"),

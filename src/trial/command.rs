@@ -302,8 +302,8 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let (mut flat_exp, mut flat_mod) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
         let m = model_at(&model, mass, f, w, alpha, v, s.mpog, rho);
-        for k in 0..3 {
-            mod_series[k].push(m.map_or(f64::NAN, |m| m.ros[k]));
+        for (k, series) in mod_series.iter_mut().enumerate() {
+            series.push(m.map_or(f64::NAN, |m| m.ros[k]));
         }
         flat_exp.push(lateral_force_equivalent(g, s.loads, mass, s.a_z));
         flat_mod.push(m.map_or(f64::NAN, |m| {

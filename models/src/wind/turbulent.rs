@@ -29,6 +29,7 @@ pub struct TurbulentWind {
 impl TurbulentWind {
     /// Frøya gusts for a mean `mean_speed` (m/s) at `height_m` above the sea, `components` harmonics between
     /// 1/`longest_period_s` and 2 Hz, seeded; `gust_scale` multiplies the gust (1 = the spectrum's intensity).
+    #[allow(clippy::too_many_arguments)] // the scenario's `[wind]` keys, one argument each
     pub fn froya(
         mean_speed: f64,
         height_m: f64,

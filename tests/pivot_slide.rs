@@ -1,0 +1,79 @@
+//! A finding about the simulation, pinned (the scenario and the measurements: `tests/fixtures/pivot_slide_level.toml`).
+//! Sliding by pivoting about a wheel begins in the scene before the exact sliding ROS reaches zero: 0.24 s early at
+//! the default 4 substeps, within 0.04 s at 16. If a rapier upgrade or a change of the scene moves either, this
+//! says so.
+
+use helistab::run_command::{run_scenario, RunOptions};
+use helistab::summary::Summary;
+use std::path::Path;
+
+fn run_with(iterations: u32) -> Summary {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("tests/fixtures/pivot_slide_level.toml"))
+        .unwrap()
+        .replace("iterations = 4", &format!("iterations = {iterations}"))
+        .replace(
+            "../../scenarios",
+            &root.join("scenarios").display().to_string(),
+        );
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("pivot_slide_level.toml");
+    std::fs::write(&scenario, text).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let opts = RunOptions {
+        scenario,
+        out_dir: Some(out.path().to_path_buf()),
+        no_rrd: true,
+        ..RunOptions::default()
+    };
+    let outcome = run_scenario(&opts).unwrap();
+    assert!(outcome.failure.is_none());
+    outcome.summary
+}
+
+/// (exact crossing, t of each wheel's first slip N, P, S) of a run.
+fn timings(s: &Summary) -> (f64, [Option<f64>; 3]) {
+    let crossing = |mode: &str| {
+        s.analytic
+            .zero_crossings
+            .iter()
+            .find(|z| z.mode == mode && z.model == "rigid_body")
+            .unwrap_or_else(|| panic!("{mode} crosses"))
+            .t
+    };
+    let exact = crossing("slide_exact");
+    // The critical centre is at a wheel: the paper's pivot mode crosses with the exact analysis.
+    assert!((crossing("slide_pivot") - exact).abs() < 1e-9);
+    let slip = |wheel: &str| {
+        s.sim
+            .onsets
+            .iter()
+            .find(|o| o.kind == "slip" && o.wheel == Some(wheel))
+            .map(|o| o.t)
+    };
+    (exact, [slip("N"), slip("P"), slip("S")])
+}
+
+#[test]
+fn pivot_sliding_starts_early_at_4_substeps_and_on_time_at_16() {
+    for (iterations, early) in [(4u32, true), (16, false)] {
+        let (exact, [n, p, s]) = timings(&run_with(iterations));
+        let (n, s) = (n.expect("N slips"), s.expect("S slips"));
+        // Pivoting about P: N and S slip together (within 0.1 s, a few mm of rotation), P stays put 2 s longer.
+        assert!((s - n).abs() < 0.1, "{iterations}: N {n} S {s}");
+        assert!(
+            p.is_none_or(|p| p > n.max(s) + 2.0),
+            "{iterations}: P {p:?}"
+        );
+        if early {
+            // Measured 0.239 s early; 0.15 s is ROS ≈ +0.02 on this ramp (|dROS/dt| ≈ 0.14 /s).
+            assert!(exact - n > 0.15, "{iterations}: N {n}, exact {exact}");
+        } else {
+            // Measured 0.010 s early; 0.04 s is ROS ≈ 5e-3 on this ramp.
+            assert!(
+                (n - exact).abs() < 0.04,
+                "{iterations}: N {n}, exact {exact}"
+            );
+        }
+    }
+}

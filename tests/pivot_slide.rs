@@ -1,7 +1,7 @@
 //! A finding about the simulation, pinned (the scenario and the measurements: `tests/fixtures/pivot_slide_level.toml`).
 //! Sliding by pivoting about a wheel begins in the scene before the exact sliding ROS reaches zero: 0.24 s early at
-//! the default 4 substeps, within 0.04 s at 16. If a rapier upgrade or a change of the scene moves either, this
-//! says so.
+//! the default 4 substeps of a 1/240 s step, within 0.04 s at 16 (the error is not monotonic in the step: the
+//! fixture lists more). If a rapier upgrade or a change of the scene moves either, this says so.
 
 use helistab::run_command::{run_scenario, RunOptions};
 use helistab::summary::Summary;

@@ -98,6 +98,9 @@ pub struct RotorState {
     pub pedal: f64,
     /// Multiplies the Eq. (14)–(15) lift (1 + the fluctuation of `forces::lift_fluctuation`), –.
     pub lift_factor: f64,
+    /// (Ω/Ω_MPOG)², in [0, 1]: the rotor-borne loads (lift, torque, tail-rotor and control forces) scale with the
+    /// square of the rotor speed, so a run-up brings them in from 0; 1 at speed.
+    pub speed_factor: f64,
 }
 
 impl Default for RotorState {
@@ -107,6 +110,7 @@ impl Default for RotorState {
             cyclic: (0.0, 0.0),
             pedal: 0.0,
             lift_factor: 1.0,
+            speed_factor: 1.0,
         }
     }
 }
@@ -131,14 +135,17 @@ impl AeroModel {
         };
         let alpha_s = disc_angle_of_attack(wind, &self.n_mast_body);
         let (lift, tail, control, torque) = if rotors.mpog {
-            let lift = self.lift.lift(wind.speed, alpha_s) * rotors.lift_factor;
+            let k = rotors.speed_factor;
+            let lift = self.lift.lift(wind.speed, alpha_s) * rotors.lift_factor * k;
             (
                 lift,
-                self.rotor.tail_rotor_force_body(&self.n_mast_body)
-                    + self.rotor.pedal_force_body(rotors.pedal),
+                (self.rotor.tail_rotor_force_body(&self.n_mast_body)
+                    + self.rotor.pedal_force_body(rotors.pedal))
+                    * k,
                 self.rotor
-                    .control_force_body(rotors.cyclic.0, rotors.cyclic.1),
-                self.rotor.torque_body(&self.n_mast_body),
+                    .control_force_body(rotors.cyclic.0, rotors.cyclic.1)
+                    * k,
+                self.rotor.torque_body(&self.n_mast_body) * k,
             )
         } else {
             (0.0, Vector3::zeros(), Vector3::zeros(), Vector3::zeros())

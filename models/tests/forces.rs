@@ -180,3 +180,42 @@ fn tail_rotor_balances_the_yaw_moment() {
         epsilon = EPS
     );
 }
+
+/// A rotor run-up: at the speed factor k = (Ω/Ω_MPOG)² every rotor-borne load — the lift, the tail rotor's force
+/// with the pedal's, the control force, the torque — is k times its value at speed; the fuselage drag is untouched.
+#[test]
+fn rotor_loads_scale_with_the_square_of_the_rotor_speed() {
+    use helistab_models::aero::RotorState;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters");
+    let mut model = helistab_models::load_urdf(&root.join("reference.urdf")).unwrap();
+    helistab_models::aero::load_aero(&root.join("reference.toml"), &mut model).unwrap();
+    let aero = model.aero.as_ref().unwrap();
+    let w = wind(12.0, 0.7);
+    let state = |speed_factor| RotorState {
+        mpog: true,
+        cyclic: (0.3, -0.5),
+        pedal: 0.4,
+        speed_factor,
+        ..RotorState::default()
+    };
+    let full = aero.loads(&w, 1.225, &state(1.0));
+    let part = aero.loads(&w, 1.225, &state(0.36));
+    assert_eq!(part.forces[0].force_body, full.forces[0].force_body, "drag");
+    assert!(full.forces[0].force_body.norm() > 100.0);
+    for (i, name) in [(1, "lift"), (2, "tail rotor"), (3, "control")] {
+        assert!(full.forces[i].force_body.norm() > 100.0, "{name} acts");
+        assert_relative_eq!(
+            part.forces[i].force_body,
+            full.forces[i].force_body * 0.36,
+            max_relative = 1e-12
+        );
+        assert_eq!(part.forces[i].p_body, full.forces[i].p_body, "{name} point");
+    }
+    assert!(full.moments_body[0].norm() > 100.0, "torque acts");
+    assert_relative_eq!(
+        part.moments_body[0],
+        full.moments_body[0] * 0.36,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(part.lift, full.lift * 0.36, max_relative = 1e-12);
+}

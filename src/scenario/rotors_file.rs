@@ -33,6 +33,9 @@ pub struct RotorsFile {
     /// between points, held outside.
     pub control_schedule: Option<Vec<Vec<f64>>>,
     pub lift_fluctuation: Option<LiftFluctuationFile>,
+    /// Run-up time from stationary to MPOG speed at the start of the run, s (0: at speed from the start).
+    #[serde(default)]
+    pub spin_up_s: f64,
 }
 
 /// See `helistab_models::forces::lift_fluctuation`.
@@ -68,6 +71,8 @@ pub struct Rotors {
     pub mpog: bool,
     pub controls: ControlSchedule,
     pub fluctuation: Option<LiftFluctuation>,
+    /// Run-up time, s: the rotor speed rises linearly from 0 at t = 0 to MPOG speed at `spin_up_s`.
+    pub spin_up_s: f64,
 }
 
 impl Rotors {
@@ -82,6 +87,16 @@ impl Rotors {
                 .fluctuation
                 .as_ref()
                 .map_or(1.0, |f| f.factor(t, gust_normalised)),
+            speed_factor: self.speed_factor(t),
+        }
+    }
+
+    /// (Ω/Ω_MPOG)² at `t`: the rotor speed rising linearly over the run-up, the rotor-borne loads with its square.
+    pub fn speed_factor(&self, t: f64) -> f64 {
+        if self.spin_up_s > 0.0 && t < self.spin_up_s {
+            (t.max(0.0) / self.spin_up_s).powi(2)
+        } else {
+            1.0
         }
     }
 }
@@ -158,6 +173,7 @@ impl RotorsFile {
             mpog: self.state == RotorStateFile::Mpog,
             controls,
             fluctuation,
+            spin_up_s: c.non_negative("rotors.spin_up_s", self.spin_up_s)?,
         })
     }
 }

@@ -649,7 +649,9 @@ impl<T> Rows<T> {
 /// recording can log them while the caller writes the other outputs.
 #[derive(Debug, Default)]
 pub struct Events {
-    /// The simulated onsets in time order: the wheel's position on the deck and a label.
+    /// The simulated onsets in step order, each at its step's end time (an unload's own time is interpolated
+    /// back into its step, so it could come before an onset of the step before and the rows would be out of
+    /// order on `sim_time`): the wheel's position on the deck and a label.
     markers: Rows<([f32; 3], String)>,
     sim_log: Rows<(String, TextLogLevel)>,
     analytic_log: Rows<(String, TextLogLevel)>,
@@ -666,7 +668,7 @@ impl Events {
             if let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) {
                 let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
                 events.markers.push(
-                    o.event.t,
+                    s.sim.t,
                     o.event.step as i64,
                     (f32x3(&p), format!("{kind} {wheel}")),
                 );

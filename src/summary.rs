@@ -173,7 +173,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HarnessError> {
     let tmp = path.with_extension("tmp");
     std::fs::write(&tmp, bytes).map_err(werr)?;
     // The earlier file is removed first: a rename that replaces a file makes ext4 (auto_da_alloc) write the new
-    // one back before it returns (0.4–0.8 ms per file, measured), which the run would wait for.
+    // one back before it returns (0.4–0.8 ms per file, measured), which the run would wait for. What this gives
+    // up: that guarantee against a power loss (the file could then be empty), and, if the rename itself fails, the
+    // earlier file (the new one is left as `*.tmp`). A process that stops part way still never leaves a
+    // half-written file under the final name.
     match std::fs::remove_file(path) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(werr(e)),
         _ => {}

@@ -27,7 +27,7 @@ pub fn avoid_cpu(cpu: usize) {
         let Ok(mut allowed) = sched_getaffinity(None) else {
             return;
         };
-        if !allowed.is_set(cpu) || allowed.count() < 2 {
+        if cpu >= rustix::thread::CpuSet::MAX_CPU || !allowed.is_set(cpu) || allowed.count() < 2 {
             return;
         }
         allowed.unset(cpu);

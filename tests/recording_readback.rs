@@ -46,8 +46,13 @@ fn scalar_series(
     out
 }
 
-/// (step, texts) of every row of the text component `component` on `entity` in the recording at `rrd`, in order.
-fn text_rows(rrd: &Path, entity: &str, component: ComponentIdentifier) -> Vec<(i64, Vec<String>)> {
+/// (step, sim_time ns, texts) of every row of the text component `component` on `entity` in the recording at
+/// `rrd`, in step order.
+fn text_rows(
+    rrd: &Path,
+    entity: &str,
+    component: ComponentIdentifier,
+) -> Vec<(i64, i64, Vec<String>)> {
     let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
     let mut out = Vec::new();
     for msg in Decoder::<LogMsg>::decode_lazy(file) {
@@ -59,10 +64,11 @@ fn text_rows(rrd: &Path, entity: &str, component: ComponentIdentifier) -> Vec<(i
             continue;
         }
         let steps = chunk.timelines()[&"step".into()].times_raw().to_vec();
+        let times = chunk.timelines()[&"sim_time".into()].times_raw().to_vec();
         let texts: Vec<_> = chunk.iter_component::<Text>(component).collect();
         assert_eq!(texts.len(), steps.len());
-        for (step, row) in steps.into_iter().zip(texts) {
-            out.push((step, row.iter().map(|t| t.as_str().to_owned()).collect()));
+        for ((step, t), row) in steps.into_iter().zip(times).zip(texts) {
+            out.push((step, t, row.iter().map(|t| t.as_str().to_owned()).collect()));
         }
     }
     out.sort_by_key(|r| r.0);
@@ -228,14 +234,17 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
         Points3D::descriptor_labels().component,
     );
     assert_eq!(markers.len(), onsets.len(), "one marker row per onset");
-    for (k, (step, row)) in markers.iter().enumerate() {
+    for (k, (step, _, row)) in markers.iter().enumerate() {
         assert_eq!(*step, onsets[k]["step"].as_i64().unwrap());
         assert_eq!(row, &labels[..=k], "row {k}: the onsets so far");
     }
+    // In order on sim_time too (a viewer shows the latest row at a time: a later row stamped earlier would hide
+    // the markers of the rows between).
+    assert!(markers.windows(2).all(|w| w[0].1 <= w[1].1), "{markers:?}");
     let text = TextLog::descriptor_text().component;
     let sim = text_rows(&rrd, "events/sim", text);
     assert_eq!(sim.len(), onsets.len());
-    for ((step, row), o) in sim.iter().zip(onsets) {
+    for ((step, _, row), o) in sim.iter().zip(onsets) {
         assert_eq!(*step, o["step"].as_i64().unwrap());
         let wheel = o["wheel"].as_str().unwrap();
         let expected = format!("sim {} of wheel {wheel}", o["kind"].as_str().unwrap());
@@ -243,7 +252,7 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
     }
     let analytic = text_rows(&rrd, "events/analytic", text);
     assert_eq!(analytic.len(), crossings.len());
-    for (_, row) in &analytic {
+    for (_, _, row) in &analytic {
         assert!(
             crossings.iter().any(|z| row[0].starts_with(&format!(
                 "analytic ROS {} ({})",

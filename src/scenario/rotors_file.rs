@@ -169,11 +169,50 @@ impl RotorsFile {
                 ))
             }
         };
+        let mpog = self.state == RotorStateFile::Mpog;
+        let spin_up_s = c.non_negative("rotors.spin_up_s", self.spin_up_s)?;
+        if spin_up_s > 0.0 && !mpog {
+            return Err(c.bad(
+                "rotors.spin_up_s",
+                format!("a run-up needs state = \"mpog\" (got {spin_up_s} s with the rotors stationary)"),
+            ));
+        }
         Ok(Rotors {
-            mpog: self.state == RotorStateFile::Mpog,
+            mpog,
             controls,
             fluctuation,
-            spin_up_s: c.non_negative("rotors.spin_up_s", self.spin_up_s)?,
+            spin_up_s,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rotor speed rises linearly over the run-up, so the loads' factor is its square: 0 at the start, 1/4 at
+    /// half-time, 1 from the end on (and before the run, 0); without a run-up, 1 throughout.
+    #[test]
+    fn the_speed_factor_is_the_square_of_the_run_up_fraction() {
+        let rotors = |spin_up_s| Rotors {
+            mpog: true,
+            spin_up_s,
+            ..Rotors::default()
+        };
+        let r = rotors(4.0);
+        for (t, k) in [
+            (-1.0, 0.0),
+            (0.0, 0.0),
+            (1.0, 1.0 / 16.0),
+            (2.0, 0.25),
+            (4.0, 1.0),
+            (9.0, 1.0),
+        ] {
+            assert_eq!(r.speed_factor(t), k, "t = {t}");
+            assert_eq!(r.at(t, 0.0).speed_factor, k, "t = {t}");
+        }
+        for t in [0.0, 1e-9, 3.0] {
+            assert_eq!(rotors(0.0).speed_factor(t), 1.0);
+        }
     }
 }

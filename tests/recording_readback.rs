@@ -11,6 +11,21 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
 
+/// Runs `helistab ARGS --out DIR` from the repository root (it must succeed) and returns DIR.
+fn helistab(args: &[&str]) -> tempfile::TempDir {
+    let out = tempfile::tempdir().unwrap();
+    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .args(args)
+        .arg("--out")
+        .arg(out.path())
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(status.success(), "helistab {args:?}");
+    out
+}
+
 /// (time → value) of instance `instance` of the scalar entity `entity` (rows of `per_row` scalars) in the
 /// recording at `rrd`, on the sequence timeline `timeline`.
 fn scalar_series(
@@ -77,15 +92,7 @@ fn text_rows(
 
 #[test]
 fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out = tempfile::tempdir().unwrap();
-    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .args(["run", "scenarios/reference/dynamic_roll.toml", "--out"])
-        .arg(out.path())
-        .current_dir(root)
-        .status()
-        .unwrap();
-    assert!(status.success());
+    let out = helistab(&["run", "scenarios/reference/dynamic_roll.toml"]);
     let csv = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -135,20 +142,7 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
 /// are complete documents with the series' legends.
 #[test]
 fn the_trial_recording_holds_every_sample_with_the_csv_values() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out = tempfile::tempdir().unwrap();
-    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .args([
-            "trial",
-            "scenarios/trials/s76_synthetic/trial.toml",
-            "--out",
-        ])
-        .arg(out.path())
-        .current_dir(root)
-        .stdout(std::process::Stdio::null())
-        .status()
-        .unwrap();
-    assert!(status.success());
+    let out = helistab(&["trial", "scenarios/trials/s76_synthetic/trial.toml"]);
     let csv = std::fs::read_to_string(out.path().join("trial.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -198,16 +192,7 @@ fn the_trial_recording_holds_every_sample_with_the_csv_values() {
 /// crossing (`events/analytic`), at the steps summary.json gives.
 #[test]
 fn the_events_are_the_summarys_onsets_and_crossings() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let out = tempfile::tempdir().unwrap();
-    let status = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .args(["run", "scenarios/reference/dynamic_roll.toml", "--out"])
-        .arg(out.path())
-        .current_dir(root)
-        .stdout(std::process::Stdio::null())
-        .status()
-        .unwrap();
-    assert!(status.success());
+    let out = helistab(&["run", "scenarios/reference/dynamic_roll.toml"]);
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap())
             .unwrap();

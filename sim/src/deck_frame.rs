@@ -27,6 +27,7 @@
 //! and Coriolis forces' moments are the terms of τ). `sim/tests/deck_frame.rs` checks both against finite
 //! differences of the inertial motion.
 
+use helistab_analytic::point_acceleration;
 use helistab_models::DeckState;
 use nalgebra::{Matrix3, Vector3};
 
@@ -71,12 +72,11 @@ impl DeckFrameField {
         r_deck: &Vector3<f64>,
         v_rel_deck: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let w = &self.w_deck;
-        mass * (self.g_deck
-            - self.a_o_deck
-            - self.alpha_deck.cross(r_deck)
-            - w.cross(&w.cross(r_deck))
-            - 2.0 * w.cross(v_rel_deck))
+        // The deck-fixed point at the CoG accelerates at a_O + Ω̇ × r + Ω × (Ω × r) (transport, Euler,
+        // centrifugal); the Coriolis term is the body's own.
+        let a_transport =
+            point_acceleration(&self.a_o_deck, &self.w_deck, &self.alpha_deck, r_deck);
+        mass * (self.g_deck - a_transport - 2.0 * self.w_deck.cross(v_rel_deck))
     }
 
     /// The fictitious moment about the CoG of a body with inertia `inertia_deck` about its CoG (deck axes, kg·m²)

@@ -65,12 +65,7 @@ pub fn write_all(dir: &Path, s: &TrialSeries) -> Result<(), HarnessError> {
             ),
         ],
     )?;
-    let residual: Vec<f64> = s
-        .flat_exp
-        .iter()
-        .zip(s.flat_mod)
-        .map(|(e, m)| e - m)
-        .collect();
+    let residual = s.flat_residual();
     write_plot(
         &dir.join("lateral.svg"),
         &format!(

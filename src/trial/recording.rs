@@ -85,12 +85,7 @@ fn log_all(rec: &mut Recording, s: &TrialSeries, trial_text: &str) -> RecResult 
         times(),
         &[s.flat_exp, s.flat_mod],
     )?;
-    let residual: Vec<f64> = s
-        .flat_exp
-        .iter()
-        .zip(s.flat_mod)
-        .map(|(e, m)| e - m)
-        .collect();
+    let residual = s.flat_residual();
     send_lines(
         rec,
         "plots/lateral_residual",

@@ -25,6 +25,15 @@ impl TrialSeries<'_> {
         self.samples.iter().map(|s| s.t).collect()
     }
 
+    /// The lateral residual FLAT_exp − FLAT_mod, N.
+    pub fn flat_residual(&self) -> Vec<f64> {
+        self.flat_exp
+            .iter()
+            .zip(self.flat_mod)
+            .map(|(e, m)| e - m)
+            .collect()
+    }
+
     /// FZT_exp = Σ F_R, N.
     pub fn fzt_exp(&self) -> Vec<f64> {
         self.samples.iter().map(TrialSample::total_load).collect()

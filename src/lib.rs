@@ -12,6 +12,7 @@ pub mod calibration;
 pub mod comparison;
 pub mod environment;
 pub mod error;
+pub mod heap_trim;
 pub mod modes;
 pub mod quasi_static;
 pub mod recording;

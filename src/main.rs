@@ -75,6 +75,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    helistab::heap_trim::keep_freed_heap();
     let cli = Cli::parse();
     match cli.command {
         Command::Validate {

@@ -22,12 +22,14 @@ use crate::scenario::Scenario;
 use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use re_protos::log_msg::v1alpha1::{self as proto, log_msg::Msg};
 use rerun::archetypes::{
     Arrows3D, Boxes3D, Ellipsoids3D, Points3D, Scalars, SeriesLines, TextDocument, TextLog,
     Transform3D,
 };
 use rerun::components::{FillMode, TextLogLevel};
 use rerun::datatypes::Quaternion;
+use rerun::external::arrow::ipc::writer::StreamWriter;
 use rerun::external::re_log_encoding::{Encoder, EncodingOptions};
 use rerun::external::re_log_types::{SetStoreInfo, StoreId, StoreInfo, StoreSource};
 use rerun::log::{Chunk, ChunkComponents, ChunkId, LogMsg, RowId};
@@ -74,7 +76,8 @@ pub(crate) type RecResult = Result<(), RecError>;
 /// chunk with LZ4, which on our f64 columns costs more than it saves (6 % of beam_wind_ramp's CPU time). Here the
 /// store is announced (`SetStoreInfo`) as the stream announces it, the chunks are built as its `send_columns` and
 /// `log_static` build them, and they are encoded uncompressed (`PROTOBUF_UNCOMPRESSED`, which every 0.36 viewer
-/// reads) and without a footer (its chunk manifest only lets a viewer open large files lazily).
+/// reads) and without a footer (its chunk manifest only lets a viewer open large files lazily); each chunk's transport
+/// message is made here ([`transport`]), as rerun makes it but without parsing the chunk again.
 pub(crate) struct Recording {
     store_id: StoreId,
     encoder: Encoder<std::io::BufWriter<std::fs::File>>,
@@ -83,8 +86,10 @@ pub(crate) struct Recording {
 
 impl Recording {
     fn append(&mut self, chunk: Chunk) -> RecResult {
-        let msg = LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?);
-        self.encoder.append(&msg)?;
+        let msg = Msg::ArrowMsg(transport(&self.store_id, &chunk)?);
+        // SAFETY: the message is uncompressed (`transport`), as the encoder's options say (`PROTOBUF_UNCOMPRESSED`);
+        // the footer it turns off is off already (`open`).
+        unsafe { self.encoder.append_transport_without_footer(&msg)? };
         Ok(())
     }
 
@@ -95,16 +100,7 @@ impl Recording {
         indexes: impl IntoIterator<Item = TimeColumn>,
         columns: impl IntoIterator<Item = SerializedComponentColumn>,
     ) -> RecResult {
-        let indexes = indexes
-            .into_iter()
-            .map(|col| (*col.timeline().name(), col))
-            .collect();
-        let components: ChunkComponents = columns
-            .into_iter()
-            .map(|column| (column.descriptor, column.list_array))
-            .collect();
-        let chunk = Chunk::from_auto_row_ids(ChunkId::new(), entity.into(), indexes, components)?;
-        self.append(chunk)
+        self.append(temporal_chunk(entity, indexes, columns)?)
     }
 
     /// Static components on `entity` (on every timeline).
@@ -113,11 +109,63 @@ impl Recording {
         entity: impl Into<EntityPath>,
         components: &dyn AsComponents,
     ) -> RecResult {
-        let chunk = Chunk::builder(entity)
-            .with_archetype(RowId::new(), TimePoint::default(), components)
-            .build()?;
-        self.append(chunk)
+        self.append(static_chunk(entity, components)?)
     }
+}
+
+/// A chunk of temporal columns on `entity`, one row per entry of the time columns (as `RecordingStream::send_columns`
+/// builds it).
+fn temporal_chunk(
+    entity: impl Into<EntityPath>,
+    indexes: impl IntoIterator<Item = TimeColumn>,
+    columns: impl IntoIterator<Item = SerializedComponentColumn>,
+) -> Result<Chunk, RecError> {
+    let indexes = indexes
+        .into_iter()
+        .map(|col| (*col.timeline().name(), col))
+        .collect();
+    let components: ChunkComponents = columns
+        .into_iter()
+        .map(|column| (column.descriptor, column.list_array))
+        .collect();
+    Ok(Chunk::from_auto_row_ids(
+        ChunkId::new(),
+        entity.into(),
+        indexes,
+        components,
+    )?)
+}
+
+/// A chunk of static components on `entity` (as `RecordingStream::log_static` builds it).
+fn static_chunk(
+    entity: impl Into<EntityPath>,
+    components: &dyn AsComponents,
+) -> Result<Chunk, RecError> {
+    Ok(Chunk::builder(entity)
+        .with_archetype(RowId::new(), TimePoint::default(), components)
+        .build()?)
+}
+
+/// The transport message of `chunk` (uncompressed), as rerun's `Encoder::append` makes it, but for the flag that says
+/// whether the chunk is static: rerun learns it by parsing the encoded batch again (`re_sorbet::is_static_chunk`, a
+/// sixth of the recording thread's time, measured with perf), the chunk knows it. The test
+/// `transport_is_reruns_own` holds the two to each other.
+fn transport(store_id: &StoreId, chunk: &Chunk) -> Result<proto::ArrowMsg, RecError> {
+    let batch = chunk.to_record_batch()?;
+    let mut payload = Vec::new();
+    let mut writer = StreamWriter::try_new(&mut payload, batch.schema_ref())?;
+    writer.write(&batch)?;
+    writer.finish()?;
+    drop(writer);
+    Ok(proto::ArrowMsg {
+        store_id: Some(store_id.clone().into()),
+        chunk_id: Some((*chunk.id()).into()),
+        compression: re_protos::common::v1alpha1::Compression::None as i32,
+        uncompressed_size: payload.len() as u64,
+        encoding: proto::Encoding::ArrowIpc as i32,
+        payload: payload.into(),
+        is_static: Some(chunk.is_static()),
+    })
 }
 
 /// Opens a recording for the file `path` (its folder created); `recording_id` is fixed by the caller so two runs on
@@ -749,4 +797,41 @@ fn log_events(rec: &mut Recording, events: &Events) -> RecResult {
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rerun::external::re_log_encoding::{rrd::Compression, ToTransport};
+
+    /// The transport message of a chunk, static or temporal, is the one rerun's own encoder makes of it: the same
+    /// payload bytes and the same static flag.
+    #[test]
+    fn transport_is_reruns_own() {
+        let store_id = StoreId::recording("helistab", "test");
+        let chunks = [
+            static_chunk("scenario", &TextDocument::new("a scenario")).unwrap(),
+            temporal_chunk(
+                "plots/mms",
+                [
+                    TimeColumn::new_duration_nanos("sim_time", [4_166_667, 8_333_333]),
+                    TimeColumn::new_sequence("step", [1, 2]),
+                ],
+                Scalars::new([0.1, 0.2])
+                    .columns(std::iter::repeat_n(1, 2))
+                    .unwrap(),
+            )
+            .unwrap(),
+        ];
+        for (chunk, is_static) in chunks.iter().zip([true, false]) {
+            let ours = transport(&store_id, chunk).unwrap();
+            let reruns = chunk
+                .to_arrow_msg()
+                .unwrap()
+                .to_transport((store_id.clone(), Compression::Off))
+                .unwrap();
+            assert_eq!(ours.is_static, Some(is_static));
+            assert_eq!(ours, reruns);
+        }
+    }
 }

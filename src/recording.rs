@@ -684,6 +684,14 @@ impl<T> Rows<T> {
         self.items.push(item);
     }
 
+    /// The rows in time order (`sim_time`, then `step`); rows at the same time keep their order.
+    fn sorted_by_time(self) -> Self {
+        let mut rows: Vec<_> = self.times.into_iter().zip(self.items).collect();
+        rows.sort_by_key(|row| row.0);
+        let (times, items) = rows.into_iter().unzip();
+        Rows { times, items }
+    }
+
     fn columns(&self) -> [TimeColumn; 2] {
         [
             TimeColumn::new_duration_nanos("sim_time", self.times.iter().map(|t| t.0)),
@@ -701,8 +709,9 @@ pub struct Events {
     /// back into its step, so it could come before an onset of the step before and the rows would be out of
     /// order on `sim_time`): the wheel's position on the deck and a label.
     markers: Rows<([f32; 3], String)>,
-    sim_log: Rows<(String, TextLogLevel)>,
-    analytic_log: Rows<(String, TextLogLevel)>,
+    /// One log, in time order, so that a simulated onset and the analytic crossing it is compared with read side by
+    /// side: the onsets (warnings), where the run stopped early (an error), the analytic zero crossings (info).
+    log: Rows<(String, TextLogLevel)>,
 }
 
 impl Events {
@@ -721,7 +730,7 @@ impl Events {
                     (f32x3(&p), format!("{kind} {wheel}")),
                 );
             }
-            events.sim_log.push(
+            events.log.push(
                 o.event.t,
                 o.event.step as i64,
                 (
@@ -736,14 +745,14 @@ impl Events {
             );
         }
         if let (Some(f), Some(last)) = (&run.failure, samples.last()) {
-            events.sim_log.push(
+            events.log.push(
                 last.sim.t,
                 last.sim.step as i64,
                 (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
             );
         }
         for z in &cmp.zero_crossings {
-            events.analytic_log.push(
+            events.log.push(
                 z.t,
                 (z.t / scenario.solver.dt).ceil() as i64,
                 (
@@ -759,6 +768,7 @@ impl Events {
                 ),
             );
         }
+        events.log = events.log.sorted_by_time();
         events
     }
 }
@@ -766,7 +776,7 @@ impl Events {
 /// Sent as columns, like the rest: a row-by-row `log` would wait for rerun's batcher thread when the file is closed.
 ///
 /// The markers are one entity, `world/deck/onsets`, whose row at each onset holds every onset so far (one chunk,
-/// and the markers stay on the deck as they accumulate).
+/// and the markers stay on the deck as they accumulate); the text log is one entity, `events`.
 fn log_events(rec: &mut Recording, events: &Events) -> RecResult {
     let rows = &events.markers;
     if !rows.items.is_empty() {
@@ -780,15 +790,10 @@ fn log_events(rec: &mut Recording, events: &Events) -> RecResult {
                 .columns(1..=n)?,
         )?;
     }
-    for (entity, rows) in [
-        ("events/analytic", &events.analytic_log),
-        ("events/sim", &events.sim_log),
-    ] {
-        if rows.items.is_empty() {
-            continue;
-        }
+    let rows = &events.log;
+    if !rows.items.is_empty() {
         rec.send_columns(
-            entity,
+            "events",
             rows.columns(),
             TextLog::update_fields()
                 .with_many_text(rows.items.iter().map(|i| i.0.clone()))

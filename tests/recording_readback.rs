@@ -62,7 +62,7 @@ fn scalar_series(
 }
 
 /// (step, sim_time ns, texts) of every row of the text component `component` on `entity` in the recording at
-/// `rrd`, in step order.
+/// `rrd`, in the order of the file's rows.
 fn text_rows(
     rrd: &Path,
     entity: &str,
@@ -86,7 +86,6 @@ fn text_rows(
             out.push((step, t, row.iter().map(|t| t.as_str().to_owned()).collect()));
         }
     }
-    out.sort_by_key(|r| r.0);
     out
 }
 
@@ -188,8 +187,8 @@ fn the_trial_recording_holds_every_sample_with_the_csv_values() {
 }
 
 /// The events of a run in its recording: a marker per simulated onset on `world/deck/onsets`, whose row at each onset
-/// holds every onset so far with its label, and one text log entry per onset (`events/sim`) and per analytic zero
-/// crossing (`events/analytic`), at the steps summary.json gives.
+/// holds every onset so far with its label, and one text log (`events`), in time order, with an entry per onset and
+/// per analytic zero crossing, at the steps summary.json gives.
 #[test]
 fn the_events_are_the_summarys_onsets_and_crossings() {
     let out = helistab(&["run", "scenarios/reference/dynamic_roll.toml"]);
@@ -227,7 +226,14 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
     // the markers of the rows between).
     assert!(markers.windows(2).all(|w| w[0].1 <= w[1].1), "{markers:?}");
     let text = TextLog::descriptor_text().component;
-    let sim = text_rows(&rrd, "events/sim", text);
+    let log = text_rows(&rrd, "events", text);
+    assert!(
+        log.windows(2).all(|w| w[0].1 <= w[1].1),
+        "in time order: {log:?}"
+    );
+    let (sim, analytic): (Vec<_>, Vec<_>) = log
+        .into_iter()
+        .partition(|(_, _, row)| row[0].starts_with("sim "));
     assert_eq!(sim.len(), onsets.len());
     for ((step, _, row), o) in sim.iter().zip(onsets) {
         assert_eq!(*step, o["step"].as_i64().unwrap());
@@ -235,7 +241,6 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
         let expected = format!("sim {} of wheel {wheel}", o["kind"].as_str().unwrap());
         assert!(row.len() == 1 && row[0].starts_with(&expected), "{row:?}");
     }
-    let analytic = text_rows(&rrd, "events/analytic", text);
     assert_eq!(analytic.len(), crossings.len());
     for (_, _, row) in &analytic {
         assert!(

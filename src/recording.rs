@@ -17,9 +17,8 @@ use crate::comparison::Comparison;
 use crate::environment::has_aero_loads;
 use crate::error::HarnessError;
 use crate::modes::Mode;
-use crate::runner::{Run, Sample};
+use crate::runner::Run;
 use crate::scenario::Scenario;
-use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use re_protos::log_msg::v1alpha1::{self as proto, log_msg::Msg};
@@ -35,6 +34,9 @@ use rerun::external::re_log_types::{SetStoreInfo, StoreId, StoreInfo, StoreSourc
 use rerun::log::{Chunk, ChunkComponents, ChunkId, LogMsg, RowId};
 use rerun::{AsComponents, EntityPath, SerializedComponentColumn, TimeColumn, TimePoint};
 use std::path::{Path, PathBuf};
+
+mod steps;
+pub use steps::StepBatch;
 
 /// Arrow length per newton of wheel reaction, m/N (10 kN ↔ 1 m).
 const ARROW_M_PER_N: f64 = 1e-4;
@@ -344,10 +346,10 @@ impl<'a> RunRecorder<'a> {
         })
     }
 
-    /// Logs the steps `samples` (consecutive, in order).
+    /// Logs the steps `batch` (consecutive, in order, after those logged before).
     /// The batch is encoded into the file before this returns (on the caller's thread).
-    pub fn log_batch(&mut self, samples: &[Sample]) -> Result<(), HarnessError> {
-        log_samples(&mut self.rec, self.scenario, samples, self.aero)
+    pub fn log_batch(&mut self, batch: &StepBatch) -> Result<(), HarnessError> {
+        log_steps(&mut self.rec, self.scenario, batch, self.aero)
             .map_err(|e| write_error(&self.path, &e))
     }
 
@@ -467,42 +469,25 @@ const AIR_SERIES: [AirSeries; 3] = [
     ("plots/lift", "main-rotor lift, N", |a| a.lift),
 ];
 
-/// Every `every`-th step (steps 1, 1 + every, …) of `samples`.
-fn decimated(samples: &[Sample], every: usize) -> Vec<&Sample> {
-    samples
-        .iter()
-        .filter(|s| s.sim.step.saturating_sub(1) % every as u64 == 0)
-        .collect()
-}
-
-fn log_samples(
-    rec: &mut Recording,
-    scenario: &Scenario,
-    samples: &[Sample],
-    aero: bool,
-) -> RecResult {
+fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: bool) -> RecResult {
     // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
-    let plot_every = ((1.0 / scenario.solver.dt) / PLOT_HZ).round().max(1.0) as usize;
-    let plotted = decimated(samples, plot_every);
+    let plotted = &batch.plots;
     if plotted.is_empty() {
         return Ok(());
     }
-    let t_ns: Vec<i64> = plotted.iter().map(|s| nanos(s.sim.t)).collect();
-    let steps: Vec<i64> = plotted.iter().map(|s| s.sim.step as i64).collect();
     let times = || {
         [
-            TimeColumn::new_duration_nanos("sim_time", t_ns.iter().copied()),
-            TimeColumn::new_sequence("step", steps.iter().copied()),
+            TimeColumn::new_duration_nanos("sim_time", plotted.iter().map(|r| nanos(r.t))),
+            TimeColumn::new_sequence("step", plotted.iter().map(|r| r.step as i64)),
         ]
     };
     // The 3D scene at ≤ SCENE_HZ (a viewer shows no more; at 960 Hz every step would make the recording four times
     // larger and its writing a quarter of the run); the plots below keep every step.
-    let every = ((1.0 / scenario.solver.dt) / SCENE_HZ).round().max(1.0) as usize;
-    let scene = decimated(samples, every);
+    let scene = &batch.scene;
     let scene_times = || {
         [
-            TimeColumn::new_duration_nanos("sim_time", scene.iter().map(|s| nanos(s.sim.t))),
-            TimeColumn::new_sequence("step", scene.iter().map(|s| s.sim.step as i64)),
+            TimeColumn::new_duration_nanos("sim_time", scene.iter().map(|r| nanos(r.t))),
+            TimeColumn::new_sequence("step", scene.iter().map(|r| r.step as i64)),
         ]
     };
     let pose_columns = |isos: Vec<Isometry3<f64>>| {
@@ -518,75 +503,53 @@ fn log_samples(
     rec.send_columns(
         "world/deck",
         scene_times(),
-        pose_columns(
-            scene
-                .iter()
-                .copied()
-                .map(|s| s.sim.iso_world_deck)
-                .collect(),
-        )?,
+        pose_columns(scene.iter().map(|r| r.iso_world_deck).collect())?,
     )?;
     rec.send_columns(
         "world/helicopter",
         scene_times(),
-        pose_columns(
-            scene
-                .iter()
-                .copied()
-                .map(|s| s.sim.iso_world_body)
-                .collect(),
-        )?,
+        pose_columns(scene.iter().map(|r| r.iso_world_body).collect())?,
     )?;
 
-    // Wheel reactions (normal + friction) as world-frame arrows from the contact points.
+    // Wheel reactions (normal + friction) as world-frame arrows from the contact points; friction alone (10 × the
+    // scale: it is small beside the normal forces).
     let mut origins = Vec::with_capacity(3 * scene.len());
-    let mut vectors = Vec::with_capacity(3 * scene.len());
-    for s in scene.iter().copied() {
-        let q = s.sim.iso_world_deck.rotation;
-        for w in &s.sim.wheels {
-            let p_world = s.sim.iso_world_deck * Point3::from(w.p_contact_deck);
+    let mut reactions = Vec::with_capacity(3 * scene.len());
+    let mut frictions = Vec::with_capacity(3 * scene.len());
+    for r in scene {
+        let q = r.iso_world_deck.rotation;
+        for w in &r.wheels {
+            let p_world = r.iso_world_deck * Point3::from(w.p_contact_deck);
             let f_deck = Vector3::new(w.friction_deck.x, w.friction_deck.y, w.normal);
             origins.push(f32x3(&p_world.coords));
-            vectors.push(f32x3(&(q * f_deck * ARROW_M_PER_N)));
+            reactions.push(f32x3(&(q * f_deck * ARROW_M_PER_N)));
+            frictions.push(f32x3(&(q * w.friction_deck * (10.0 * ARROW_M_PER_N))));
         }
     }
     rec.send_columns(
         "world/reactions",
         scene_times(),
-        Arrows3D::from_vectors(vectors)
-            .with_origins(origins)
+        Arrows3D::from_vectors(reactions)
+            .with_origins(origins.iter().copied())
             .columns(std::iter::repeat_n(3usize, scene.len()))?,
     )?;
-
-    // Friction alone (10 × the scale: it is small beside the normal forces), and the aerodynamic forces at their
-    // points (drag, lift, tail rotor, control), world frame.
-    let mut f_origins = Vec::with_capacity(3 * scene.len());
-    let mut f_vectors = Vec::with_capacity(3 * scene.len());
-    for s in scene.iter().copied() {
-        let q = s.sim.iso_world_deck.rotation;
-        for w in &s.sim.wheels {
-            f_origins.push(f32x3(
-                &(s.sim.iso_world_deck * Point3::from(w.p_contact_deck)).coords,
-            ));
-            f_vectors.push(f32x3(&(q * w.friction_deck * (10.0 * ARROW_M_PER_N))));
-        }
-    }
     rec.send_columns(
         "world/friction",
         scene_times(),
-        Arrows3D::from_vectors(f_vectors)
-            .with_origins(f_origins)
+        Arrows3D::from_vectors(frictions)
+            .with_origins(origins)
             .columns(std::iter::repeat_n(3usize, scene.len()))?,
     )?;
+    // The aerodynamic forces at their points (drag, lift, tail rotor, control), world frame.
     if aero {
         let origins: Vec<[f32; 3]> = scene
             .iter()
-            .flat_map(|s| s.aero_world.iter().map(|f| f32x3(&f.p_world)))
+            .flat_map(|r| r.aero_world.iter().map(|f| f32x3(&f.p_world)))
             .collect();
         let vectors: Vec<[f32; 3]> = scene
             .iter()
-            .flat_map(|s| {
-                s.aero_world
+            .flat_map(|r| {
+                r.aero_world
                     .iter()
                     .map(|f| f32x3(&(f.force_world * ARROW_M_PER_N)))
             })
@@ -604,9 +567,8 @@ fn log_samples(
     let iso_deck_body = scenario.placement.iso_deck_body();
     let centres: Vec<Option<[f32; 3]>> = scene
         .iter()
-        .map(|s| {
-            s.analytic.ros[Fidelity::RigidBody as usize]
-                .slide_centre_body
+        .map(|r| {
+            r.slide_centre_body
                 .map(|c| f32x3(&(iso_deck_body * Point3::new(c.x, c.y, 0.0)).coords))
         })
         .collect();
@@ -617,45 +579,36 @@ fn log_samples(
             .columns(centres.iter().map(|c| usize::from(c.is_some())))?,
     )?;
 
-    // Plots.
+    // Plots. One entity per mode, its three series (ROS_SERIES) as the instances of each row (one chunk, not
+    // three); undefined values (sliding after a wheel unloaded) are NaN, a gap in the line.
     for mode in Mode::ALL {
-        let base = format!("plots/ros_{}", mode.name());
-        // One entity per mode, its three series (ROS_SERIES) as the instances of each row (one chunk, not three).
-        let series = [
-            |s: &Sample, mode| s.analytic.ros[Fidelity::RigidBody as usize].get(mode),
-            |s: &Sample, mode| s.analytic.ros[Fidelity::PointMass as usize].get(mode),
-            |s: &Sample, mode| s.ros_sim.get(mode),
-        ];
-        // Undefined values (sliding after a wheel unloaded) are gaps in the line: Rerun draws NaN as a gap.
-        let values: Vec<f64> = plotted
-            .iter()
-            .copied()
-            .flat_map(|s| series.iter().map(move |f| f(s, mode).unwrap_or(f64::NAN)))
-            .collect();
-        send_rows(rec, &base, times(), values, 3)?;
+        let values = plotted.iter().flat_map(|r| r.ros[mode.index()]).collect();
+        send_rows(
+            rec,
+            &format!("plots/ros_{}", mode.name()),
+            times(),
+            values,
+            3,
+        )?;
     }
-    let loads: Vec<f64> = plotted
-        .iter()
-        .copied()
-        .flat_map(|s| s.sim.wheels.map(|w| w.normal))
-        .collect();
+    let loads = plotted.iter().flat_map(|r| r.wheel_load).collect();
     send_rows(rec, "plots/wheel_load", times(), loads, 3)?;
-    let mms = plotted
-        .iter()
-        .copied()
-        .map(|s| s.analytic.severity.mms)
-        .collect();
-    send_values(rec, "plots/mms", times(), mms)?;
+    send_values(
+        rec,
+        "plots/mms",
+        times(),
+        plotted.iter().map(|r| r.mms).collect(),
+    )?;
 
-    // The air at the helicopter: relative wind speed and main-rotor lift (when there are force models).
+    // The air at the helicopter: relative wind speed and direction, main-rotor lift (when there are force models).
     if aero {
-        for (path, _, f) in AIR_SERIES {
-            let values: Vec<f64> = plotted
-                .iter()
-                .copied()
-                .map(|s| s.air.as_ref().map_or(f64::NAN, f))
-                .collect();
-            send_values(rec, path, times(), values)?;
+        for (k, (path, _, _)) in AIR_SERIES.iter().enumerate() {
+            send_values(
+                rec,
+                path,
+                times(),
+                plotted.iter().map(|r| r.air[k]).collect(),
+            )?;
         }
     }
 

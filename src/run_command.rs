@@ -3,8 +3,7 @@
 use crate::comparison::{compare, Comparison};
 use crate::error::HarnessError;
 use crate::quasi_static::QuasiStatic;
-use crate::recording::{Events, RunRecorder};
-use crate::runner::Sample;
+use crate::recording::{Events, RunRecorder, StepBatch};
 use crate::scenario::Scenario;
 use crate::summary::{self, Summary};
 use crate::{runner, scenario, thread_placement, timeseries};
@@ -81,20 +80,17 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
             std::thread::yield_now();
             recorder
         });
-        let mut batch = Vec::with_capacity(batch_steps);
+        let mut batch = StepBatch::new(&scenario, batch_steps);
         let mut run = runner::run_observed(&scenario, &model, &mut |s| {
             if recorder.is_some() {
-                batch.push(*s);
-                if batch.len() == batch_steps {
+                batch.push(s);
+                if batch.steps() == batch_steps {
                     // A recorder that stopped (its error is reported below) no longer listens.
-                    let _ = tx.send(ToRecorder::Steps(std::mem::replace(
-                        &mut batch,
-                        Vec::with_capacity(batch_steps),
-                    )));
+                    let _ = tx.send(ToRecorder::Steps(batch.take()));
                 }
             }
         });
-        if !batch.is_empty() {
+        if batch.steps() > 0 {
             let _ = tx.send(ToRecorder::Steps(batch));
         }
         let analytic = QuasiStatic::new(&model, &scenario);
@@ -137,7 +133,7 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
 /// What the run hands the thread writing its recording.
 enum ToRecorder {
     /// Consecutive steps, in order.
-    Steps(Vec<Sample>),
+    Steps(StepBatch),
     /// The events of the whole run: the last message.
     Events(Events),
 }

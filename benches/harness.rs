@@ -54,6 +54,8 @@ fn harness(c: &mut Criterion) {
 /// capsize) over this. In-process the recording's first-use costs (rerun's lazily built types, the recorder's
 /// fresh heap) are paid once; a `helistab run` process pays them every time.
 fn whole_run(c: &mut Criterion) {
+    // As the `helistab` command does.
+    helistab::heap_trim::keep_freed_heap();
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let out = std::env::temp_dir().join("helistab-bench-whole-run");
     let mut group = c.benchmark_group("whole_run");

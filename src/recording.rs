@@ -8,10 +8,11 @@
 //! wall clock). Contact forces and ROS are step averages belonging to the step midpoint; they are plotted at the
 //! step's `sim_time`.
 //!
-//! What the recording costs a run is rerun's work per chunk (an entity's columns, encoded as an Arrow IPC stream
-//! with its own schema: 20–140 µs each, measured, whatever its length), so it is kept to few chunks: one per entity
-//! per batch (each plot's lines are the instances of one entity, the onset markers one entity), the styles once, with
-//! the static scene. A 283-step run makes 38.
+//! What the recording costs a run is mostly rerun's work per chunk (an entity's columns, encoded as an Arrow IPC
+//! stream with its own schema: about 44 µs each in a `helistab run` on the CI machine, whatever its length), so it
+//! is kept to few chunks: one per entity per batch (each plot's lines are the instances of one entity, the onset
+//! markers one entity, the events one text log), the styles once, with the static scene. The 283-step deck-frame run
+//! makes 39: 13 static, 12 per batch, 2 for the events.
 
 use crate::comparison::Comparison;
 use crate::environment::has_aero_loads;
@@ -89,8 +90,8 @@ pub(crate) struct Recording {
 impl Recording {
     fn append(&mut self, chunk: Chunk) -> RecResult {
         let msg = Msg::ArrowMsg(transport(&self.store_id, &chunk)?);
-        // SAFETY: the message is uncompressed (`transport`), as the encoder's options say (`PROTOBUF_UNCOMPRESSED`);
-        // the footer it turns off is off already (`open`).
+        // SAFETY: the message's compression is the encoder's (`transport` and `open` both take it from `ENCODING`,
+        // which is uncompressed: `transport` does not compress); the footer it turns off is off already (`open`).
         unsafe { self.encoder.append_transport_without_footer(&msg)? };
         Ok(())
     }
@@ -148,6 +149,14 @@ fn static_chunk(
         .build()?)
 }
 
+/// How the recording is encoded: protobuf, uncompressed (see [`Recording`]). [`transport`] does not compress, so
+/// this must stay uncompressed (checked at compile time).
+const ENCODING: EncodingOptions = EncodingOptions::PROTOBUF_UNCOMPRESSED;
+const _: () = assert!(matches!(
+    ENCODING.compression,
+    rerun::external::re_log_encoding::rrd::Compression::Off
+));
+
 /// The transport message of `chunk` (uncompressed), as rerun's `Encoder::append` makes it, but for the flag that says
 /// whether the chunk is static: rerun learns it by parsing the encoded batch again (`re_sorbet::is_static_chunk`, a
 /// sixth of the recording thread's time, measured with perf), the chunk knows it. The test
@@ -162,7 +171,7 @@ fn transport(store_id: &StoreId, chunk: &Chunk) -> Result<proto::ArrowMsg, RecEr
     Ok(proto::ArrowMsg {
         store_id: Some(store_id.clone().into()),
         chunk_id: Some((*chunk.id()).into()),
-        compression: re_protos::common::v1alpha1::Compression::None as i32,
+        compression: re_protos::common::v1alpha1::Compression::from(ENCODING.compression) as i32,
         uncompressed_size: payload.len() as u64,
         encoding: proto::Encoding::ArrowIpc as i32,
         payload: payload.into(),
@@ -201,7 +210,7 @@ pub(crate) fn open(path: &Path, recording_id: &str) -> Result<Recording, Harness
     let file = std::fs::File::create(&tmp).map_err(|e| write_error(path, &e))?;
     let mut encoder = Encoder::new_eager(
         rerun::build_info().version,
-        EncodingOptions::PROTOBUF_UNCOMPRESSED,
+        ENCODING,
         std::io::BufWriter::new(file),
     )
     .map_err(|e| write_error(path, &e))?;

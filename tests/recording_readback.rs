@@ -234,12 +234,19 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
     let (sim, analytic): (Vec<_>, Vec<_>) = log
         .into_iter()
         .partition(|(_, _, row)| row[0].starts_with("sim "));
+    // Each onset once, at its step (the log is in time order, and an unload's interpolated time can put it before
+    // an onset of the step before: matched by step and text, not by position).
     assert_eq!(sim.len(), onsets.len());
-    for ((step, _, row), o) in sim.iter().zip(onsets) {
-        assert_eq!(*step, o["step"].as_i64().unwrap());
+    assert!(sim.iter().all(|(_, _, row)| row.len() == 1), "{sim:?}");
+    for o in onsets {
         let wheel = o["wheel"].as_str().unwrap();
         let expected = format!("sim {} of wheel {wheel}", o["kind"].as_str().unwrap());
-        assert!(row.len() == 1 && row[0].starts_with(&expected), "{row:?}");
+        let step = o["step"].as_i64().unwrap();
+        let matching = sim
+            .iter()
+            .filter(|(s, _, row)| *s == step && row[0].starts_with(&expected))
+            .count();
+        assert_eq!(matching, 1, "{expected} at step {step}: {sim:?}");
     }
     assert_eq!(analytic.len(), crossings.len());
     for (_, _, row) in &analytic {

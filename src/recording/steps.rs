@@ -1,10 +1,10 @@
 //! What the recording keeps of each step, copied on the run's thread and logged on the recording thread: the plotted
 //! values on the plotted steps (at most [`PLOT_HZ`]), the 3D scene on the scene steps (at most [`SCENE_HZ`]).
 //!
-//! Why not the whole [`Sample`] (1056 bytes): the copies are made on the run's thread, into fresh memory. These rows
-//! are 2.4–3.4 times smaller (a plot row 192 bytes, a scene row about 500), and on heave_sway (57 600 steps at 960 Hz)
-//! the recording's cost fell from +5.2 % to +1.4 % of the run (24 interleaved runs of each build, with and without
-//! `--no-rrd`); on the 283-step deck-frame run the change is within the noise.
+//! Why not the whole [`Sample`] (1056 bytes): the copies are made on the run's thread, into fresh memory. A plot row
+//! is 192 bytes, a scene row about 500: per step 2.4 times less than a sample at 120 Hz, 3.4 at 240 Hz, 13 at 960 Hz.
+//! On heave_sway (57 600 steps at 960 Hz) the recording's cost fell from +5.2 % to +1.4 % of the run (24 interleaved
+//! runs of each build, with and without `--no-rrd`); on the 283-step deck-frame run the change is within the noise.
 
 use super::{PLOT_HZ, SCENE_HZ};
 use crate::modes::Mode;
@@ -20,8 +20,8 @@ pub(super) struct PlotRow {
     /// End of the step, s.
     pub t: f64,
     pub step: u64,
-    /// Per mode, the three series of its plot in `ROS_SERIES` order (analytic rigid body, analytic point mass,
-    /// sim); NaN where undefined.
+    /// Per mode (indexed by `Mode::index`), the three series of its plot in `ROS_SERIES` order (analytic rigid
+    /// body, analytic point mass, sim); NaN where undefined.
     pub ros: [[f64; 3]; Mode::ALL.len()],
     /// Normal force on N, P and S.
     pub wheel_load: [f64; 3],
@@ -117,10 +117,14 @@ impl PlotRow {
         let rigid = &s.analytic.ros[Fidelity::RigidBody as usize];
         let point = &s.analytic.ros[Fidelity::PointMass as usize];
         let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
+        let mut ros = [[f64::NAN; 3]; Mode::ALL.len()];
+        for m in Mode::ALL {
+            ros[m.index()] = [nan(rigid.get(m)), nan(point.get(m)), nan(s.ros_sim.get(m))];
+        }
         PlotRow {
             t: s.sim.t,
             step: s.sim.step,
-            ros: Mode::ALL.map(|m| [nan(rigid.get(m)), nan(point.get(m)), nan(s.ros_sim.get(m))]),
+            ros,
             wheel_load: s.sim.wheels.map(|w| w.normal),
             mms: s.analytic.severity.mms,
             air: super::AIR_SERIES.map(|(_, _, f)| s.air.as_ref().map_or(f64::NAN, f)),

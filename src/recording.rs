@@ -60,6 +60,14 @@ fn nanos(t: f64) -> i64 {
     (t * 1e9).round() as i64
 }
 
+/// The two timelines of a run's temporal rows, from each row's (sim_time ns, step).
+fn timelines(rows: impl Iterator<Item = (i64, i64)> + Clone) -> [TimeColumn; 2] {
+    [
+        TimeColumn::new_duration_nanos("sim_time", rows.clone().map(|r| r.0)),
+        TimeColumn::new_sequence("step", rows.map(|r| r.1)),
+    ]
+}
+
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
     HarnessError::Write {
         file: path.to_path_buf(),
@@ -484,21 +492,11 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     if plotted.is_empty() {
         return Ok(());
     }
-    let times = || {
-        [
-            TimeColumn::new_duration_nanos("sim_time", plotted.iter().map(|r| nanos(r.t))),
-            TimeColumn::new_sequence("step", plotted.iter().map(|r| r.step as i64)),
-        ]
-    };
+    let times = || timelines(plotted.iter().map(|r| (nanos(r.t), r.step as i64)));
     // The 3D scene at ≤ SCENE_HZ (a viewer shows no more; at 960 Hz every step would make the recording four times
-    // larger and its writing a quarter of the run); the plots below keep every step.
+    // larger and its writing a quarter of the run); the plots below keep every plotted step.
     let scene = &batch.scene;
-    let scene_times = || {
-        [
-            TimeColumn::new_duration_nanos("sim_time", scene.iter().map(|r| nanos(r.t))),
-            TimeColumn::new_sequence("step", scene.iter().map(|r| r.step as i64)),
-        ]
-    };
+    let scene_times = || timelines(scene.iter().map(|r| (nanos(r.t), r.step as i64)));
     let pose_columns = |isos: Vec<Isometry3<f64>>| {
         Transform3D::update_fields()
             .with_many_translation(
@@ -655,10 +653,7 @@ impl<T> Rows<T> {
     }
 
     fn columns(&self) -> [TimeColumn; 2] {
-        [
-            TimeColumn::new_duration_nanos("sim_time", self.times.iter().map(|t| t.0)),
-            TimeColumn::new_sequence("step", self.times.iter().map(|t| t.1)),
-        ]
+        timelines(self.times.iter().copied())
     }
 }
 

@@ -4,7 +4,8 @@
 //! fixture lists more), and within 0.04 s at 4 when the rotors run up over 2 s instead of being at speed from the
 //! first step (less friction locked in). If a rapier upgrade or a change of the scene moves any, this says so.
 
-use helistab::run_command::{run_scenario, RunOptions};
+mod common;
+
 use helistab::summary::Summary;
 use std::path::Path;
 
@@ -24,16 +25,7 @@ fn run_with(iterations: u32, spin_up_s: f64) -> Summary {
     let dir = tempfile::tempdir().unwrap();
     let scenario = dir.path().join("pivot_slide_level.toml");
     std::fs::write(&scenario, text).unwrap();
-    let out = tempfile::tempdir().unwrap();
-    let opts = RunOptions {
-        scenario,
-        out_dir: Some(out.path().to_path_buf()),
-        no_rrd: true,
-        ..RunOptions::default()
-    };
-    let outcome = run_scenario(&opts).unwrap();
-    assert!(outcome.failure.is_none());
-    outcome.summary
+    common::summary_of(scenario)
 }
 
 /// (exact crossing, t of each wheel's first slip N, P, S) of a run.
@@ -47,7 +39,8 @@ fn timings(s: &Summary) -> (f64, [Option<f64>; 3]) {
             .t
     };
     let exact = crossing("slide_exact");
-    // The critical centre is at a wheel: the paper's pivot mode crosses with the exact analysis.
+    // The critical centre is at a wheel: the paper's pivot mode crosses with the exact analysis (the two ROS are
+    // then the same number to rounding, and the crossings are interpolated in the same step: 1e-9 s is rounding).
     assert!((crossing("slide_pivot") - exact).abs() < 1e-9);
     let slip = |wheel: &str| {
         s.sim

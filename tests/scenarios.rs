@@ -1,6 +1,7 @@
 //! The shipped reference scenarios beyond the foundation slice, each against a hand derivation.
 
-use helistab::run_command::{run_scenario, RunOptions};
+mod common;
+
 use helistab::summary::Summary;
 use std::path::{Path, PathBuf};
 
@@ -9,16 +10,7 @@ fn repo(p: &str) -> PathBuf {
 }
 
 fn run(name: &str) -> Summary {
-    let out = tempfile::tempdir().unwrap();
-    let opts = RunOptions {
-        scenario: repo(&format!("scenarios/reference/{name}.toml")),
-        out_dir: Some(out.path().to_path_buf()),
-        no_rrd: true,
-        ..RunOptions::default()
-    };
-    let outcome = run_scenario(&opts).unwrap();
-    assert!(outcome.failure.is_none());
-    outcome.summary
+    common::summary_of(repo(&format!("scenarios/reference/{name}.toml")))
 }
 
 fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
@@ -64,13 +56,7 @@ fn tilt_ramp_slide_in_the_deck_frame_dates_the_slide_from_the_friction() {
         .replace("[agreement]", "[solver]\ndeck_frame = true\n\n[agreement]");
     let file = dir.path().join("tilt_ramp_slide_deck_frame.toml");
     std::fs::write(&file, text).unwrap();
-    let opts = RunOptions {
-        scenario: file,
-        out_dir: Some(dir.path().join("out")),
-        no_rrd: true,
-        ..RunOptions::default()
-    };
-    check_tilt_ramp_slide(&run_scenario(&opts).unwrap().summary);
+    check_tilt_ramp_slide(&common::summary_of(file));
 }
 
 fn check_tilt_ramp_slide(s: &Summary) {

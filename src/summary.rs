@@ -163,6 +163,20 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
 
 /// Writes `bytes` to `path` through a temporary file and a rename, so a reader never sees half a file.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HarnessError> {
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
+
+/// Capacity of the buffer a streamed output is written through, bytes: below glibc's mmap threshold (128 KiB), so
+/// the buffer comes from the heap and is kept when freed. A buffer the size of the whole output (a 283-step run's
+/// CSV is 167 kB; sea_state's 85 MB) was mapped, grown by `mremap` and unmapped: with the recording thread on the
+/// other CPU, each of those is a TLB shootdown that interrupts it.
+const STREAM_BUFFER: usize = 64 * 1024;
+
+/// Writes what `write` streams to `path` through a temporary file and a rename (as [`write_atomic`]).
+pub fn write_atomic_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), HarnessError> {
     let werr = |e: std::io::Error| HarnessError::Write {
         file: path.to_path_buf(),
         message: e.to_string(),
@@ -171,7 +185,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HarnessError> {
         std::fs::create_dir_all(dir).map_err(werr)?;
     }
     let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, bytes).map_err(werr)?;
+    let streamed = (|| {
+        let mut out =
+            std::io::BufWriter::with_capacity(STREAM_BUFFER, std::fs::File::create(&tmp)?);
+        write(&mut out)?;
+        std::io::Write::flush(&mut out)
+    })();
+    if let Err(e) = streamed {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(werr(e));
+    }
     // The earlier file is removed first: a rename that replaces a file makes ext4 (auto_da_alloc) write the new
     // one back before it returns (0.4–0.8 ms per file, measured), which the run would wait for. What this gives
     // up: that guarantee against a power loss (the file could then be empty), and, if the rename itself fails, the

@@ -4,7 +4,7 @@
 use crate::error::HarnessError;
 use crate::modes::Mode;
 use crate::runner::Run;
-use crate::summary::write_atomic;
+use crate::summary::write_atomic_with;
 use helistab_analytic::Fidelity;
 use std::fmt::Write;
 use std::path::Path;
@@ -48,43 +48,47 @@ impl Row<'_> {
 }
 
 pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
-    let mut s = String::with_capacity((run.samples.len() + 1) * 500);
-    s.push_str(&header());
-    s.push('\n');
-    let mut row = Row {
-        out: &mut s,
-        buf: ryu::Buffer::new(),
-    };
-    for smp in &run.samples {
-        let a = &smp.analytic;
-        let _ = write!(row.out, "{}", smp.sim.step);
-        row.num(smp.sim.t);
-        row.num(smp.sim.t_mid);
-        row.num(a.attitude.roll.to_degrees());
-        row.num(a.attitude.pitch.to_degrees());
-        row.num(a.severity.mms);
-        row.num(a.severity.a_z);
-        row.opt(smp.air.map(|w| w.speed));
-        row.opt(smp.air.map(|w| w.beta.to_degrees()));
-        row.opt(smp.air.map(|w| w.lift));
-        for ros in [
-            &a.ros[Fidelity::PointMass as usize],
-            &a.ros[Fidelity::RigidBody as usize],
-            &smp.ros_sim,
-        ] {
-            for mode in Mode::ALL {
-                // An undefined ROS (sliding after a wheel unloaded) is an empty field.
-                row.opt(ros.get(mode));
+    write_atomic_with(path, |out| {
+        let mut line = header();
+        line.push('\n');
+        out.write_all(line.as_bytes())?;
+        let mut row = Row {
+            out: &mut line,
+            buf: ryu::Buffer::new(),
+        };
+        for smp in &run.samples {
+            row.out.clear();
+            let a = &smp.analytic;
+            let _ = write!(row.out, "{}", smp.sim.step);
+            row.num(smp.sim.t);
+            row.num(smp.sim.t_mid);
+            row.num(a.attitude.roll.to_degrees());
+            row.num(a.attitude.pitch.to_degrees());
+            row.num(a.severity.mms);
+            row.num(a.severity.a_z);
+            row.opt(smp.air.map(|w| w.speed));
+            row.opt(smp.air.map(|w| w.beta.to_degrees()));
+            row.opt(smp.air.map(|w| w.lift));
+            for ros in [
+                &a.ros[Fidelity::PointMass as usize],
+                &a.ros[Fidelity::RigidBody as usize],
+                &smp.ros_sim,
+            ] {
+                for mode in Mode::ALL {
+                    // An undefined ROS (sliding after a wheel unloaded) is an empty field.
+                    row.opt(ros.get(mode));
+                }
             }
+            for w in &smp.sim.wheels {
+                row.num(w.normal);
+                row.num(w.friction_deck.x);
+                row.num(w.friction_deck.y);
+                row.num(w.gap);
+                row.num(w.slip_deck.norm());
+            }
+            row.out.push('\n');
+            out.write_all(row.out.as_bytes())?;
         }
-        for w in &smp.sim.wheels {
-            row.num(w.normal);
-            row.num(w.friction_deck.x);
-            row.num(w.friction_deck.y);
-            row.num(w.gap);
-            row.num(w.slip_deck.norm());
-        }
-        row.out.push('\n');
-    }
-    write_atomic(path, s.as_bytes())
+        Ok(())
+    })
 }

@@ -279,7 +279,10 @@ pub fn compare(
 /// First crossing from > 0 to ≤ 0 of a sampled ROS (at the step midpoints), extrapolated from the last two
 /// positive samples as the unload detector does (the measured ROS is clipped at 0 with its wheel force).
 /// Undefined samples break the bracket: going from defined to undefined is not a crossing.
-fn first_crossing_of(samples: &[Sample], ros: impl Fn(&Sample) -> Option<f64>) -> Option<f64> {
+fn first_crossing_of<'a>(
+    samples: impl IntoIterator<Item = &'a Sample>,
+    ros: impl Fn(&Sample) -> Option<f64>,
+) -> Option<f64> {
     // A crossing needs a positive sample before it: a ROS already ≤ 0 when it becomes defined (after a settling
     // window, say) is not dated to that instant.
     let mut last: [Option<(f64, f64)>; 2] = [None, None];

@@ -18,8 +18,9 @@ use crate::comparison::Comparison;
 use crate::environment::has_aero_loads;
 use crate::error::HarnessError;
 use crate::modes::Mode;
-use crate::runner::Run;
+use crate::runner::{Run, Sample};
 use crate::scenario::Scenario;
+use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use re_protos::log_msg::v1alpha1::{self as proto, log_msg::Msg};
@@ -488,15 +489,16 @@ const AIR_SERIES: [AirSeries; 3] = [
 
 fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: bool) -> RecResult {
     // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
-    let plotted = &batch.plots;
-    if plotted.is_empty() {
+    let plotted = batch.plotted();
+    if plotted.clone().next().is_none() {
         return Ok(());
     }
-    let times = || timelines(plotted.iter().map(|r| (nanos(r.t), r.step as i64)));
+    let times = || timelines(plotted.clone().map(|s| (nanos(s.sim.t), s.sim.step as i64)));
     // The 3D scene at ≤ SCENE_HZ (a viewer shows no more; at 960 Hz every step would make the recording four times
     // larger and its writing a quarter of the run); the plots below keep every plotted step.
-    let scene = &batch.scene;
-    let scene_times = || timelines(scene.iter().map(|r| (nanos(r.t), r.step as i64)));
+    let scene = batch.scene();
+    let scene_rows = scene.clone().count();
+    let scene_times = || timelines(scene.clone().map(|s| (nanos(s.sim.t), s.sim.step as i64)));
     let pose_columns = |isos: Vec<Isometry3<f64>>| {
         Transform3D::update_fields()
             .with_many_translation(
@@ -510,23 +512,23 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     rec.send_columns(
         "world/deck",
         scene_times(),
-        pose_columns(scene.iter().map(|r| r.iso_world_deck).collect())?,
+        pose_columns(scene.clone().map(|s| s.sim.iso_world_deck).collect())?,
     )?;
     rec.send_columns(
         "world/helicopter",
         scene_times(),
-        pose_columns(scene.iter().map(|r| r.iso_world_body).collect())?,
+        pose_columns(scene.clone().map(|s| s.sim.iso_world_body).collect())?,
     )?;
 
     // Wheel reactions (normal + friction) as world-frame arrows from the contact points; friction alone (10 × the
     // scale: it is small beside the normal forces).
-    let mut origins = Vec::with_capacity(3 * scene.len());
-    let mut reactions = Vec::with_capacity(3 * scene.len());
-    let mut frictions = Vec::with_capacity(3 * scene.len());
-    for r in scene {
-        let q = r.iso_world_deck.rotation;
-        for w in &r.wheels {
-            let p_world = r.iso_world_deck * Point3::from(w.p_contact_deck);
+    let mut origins = Vec::with_capacity(3 * scene_rows);
+    let mut reactions = Vec::with_capacity(3 * scene_rows);
+    let mut frictions = Vec::with_capacity(3 * scene_rows);
+    for s in scene.clone() {
+        let q = s.sim.iso_world_deck.rotation;
+        for w in &s.sim.wheels {
+            let p_world = s.sim.iso_world_deck * Point3::from(w.p_contact_deck);
             let f_deck = Vector3::new(w.friction_deck.x, w.friction_deck.y, w.normal);
             origins.push(f32x3(&p_world.coords));
             reactions.push(f32x3(&(q * f_deck * ARROW_M_PER_N)));
@@ -538,25 +540,25 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
         scene_times(),
         Arrows3D::from_vectors(reactions)
             .with_origins(origins.iter().copied())
-            .columns(std::iter::repeat_n(3usize, scene.len()))?,
+            .columns(std::iter::repeat_n(3usize, scene_rows))?,
     )?;
     rec.send_columns(
         "world/friction",
         scene_times(),
         Arrows3D::from_vectors(frictions)
             .with_origins(origins)
-            .columns(std::iter::repeat_n(3usize, scene.len()))?,
+            .columns(std::iter::repeat_n(3usize, scene_rows))?,
     )?;
     // The aerodynamic forces at their points (drag, lift, tail rotor, control), world frame.
     if aero {
         let origins: Vec<[f32; 3]> = scene
-            .iter()
-            .flat_map(|r| r.aero_world.iter().map(|f| f32x3(&f.p_world)))
+            .clone()
+            .flat_map(|s| s.aero_world.iter().map(|f| f32x3(&f.p_world)))
             .collect();
         let vectors: Vec<[f32; 3]> = scene
-            .iter()
-            .flat_map(|r| {
-                r.aero_world
+            .clone()
+            .flat_map(|s| {
+                s.aero_world
                     .iter()
                     .map(|f| f32x3(&(f.force_world * ARROW_M_PER_N)))
             })
@@ -566,16 +568,17 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
             scene_times(),
             Arrows3D::from_vectors(vectors)
                 .with_origins(origins)
-                .columns(std::iter::repeat_n(4usize, scene.len()))?,
+                .columns(std::iter::repeat_n(4usize, scene_rows))?,
         )?;
     }
     // The exact sliding analysis's critical instantaneous centre (rigid-body model), on the deck; none for a
     // translation.
     let iso_deck_body = scenario.placement.iso_deck_body();
     let centres: Vec<Option<[f32; 3]>> = scene
-        .iter()
-        .map(|r| {
-            r.slide_centre_body
+        .clone()
+        .map(|s| {
+            s.analytic.ros[Fidelity::RigidBody as usize]
+                .slide_centre_body
                 .map(|c| f32x3(&(iso_deck_body * Point3::new(c.x, c.y, 0.0)).coords))
         })
         .collect();
@@ -589,7 +592,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     // Plots. One entity per mode, its three series (ROS_SERIES) as the instances of each row (one chunk, not
     // three); undefined values (sliding after a wheel unloaded) are NaN, a gap in the line.
     for mode in Mode::ALL {
-        let values = plotted.iter().flat_map(|r| r.ros[mode.index()]).collect();
+        let values = plotted.clone().flat_map(|s| ros_series(s, mode)).collect();
         send_rows(
             rec,
             &format!("plots/ros_{}", mode.name()),
@@ -598,28 +601,45 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
             3,
         )?;
     }
-    let loads = plotted.iter().flat_map(|r| r.wheel_load).collect();
+    let loads = plotted
+        .clone()
+        .flat_map(|s| s.sim.wheels.map(|w| w.normal))
+        .collect();
     send_rows(rec, "plots/wheel_load", times(), loads, 3)?;
     send_values(
         rec,
         "plots/mms",
         times(),
-        plotted.iter().map(|r| r.mms).collect(),
+        plotted.clone().map(|s| s.analytic.severity.mms).collect(),
     )?;
 
     // The air at the helicopter: relative wind speed and direction, main-rotor lift (when there are force models).
     if aero {
-        for (k, (path, _, _)) in AIR_SERIES.iter().enumerate() {
+        for (path, _, value) in AIR_SERIES {
             send_values(
                 rec,
                 path,
                 times(),
-                plotted.iter().map(|r| r.air[k]).collect(),
+                plotted
+                    .clone()
+                    .map(|s| s.air.as_ref().map_or(f64::NAN, value))
+                    .collect(),
             )?;
         }
     }
 
     Ok(())
+}
+
+/// The three series of `mode`'s ROS plot at one step, in `ROS_SERIES` order (analytic rigid body, analytic point
+/// mass, sim); NaN where undefined.
+fn ros_series(s: &Sample, mode: Mode) -> [f64; 3] {
+    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
+    [
+        nan(s.analytic.ros[Fidelity::RigidBody as usize].get(mode)),
+        nan(s.analytic.ros[Fidelity::PointMass as usize].get(mode)),
+        nan(s.ros_sim.get(mode)),
+    ]
 }
 
 /// Rows of one entity: (sim_time ns, step), and what each row holds.

@@ -9,6 +9,7 @@ use crate::summary::{self, Summary};
 use crate::{runner, scenario, thread_placement, timeseries};
 use helistab_models::{load_urdf, HelicopterModel};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
@@ -80,19 +81,21 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
             std::thread::yield_now();
             recorder
         });
-        let mut batch = StepBatch::new(&scenario, batch_steps);
-        let mut run = runner::run_observed(&scenario, &model, &mut |s| {
+        // Without a recording the samples are one segment.
+        let segment_steps = if recorder.is_some() {
+            batch_steps
+        } else {
+            usize::MAX
+        };
+        let mut run = runner::run_observed(&scenario, &model, segment_steps, &mut |segment| {
             if recorder.is_some() {
-                batch.push(s);
-                if batch.steps() == batch_steps {
-                    // A recorder that stopped (its error is reported below) no longer listens.
-                    let _ = tx.send(ToRecorder::Steps(batch.take()));
-                }
+                // A recorder that stopped (its error is reported below) no longer listens.
+                let _ = tx.send(ToRecorder::Steps(StepBatch::new(
+                    &scenario,
+                    Arc::clone(segment),
+                )));
             }
         });
-        if batch.steps() > 0 {
-            let _ = tx.send(ToRecorder::Steps(batch));
-        }
         let analytic = QuasiStatic::new(&model, &scenario);
         let comparison = compare(
             &run,

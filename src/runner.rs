@@ -11,6 +11,9 @@ use helistab_models::HelicopterModel;
 use helistab_sim::{OnsetDetector, OnsetEvent, PointForceWorld, Scene, StepReadout};
 use nalgebra::{Vector2, Vector3};
 
+mod samples;
+pub use samples::{Samples, Segment};
+
 /// Penetration beyond which the contact model is no longer trusted, m.
 const MAX_PENETRATION_M: f64 = 0.05;
 /// Speed of the CoG beyond which the run has blown up, m/s.
@@ -43,7 +46,7 @@ pub struct AirSample {
 
 /// Everything a run computed, complete or not.
 pub struct Run {
-    pub samples: Vec<Sample>,
+    pub samples: Samples,
     pub onsets: Vec<OnsetEvent>,
     /// Set when the run stopped early; what was computed before is still in `samples`.
     pub failure: Option<HarnessError>,
@@ -58,14 +61,16 @@ pub const CAPSIZE_MARGIN_S: f64 = 0.5;
 
 /// Runs the scenario to its end, to the first failure, or to just after a capsize.
 pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
-    run_observed(scenario, model, &mut |_| ())
+    run_observed(scenario, model, usize::MAX, &mut |_| ())
 }
 
-/// As [`run`], handing every step's sample to `on_step` as soon as it is made (a recorder on another thread).
+/// As [`run`], keeping the samples in segments of `segment_steps` and handing each to `on_segment` as soon as it is
+/// full (a recorder on another thread), the last, shorter one when the run ends: every sample, once, in order.
 pub fn run_observed(
     scenario: &Scenario,
     model: &HelicopterModel,
-    on_step: &mut dyn FnMut(&Sample),
+    segment_steps: usize,
+    on_segment: &mut dyn FnMut(&Segment),
 ) -> Run {
     let motion = scenario.deck_motion.as_ref();
     let analytic = QuasiStatic::new(model, scenario);
@@ -90,7 +95,7 @@ pub fn run_observed(
     .with_unload_average(o.unload_average_steps)
     .with_capsize(model.geometry(), scenario.g_world);
     let mut run = Run {
-        samples: Vec::with_capacity(n_steps as usize),
+        samples: Samples::new(segment_steps, n_steps as usize),
         onsets: Vec::new(),
         failure: None,
         capsized_at: None,
@@ -170,14 +175,18 @@ pub fn run_observed(
             aero_world: forces_world,
             air,
         };
-        on_step(&sample);
-        run.samples.push(sample);
+        if let Some(full) = run.samples.push(sample) {
+            on_segment(&full);
+        }
         if run
             .capsized_at
             .is_some_and(|t| readout.t >= t + CAPSIZE_MARGIN_S)
         {
             break;
         }
+    }
+    if let Some(last) = run.samples.seal() {
+        on_segment(&last);
     }
     run
 }

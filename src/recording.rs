@@ -18,7 +18,7 @@ use crate::comparison::Comparison;
 use crate::environment::has_aero_loads;
 use crate::error::HarnessError;
 use crate::modes::Mode;
-use crate::runner::{Run, Sample};
+use crate::runner::{Sample, Segment};
 use crate::scenario::Scenario;
 use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
@@ -343,6 +343,8 @@ pub struct RunRecorder<'a> {
     scenario: &'a Scenario,
     /// Whether the steps carry aerodynamic loads (and the air at the helicopter).
     aero: bool,
+    /// The steps logged so far (shared with the run), for the events.
+    logged: Vec<Segment>,
 }
 
 impl<'a> RunRecorder<'a> {
@@ -361,19 +363,25 @@ impl<'a> RunRecorder<'a> {
             path: path.to_path_buf(),
             scenario,
             aero,
+            logged: Vec::new(),
         })
     }
 
     /// Logs the steps `batch` (consecutive, in order, after those logged before).
     /// The batch is encoded into the file before this returns (on the caller's thread).
-    pub fn log_batch(&mut self, batch: &StepBatch) -> Result<(), HarnessError> {
-        log_steps(&mut self.rec, self.scenario, batch, self.aero)
-            .map_err(|e| write_error(&self.path, &e))
+    pub fn log_batch(&mut self, batch: StepBatch) -> Result<(), HarnessError> {
+        log_steps(&mut self.rec, self.scenario, &batch, self.aero)
+            .map_err(|e| write_error(&self.path, &e))?;
+        self.logged.push(batch.into_samples());
+        Ok(())
     }
 
-    /// Logs the events of the whole run and closes the file; what was logged is kept even when this fails.
-    pub fn finish(mut self, events: &Events) -> Result<(), HarnessError> {
-        let logged = log_events(&mut self.rec, events);
+    /// Logs the events of the run (whose steps have all been logged) and closes the file; what was logged is kept
+    /// even when this fails.
+    pub fn finish(mut self, end: &RunEnd) -> Result<(), HarnessError> {
+        let steps = self.logged.iter().flat_map(|s| s.iter());
+        let events = Events::of(self.scenario, steps, end);
+        let logged = log_events(&mut self.rec, &events);
         close(self.rec, &self.path, logged)
     }
 
@@ -677,11 +685,20 @@ impl<T> Rows<T> {
     }
 }
 
+/// How a run ended, as the recording needs it for its events: the comparison (onsets and zero crossings), and where
+/// the run stopped early, if it did. Owned, so that the thread writing the recording makes the events from it (and
+/// from the steps it logged) while the caller writes the other outputs.
+#[derive(Debug)]
+pub struct RunEnd {
+    pub comparison: Comparison,
+    /// Why the run stopped early.
+    pub failure: Option<String>,
+}
+
 /// A run's events as the recording shows them: text log entries, and a marker in the 3D view at the wheel of each
-/// simulated onset (deck frame). Made from the whole run and its comparison; owned, so that the thread writing the
-/// recording can log them while the caller writes the other outputs.
+/// simulated onset (deck frame).
 #[derive(Debug, Default)]
-pub struct Events {
+struct Events {
     /// The simulated onsets in step order, each at its step's end time (an unload's own time is interpolated
     /// back into its step, so it could come before an onset of the step before and the rows would be out of
     /// order on `sim_time`): the wheel's position on the deck and a label.
@@ -692,14 +709,19 @@ pub struct Events {
 }
 
 impl Events {
-    pub fn of(scenario: &Scenario, run: &Run, cmp: &Comparison) -> Self {
-        let samples = &run.samples;
+    /// The events of the run whose steps are `samples` (all of them, in order).
+    fn of<'a>(
+        scenario: &Scenario,
+        samples: impl Iterator<Item = &'a Sample> + Clone,
+        end: &RunEnd,
+    ) -> Self {
+        let cmp = &end.comparison;
         let mut events = Events::default();
         let mut onsets: Vec<_> = cmp.onsets.iter().collect();
         onsets.sort_by_key(|o| o.event.step);
         for o in onsets {
             let (kind, wheel) = (o.event.kind.name(), o.event.wheel.name());
-            if let Some(s) = samples.iter().find(|s| s.sim.step == o.event.step) {
+            if let Some(s) = samples.clone().find(|s| s.sim.step == o.event.step) {
                 let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
                 events.markers.push(
                     s.sim.t,
@@ -721,11 +743,11 @@ impl Events {
                 ),
             );
         }
-        if let (Some(f), Some(last)) = (&run.failure, samples.last()) {
+        if let (Some(f), Some(last)) = (&end.failure, samples.last()) {
             events.log.push(
                 last.sim.t,
                 last.sim.step as i64,
-                (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
+                (f.clone(), TextLogLevel::from(TextLogLevel::ERROR)),
             );
         }
         for z in &cmp.zero_crossings {

@@ -3,7 +3,7 @@
 use crate::comparison::{compare, Comparison};
 use crate::error::HarnessError;
 use crate::quasi_static::QuasiStatic;
-use crate::recording::{Events, RunRecorder, StepBatch};
+use crate::recording::{RunEnd, RunRecorder, StepBatch};
 use crate::scenario::Scenario;
 use crate::summary::{self, Summary};
 use crate::{runner, scenario, thread_placement, timeseries};
@@ -104,7 +104,10 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
             &scenario.agreement,
         );
         if recorder.is_some() {
-            let _ = tx.send(ToRecorder::Events(Events::of(&scenario, &run, &comparison)));
+            let _ = tx.send(ToRecorder::End(RunEnd {
+                comparison: comparison.clone(),
+                failure: run.failure.as_ref().map(|f| f.to_string()),
+            }));
         }
         drop(tx);
         let summary = summary::build(&scenario, &model, &run, &comparison);
@@ -137,8 +140,8 @@ pub fn run_scenario(opts: &RunOptions) -> Result<RunOutcome, HarnessError> {
 enum ToRecorder {
     /// Consecutive steps, in order.
     Steps(StepBatch),
-    /// The events of the whole run: the last message.
-    Events(Events),
+    /// How the run ended, for the recording's events: the last message.
+    End(RunEnd),
 }
 
 /// Steps per batch handed to the recording thread: half the run, and at most 1024 steps. Every batch costs about
@@ -161,11 +164,11 @@ fn record(
     for message in rx {
         match message {
             ToRecorder::Steps(batch) => {
-                if let Err(e) = recorder.log_batch(&batch) {
+                if let Err(e) = recorder.log_batch(batch) {
                     return Err(recorder.abandon(e));
                 }
             }
-            ToRecorder::Events(events) => return recorder.finish(&events),
+            ToRecorder::End(end) => return recorder.finish(&end),
         }
     }
     recorder.close()

@@ -25,6 +25,11 @@ impl StepBatch {
         }
     }
 
+    /// The steps of the batch, all of them.
+    pub(super) fn into_samples(self) -> Segment {
+        self.samples
+    }
+
     /// The steps in the plots: steps 1, 1 + every, … of the run.
     pub(super) fn plotted(&self) -> impl Iterator<Item = &Sample> + Clone {
         every_nth(&self.samples, self.plot_every)

@@ -11,7 +11,8 @@
 //! - Setting the trim threshold also fixes glibc's mmap threshold at 128 KiB (glibc no longer raises it after a
 //!   large block is freed): every block of 128 KiB or more is its own mapping, and freeing it is a `munmap`. Raising
 //!   the mmap threshold as well was measured and not kept: it sped runs with and without a recording alike, and made
-//!   heave_sway's run 5 % slower (its 57 MB of samples grew by copying in the heap instead of by `mremap`).
+//!   heave_sway's run 5 % slower (its 57 MB of samples, then one block, grew by copying in the heap instead of by
+//!   `mremap`; measured in session 5).
 //! - A heap keeps up to 256 MiB of freed memory, so a process's resident memory stays near its peak; the memory is
 //!   the kernel's again when the process exits.
 

@@ -336,7 +336,8 @@ fn send_rows<const N: usize>(
 
 /// A run's recording logged while the run goes on: [`RunRecorder::open`] logs the static scene, every
 /// [`RunRecorder::log_batch`] the temporal columns of a batch of steps (on whatever thread owns the recorder), and
-/// [`RunRecorder::finish`] the [`Events`], which need the whole run, before closing the file.
+/// [`RunRecorder::finish`] the events, which it makes from the steps it logged and the [`RunEnd`], before closing
+/// the file.
 pub struct RunRecorder<'a> {
     rec: Recording,
     path: PathBuf,
@@ -379,8 +380,7 @@ impl<'a> RunRecorder<'a> {
     /// Logs the events of the run (whose steps have all been logged) and closes the file; what was logged is kept
     /// even when this fails.
     pub fn finish(mut self, end: &RunEnd) -> Result<(), HarnessError> {
-        let steps = self.logged.iter().flat_map(|s| s.iter());
-        let events = Events::of(self.scenario, steps, end);
+        let events = Events::of(self.scenario, &self.logged, end);
         let logged = log_events(&mut self.rec, &events);
         close(self.rec, &self.path, logged)
     }
@@ -709,12 +709,9 @@ struct Events {
 }
 
 impl Events {
-    /// The events of the run whose steps are `samples` (all of them, in order).
-    fn of<'a>(
-        scenario: &Scenario,
-        samples: impl Iterator<Item = &'a Sample> + Clone,
-        end: &RunEnd,
-    ) -> Self {
+    /// The events of the run whose steps are `segments` (all of them, in order).
+    fn of(scenario: &Scenario, segments: &[Segment], end: &RunEnd) -> Self {
+        let samples = segments.iter().flat_map(|s| s.iter());
         let cmp = &end.comparison;
         let mut events = Events::default();
         let mut onsets: Vec<_> = cmp.onsets.iter().collect();
@@ -743,7 +740,8 @@ impl Events {
                 ),
             );
         }
-        if let (Some(f), Some(last)) = (&end.failure, samples.last()) {
+        let last = segments.last().and_then(|s| s.last());
+        if let (Some(f), Some(last)) = (&end.failure, last) {
             events.log.push(
                 last.sim.t,
                 last.sim.step as i64,

@@ -201,7 +201,10 @@ pub fn write_atomic_with(
     // earlier file (the new one is left as `*.tmp`). A process that stops part way still never leaves a
     // half-written file under the final name.
     match std::fs::remove_file(path) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(werr(e)),
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(werr(e));
+        }
         _ => {}
     }
     std::fs::rename(&tmp, path).map_err(werr)
@@ -261,4 +264,43 @@ pub fn table(summary: &Summary) -> String {
         let _ = writeln!(s, "warning: {w}");
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stream_that_fails_leaves_the_earlier_file_and_no_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("timeseries.csv");
+        std::fs::write(&path, "earlier").unwrap();
+        let err = write_atomic_with(&path, |w| {
+            w.write_all(b"half a row,")?;
+            Err(std::io::Error::other("disk full"))
+        })
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("timeseries.csv") && err.contains("disk full"),
+            "{err}"
+        );
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "earlier");
+        assert!(!path.with_extension("tmp").exists());
+    }
+
+    #[test]
+    fn a_stream_longer_than_its_buffer_arrives_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("long.csv");
+        let lines = 4 * STREAM_BUFFER / 6;
+        write_atomic_with(&path, |w| (0..lines).try_for_each(|k| writeln!(w, "{k}"))).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.len() > 2 * STREAM_BUFFER);
+        assert!(text
+            .lines()
+            .map(|l| l.parse::<usize>().unwrap())
+            .eq(0..lines));
+        assert!(!path.with_extension("tmp").exists());
+    }
 }

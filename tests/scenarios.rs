@@ -295,3 +295,32 @@ fn beam_wind_ramp_tips_to_port_at_the_hand_derived_wind_speed() {
     );
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }
+
+/// A run hands every step to its observer once and in order, in segments of the length asked for and a shorter
+/// last one, also when it stops before its planned end: this one stops 0.5 s after its capsize.
+#[test]
+fn a_run_that_stops_early_hands_out_every_step_once_in_order() {
+    let scenario =
+        helistab::scenario::load(&repo("scenarios/reference/dynamic_roll_deck_frame.toml"))
+            .unwrap();
+    let model = helistab::run_command::helicopter_of(&scenario).unwrap();
+    let (mut lengths, mut steps) = (Vec::new(), Vec::new());
+    let run = helistab::runner::run_observed(&scenario, &model, 100, &mut |segment| {
+        lengths.push(segment.len());
+        steps.extend(segment.iter().map(|s| s.sim.step));
+    });
+    let planned = (scenario.duration_s / scenario.solver.dt).round() as u64;
+    let n = run.samples.len() as u64;
+    assert!(
+        run.capsized_at.is_some() && n < planned,
+        "{n} of {planned} steps"
+    );
+    assert_eq!(steps, (1..=n).collect::<Vec<_>>());
+    let kept: Vec<u64> = run.samples.iter().map(|s| s.sim.step).collect();
+    assert_eq!(kept, steps);
+    let (last, full) = lengths.split_last().unwrap();
+    assert!(
+        full.iter().all(|&l| l == 100) && (1..=100).contains(last),
+        "{lengths:?}"
+    );
+}

@@ -20,25 +20,29 @@ pub struct Segmented<T> {
     open: Vec<T>,
     /// Items per segment.
     segment: usize,
-    /// Items still to come, as planned: the capacity of the segments opened next.
+    /// Items still to come, as planned (what the segments opened next are sized for).
     to_come: usize,
 }
 
 impl<T> Segmented<T> {
     /// An empty store for `planned` items in segments of `segment` (at least 1).
     pub fn new(segment: usize, planned: usize) -> Self {
-        let segment = segment.max(1);
-        let first = segment.min(planned);
         Segmented {
             sealed: Vec::new(),
-            open: Vec::with_capacity(first),
-            segment,
-            to_come: planned - first,
+            open: Vec::new(),
+            segment: segment.max(1),
+            to_come: planned,
         }
     }
 
     /// Appends `item`; returns the segment it completes, if it completes one.
     pub fn push(&mut self, item: T) -> Option<Arc<Vec<T>>> {
+        if self.open.capacity() == 0 {
+            // A segment is allocated at its first item, for what is planned of it: none after the last.
+            let size = self.segment.min(self.to_come).max(1);
+            self.to_come = self.to_come.saturating_sub(size);
+            self.open.reserve_exact(size);
+        }
         self.open.push(item);
         if self.open.len() == self.segment {
             self.seal()
@@ -52,9 +56,7 @@ impl<T> Segmented<T> {
         if self.open.is_empty() {
             return None;
         }
-        let next = self.segment.min(self.to_come);
-        self.to_come -= next;
-        let full = Arc::new(std::mem::replace(&mut self.open, Vec::with_capacity(next)));
+        let full = Arc::new(std::mem::take(&mut self.open));
         self.sealed.push(Arc::clone(&full));
         Some(full)
     }
@@ -136,7 +138,7 @@ mod tests {
             assert_eq!(store.last().copied(), n.checked_sub(1));
             // Full segments, then at most one shorter, never an empty one.
             let lens: Vec<usize> = out.iter().map(|s| s.len()).collect();
-            assert!(lens.iter().all(|&l| l >= 1 && l <= segment), "{lens:?}");
+            assert!(lens.iter().all(|l| (1..=segment).contains(l)), "{lens:?}");
             assert!(lens.iter().rev().skip(1).all(|&l| l == segment), "{lens:?}");
         }
     }
@@ -151,11 +153,31 @@ mod tests {
     }
 
     #[test]
-    fn segments_are_opened_no_larger_than_what_is_planned() {
+    fn segments_are_allocated_at_their_first_item_for_what_is_planned() {
         let mut store = Segmented::<u32>::new(4, 6);
-        assert_eq!(store.open.capacity(), 4);
+        assert_eq!(store.open.capacity(), 0);
         (0..4).for_each(|k| assert_eq!(store.push(k).is_some(), k == 3));
-        assert!(store.open.capacity() >= 2 && store.open.capacity() < 4);
+        assert_eq!(
+            store.open.capacity(),
+            0,
+            "nothing allocated for a segment not begun"
+        );
+        store.push(4);
+        assert!(
+            (2..4).contains(&store.open.capacity()),
+            "{}",
+            store.open.capacity()
+        );
+        store.push(5);
+        assert_eq!(store.seal().map(|s| s.len()), Some(2));
+        assert_eq!(
+            store.open.capacity(),
+            0,
+            "nothing allocated after the end of the run"
+        );
         assert!(store.seal().is_none(), "an empty segment is not handed out");
+        // More items than planned: the segment begins at one item, and grows.
+        store.push(6);
+        assert_eq!(store.open.capacity(), 1);
     }
 }

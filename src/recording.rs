@@ -69,6 +69,11 @@ fn timelines(rows: impl Iterator<Item = (i64, i64)> + Clone) -> [TimeColumn; 2] 
     ]
 }
 
+/// The two timelines of the rows of `steps`: each step's end time and number.
+fn step_timelines(steps: &[&Sample]) -> [TimeColumn; 2] {
+    timelines(steps.iter().map(|s| (nanos(s.sim.t), s.sim.step as i64)))
+}
+
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> HarnessError {
     HarnessError::Write {
         file: path.to_path_buf(),
@@ -498,15 +503,15 @@ const AIR_SERIES: [AirSeries; 3] = [
 fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: bool) -> RecResult {
     // The plots at ≤ PLOT_HZ: every step of a 240 Hz run, every 4th of a 960 Hz one (timeseries.csv has them all).
     let plotted = batch.plotted();
-    if plotted.clone().next().is_none() {
+    if plotted.is_empty() {
         return Ok(());
     }
-    let times = || timelines(plotted.clone().map(|s| (nanos(s.sim.t), s.sim.step as i64)));
+    let times = || step_timelines(&plotted);
     // The 3D scene at ≤ SCENE_HZ (a viewer shows no more; at 960 Hz every step would make the recording four times
     // larger and its writing a quarter of the run); the plots below keep every plotted step.
     let scene = batch.scene();
-    let scene_rows = scene.clone().count();
-    let scene_times = || timelines(scene.clone().map(|s| (nanos(s.sim.t), s.sim.step as i64)));
+    let scene_rows = scene.len();
+    let scene_times = || step_timelines(&scene);
     let pose_columns = |isos: Vec<Isometry3<f64>>| {
         Transform3D::update_fields()
             .with_many_translation(
@@ -520,12 +525,12 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     rec.send_columns(
         "world/deck",
         scene_times(),
-        pose_columns(scene.clone().map(|s| s.sim.iso_world_deck).collect())?,
+        pose_columns(scene.iter().map(|s| s.sim.iso_world_deck).collect())?,
     )?;
     rec.send_columns(
         "world/helicopter",
         scene_times(),
-        pose_columns(scene.clone().map(|s| s.sim.iso_world_body).collect())?,
+        pose_columns(scene.iter().map(|s| s.sim.iso_world_body).collect())?,
     )?;
 
     // Wheel reactions (normal + friction) as world-frame arrows from the contact points; friction alone (10 × the
@@ -533,7 +538,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     let mut origins = Vec::with_capacity(3 * scene_rows);
     let mut reactions = Vec::with_capacity(3 * scene_rows);
     let mut frictions = Vec::with_capacity(3 * scene_rows);
-    for s in scene.clone() {
+    for s in &scene {
         let q = s.sim.iso_world_deck.rotation;
         for w in &s.sim.wheels {
             let p_world = s.sim.iso_world_deck * Point3::from(w.p_contact_deck);
@@ -560,11 +565,11 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     // The aerodynamic forces at their points (drag, lift, tail rotor, control), world frame.
     if aero {
         let origins: Vec<[f32; 3]> = scene
-            .clone()
+            .iter()
             .flat_map(|s| s.aero_world.iter().map(|f| f32x3(&f.p_world)))
             .collect();
         let vectors: Vec<[f32; 3]> = scene
-            .clone()
+            .iter()
             .flat_map(|s| {
                 s.aero_world
                     .iter()
@@ -583,7 +588,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     // translation.
     let iso_deck_body = scenario.placement.iso_deck_body();
     let centres: Vec<Option<[f32; 3]>> = scene
-        .clone()
+        .iter()
         .map(|s| {
             s.analytic.ros[Fidelity::RigidBody as usize]
                 .slide_centre_body
@@ -600,7 +605,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
     // Plots. One entity per mode, its three series (ROS_SERIES) as the instances of each row (one chunk, not
     // three); undefined values (sliding after a wheel unloaded) are NaN, a gap in the line.
     for mode in Mode::ALL {
-        let values = plotted.clone().flat_map(|s| ros_series(s, mode)).collect();
+        let values = plotted.iter().flat_map(|s| ros_series(s, mode)).collect();
         send_rows(
             rec,
             &format!("plots/ros_{}", mode.name()),
@@ -610,7 +615,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
         )?;
     }
     let loads = plotted
-        .clone()
+        .iter()
         .flat_map(|s| s.sim.wheels.map(|w| w.normal))
         .collect();
     send_rows(rec, "plots/wheel_load", times(), loads, 3)?;
@@ -618,7 +623,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
         rec,
         "plots/mms",
         times(),
-        plotted.clone().map(|s| s.analytic.severity.mms).collect(),
+        plotted.iter().map(|s| s.analytic.severity.mms).collect(),
     )?;
 
     // The air at the helicopter: relative wind speed and direction, main-rotor lift (when there are force models).
@@ -629,7 +634,7 @@ fn log_steps(rec: &mut Recording, scenario: &Scenario, batch: &StepBatch, aero: 
                 path,
                 times(),
                 plotted
-                    .clone()
+                    .iter()
                     .map(|s| s.air.as_ref().map_or(f64::NAN, value))
                     .collect(),
             )?;

@@ -200,11 +200,11 @@ fn rotor_loads_scale_with_the_square_of_the_rotor_speed() {
     };
     let full = aero.loads(&w, 1.225, &state(1.0));
     let part = aero.loads(&w, 1.225, &state(0.36));
-    // 1e-12: the factor multiplies each load once; only rounding differs.
     assert_eq!(part.forces[0].force_body, full.forces[0].force_body, "drag");
     assert!(full.forces[0].force_body.norm() > 100.0);
     for (i, name) in [(1, "lift"), (2, "tail rotor"), (3, "control")] {
         assert!(full.forces[i].force_body.norm() > 100.0, "{name} acts");
+        // 1e-12: the factor multiplies each load once; only rounding differs.
         assert_relative_eq!(
             part.forces[i].force_body,
             full.forces[i].force_body * 0.36,

@@ -31,18 +31,20 @@ impl StepBatch {
     }
 
     /// The steps in the plots: steps 1, 1 + every, … of the run.
-    pub(super) fn plotted(&self) -> impl Iterator<Item = &Sample> + Clone {
+    pub(super) fn plotted(&self) -> Vec<&Sample> {
         every_nth(&self.samples, self.plot_every)
     }
 
     /// The steps in the 3D scene (as [`Self::plotted`], at the scene's rate).
-    pub(super) fn scene(&self) -> impl Iterator<Item = &Sample> + Clone {
+    pub(super) fn scene(&self) -> Vec<&Sample> {
         every_nth(&self.samples, self.scene_every)
     }
 }
 
-fn every_nth(samples: &[Sample], n: u64) -> impl Iterator<Item = &Sample> + Clone {
+/// Picked once per batch: every entity's columns are then made from the picked steps, not from the whole segment.
+fn every_nth(samples: &[Sample], n: u64) -> Vec<&Sample> {
     samples
         .iter()
-        .filter(move |s| s.sim.step.saturating_sub(1).is_multiple_of(n))
+        .filter(|s| s.sim.step.saturating_sub(1).is_multiple_of(n))
+        .collect()
 }

@@ -6,6 +6,8 @@
 //! whole process (wall clock). Printed per scenario: the two medians, their ratio ("cost"), and the median of the
 //! rounds' own ratios ("paired", steadier when the machine drifts between rounds) with its 95 % bootstrap interval.
 //! Without arguments, the scenarios and round counts of the README's table. Nothing else should run meanwhile.
+//! `--null` first: both runs of every round are `--no-rrd`, which measures the method's own noise (its "cost"
+//! should be 0 within its interval).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -86,7 +88,11 @@ fn main() {
         .and_then(|p| Some(p.parent()?.parent()?.join("helistab")))
         .filter(|p| p.exists())
         .expect("the release binary next to this example: `cargo build --release` first");
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let null = args.first().is_some_and(|a| a == "--null");
+    if null {
+        args.remove(0);
+    }
     let plan: Vec<(String, usize)> = if args.is_empty() {
         TABLE.iter().map(|&(s, n)| (s.to_string(), n)).collect()
     } else {
@@ -101,6 +107,9 @@ fn main() {
     };
     let out = tempfile::tempdir().expect("a temporary folder");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    if null {
+        println!("Null comparison: both runs of every round are `--no-rrd`.\n");
+    }
     println!("| scenario | runs | without | with | cost | paired (95 %) |");
     println!("|---|---|---|---|---|---|");
     for (name, rounds) in plan {
@@ -113,7 +122,7 @@ fn main() {
                     &exe,
                     &scenario,
                     &out.path().join(record.to_string()),
-                    record,
+                    record && !null,
                 );
                 if record { &mut with } else { &mut without }.push(t);
             }

@@ -36,7 +36,7 @@ use super::analysis::{
 use super::resample::{linear_at, overlap};
 use super::series::TrialSeries;
 use crate::error::HarnessError;
-use crate::summary::write_atomic;
+use crate::summary::{write_atomic, write_atomic_with};
 use helistab_analytic::point_acceleration;
 use helistab_models::csv_table::read_table;
 use helistab_models::load_urdf;
@@ -382,7 +382,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         flat_exp: &flat_exp,
         flat_mod: &flat_mod,
     };
-    write_atomic(&out_dir.join("trial.csv"), series.csv().as_bytes())?;
+    write_atomic_with(&out_dir.join("trial.csv"), |w| series.write_csv(w))?;
     super::plots::write_all(&out_dir.join("plots"), &series)?;
     super::recording::write(&out_dir.join("recording.rrd"), &series, &text)?;
     Ok(summary)

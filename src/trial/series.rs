@@ -1,7 +1,7 @@
 //! The analysed trial as time series on the loads' clock: what `trial.csv`, the SVG plots and the recording show.
 
 use super::analysis::TrialSample;
-use std::fmt::Write as _;
+use std::io::Write;
 
 /// The tipping axes in the order of the ROS series.
 pub const AXES: [&str; 3] = ["NS", "NP", "PS"];
@@ -58,31 +58,31 @@ impl TrialSeries<'_> {
             .collect()
     }
 
-    /// `trial.csv`: LIFT_exp is empty outside MPOG.
-    pub fn csv(&self) -> String {
-        let mut csv = String::from(
-            "t_s,fzt_exp_n,fgz_mod_n,lift_exp_n,ros_exp_NS,ros_exp_NP,ros_exp_PS,ros_mod_NS,ros_mod_NP,ros_mod_PS,flat_exp_n,flat_mod_n,mpog\n",
-        );
+    /// Streams `trial.csv` to `out`: LIFT_exp is empty outside MPOG.
+    pub fn write_csv(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        out.write_all(
+            b"t_s,fzt_exp_n,fgz_mod_n,lift_exp_n,ros_exp_NS,ros_exp_NP,ros_exp_PS,ros_mod_NS,ros_mod_NP,ros_mod_PS,flat_exp_n,flat_mod_n,mpog\n",
+        )?;
         let (fzt, fgz, lift) = (self.fzt_exp(), self.fgz_mod(), self.lift_exp());
         for (j, s) in self.samples.iter().enumerate() {
-            let _ = write!(csv, "{},{},{},", s.t, fzt[j], fgz[j]);
+            write!(out, "{},{},{},", s.t, fzt[j], fgz[j])?;
             if lift[j].is_finite() {
-                let _ = write!(csv, "{}", lift[j]);
+                write!(out, "{}", lift[j])?;
             }
             for k in 0..3 {
-                let _ = write!(csv, ",{}", self.ros_exp[k][j]);
+                write!(out, ",{}", self.ros_exp[k][j])?;
             }
             for k in 0..3 {
-                let _ = write!(csv, ",{}", self.ros_mod[k][j]);
+                write!(out, ",{}", self.ros_mod[k][j])?;
             }
-            let _ = writeln!(
-                csv,
+            writeln!(
+                out,
                 ",{},{},{}",
                 self.flat_exp[j],
                 self.flat_mod[j],
                 u8::from(s.mpog)
-            );
+            )?;
         }
-        csv
+        Ok(())
     }
 }

@@ -10,12 +10,15 @@ pub enum HarnessError {
         file: PathBuf,
         source: std::io::Error,
     },
-    /// The toml crate's message names the line, the column and the key.
+    /// The message names the line, the column and the key (`helistab_models::toml_lines::describe`).
     #[error("{}: {message}", file.display())]
     Scenario { file: PathBuf, message: String },
-    #[error("{}: key `{key}`: {message}", file.display())]
+    /// A value the checks after parsing reject; `line` is where `key` is written (none for a key left to its
+    /// default).
+    #[error("{}: {}key `{key}`: {message}", file.display(), at_line(*.line))]
     ScenarioValue {
         file: PathBuf,
+        line: Option<usize>,
         key: String,
         message: String,
     },
@@ -38,4 +41,8 @@ impl HarnessError {
             HarnessError::RunFailed { .. } | HarnessError::Write { .. } => 1,
         }
     }
+}
+
+fn at_line(line: Option<usize>) -> String {
+    line.map_or_else(String::new, |l| format!("line {l}: "))
 }

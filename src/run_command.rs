@@ -41,10 +41,12 @@ pub fn helicopter_of(scenario: &Scenario) -> Result<HelicopterModel, HarnessErro
     }
     model
         .with_fuselage_roll(scenario.fuselage_roll)
-        .map_err(|e| HarnessError::ScenarioValue {
-            file: scenario.file.clone(),
-            key: "placement.fuselage_roll_deg".into(),
-            message: e.to_string(),
+        .map_err(|e| {
+            crate::scenario::Check {
+                file: &scenario.file,
+                text: &scenario.text,
+            }
+            .bad("placement.fuselage_roll_deg", e.to_string())
         })
 }
 

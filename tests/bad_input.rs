@@ -1,7 +1,8 @@
 //! The bad-input corpus: one scenario per error class under `tests/bad_input/` (CSV and parameter files it refers
 //! to under `tests/bad_input/data/`). Each file's first line is `# expect: a | b | …`; `helistab run` on it must
 //! exit 2 with one line on stderr that names the file it is about and contains every expected piece, and write
-//! nothing.
+//! nothing. The pieces name the line of the offending key wherever it is written in a file (a missing key: the
+//! table that lacks it; a CSV cell: its row and column).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -179,11 +179,17 @@ pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelEr
         file: path.to_path_buf(),
         source,
     })?;
-    let raw: ParamsFile = toml::from_str(&text).map_err(|e| ModelError::Parse {
+    let raw: ParamsFile = toml::from_str(&text).map_err(|e| ModelError::Toml {
         file: path.to_path_buf(),
-        message: e.message().to_string(),
+        message: crate::toml_lines::describe(&text, &e),
     })?;
-    let bad = |key: &str, msg: String| ModelError::invalid(path, key, msg);
+    let bad = |key: &str, msg: String| {
+        let element = match crate::toml_lines::key_line(&text, key) {
+            Some(line) => format!("line {line}: key `{key}`"),
+            None => format!("key `{key}`"),
+        };
+        ModelError::invalid(path, element, msg)
+    };
     let non_negative = |key: &str, v: f64| {
         if v.is_finite() && v >= 0.0 {
             Ok(v)

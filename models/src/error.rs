@@ -12,6 +12,9 @@ pub enum ModelError {
     },
     #[error("{}: malformed URDF: {message}", file.display())]
     Parse { file: PathBuf, message: String },
+    /// A TOML file that does not parse or holds an unknown key; the message names the line and the key.
+    #[error("{}: {message}", file.display())]
+    Toml { file: PathBuf, message: String },
     #[error("{}: line {line}, column `{column}`: {message}", file.display())]
     Csv {
         file: PathBuf,

@@ -22,6 +22,7 @@ pub mod oleo;
 pub mod placement;
 pub mod signal;
 pub mod spectra;
+pub mod toml_lines;
 pub mod urdf_loader;
 pub mod wind;
 

@@ -17,7 +17,7 @@ pub(crate) fn read_toml<T: DeserializeOwned>(file: &Path) -> Result<(T, String),
     })?;
     let raw = toml::from_str(&text).map_err(|e| HarnessError::Scenario {
         file: file.to_path_buf(),
-        message: crate::scenario::one_line(&text, &e),
+        message: helistab_models::toml_lines::describe(&text, &e),
     })?;
     Ok((raw, text))
 }

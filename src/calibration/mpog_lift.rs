@@ -74,12 +74,9 @@ pub fn fit(points: &[(f64, f64)], theta_mpog: f64, g: f64, wind: f64) -> MpogLif
 }
 
 pub fn from_file(file: &Path) -> Result<MpogLift, HarnessError> {
-    let (raw, _): (HoverFile, String) = super::read_toml(file)?;
-    let bad = |key: &str, message: String| HarnessError::ScenarioValue {
-        file: file.to_path_buf(),
-        key: key.to_string(),
-        message,
-    };
+    let (raw, text): (HoverFile, String) = super::read_toml(file)?;
+    let check = crate::scenario::Check { file, text: &text };
+    let bad = |key: &str, message: String| check.bad(key, message);
     for (k, v) in [
         ("wind_m_s", raw.wind_m_s),
         ("theta_mpog_deg", raw.theta_mpog_deg),

@@ -1,4 +1,4 @@
-//! Value checks for scenario keys: each failure names the file, the dotted key and the value.
+//! Value checks for scenario keys: each failure names the file, the line, the dotted key and the value.
 
 use crate::error::HarnessError;
 use nalgebra::Vector3;
@@ -6,12 +6,15 @@ use std::path::Path;
 
 pub(crate) struct Check<'a> {
     pub file: &'a Path,
+    /// The file's text, where the keys' lines are looked up.
+    pub text: &'a str,
 }
 
 impl Check<'_> {
     pub fn bad(&self, key: &str, message: String) -> HarnessError {
         HarnessError::ScenarioValue {
             file: self.file.to_path_buf(),
+            line: helistab_models::toml_lines::key_line(self.text, key),
             key: key.to_string(),
             message,
         }

@@ -69,8 +69,9 @@ pub enum DeckMotionFile {
         /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
         pivot_deck_m: Option<[f64; 3]>,
     },
-    /// A fixed helideck.
-    Still,
+    /// A fixed helideck. A struct variant with no fields, not a unit variant: serde ignores extra keys beside
+    /// the tag of a unit variant, so `kind = "still"` with a stray key would be accepted silently.
+    Still {},
     /// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
     Harmonic {
         axis: TiltAxisFile,
@@ -215,7 +216,7 @@ impl DeckMotionFile {
                 }),
                 None,
             ),
-            DeckMotionFile::Still => (
+            DeckMotionFile::Still {} => (
                 Box::new(SingleAxisRotation {
                     axis_deck: Unit::new_unchecked(Vector3::x()),
                     pivot_deck: p_n_deck,

@@ -1,7 +1,7 @@
 //! Scenario files (TOML): what is simulated and what counts as agreement.
 //!
 //! Every key, its unit and its default is documented in the README ("Scenario files"). Unknown keys are errors;
-//! the toml parser's messages name the line, the column and the key, and [`load`] prefixes the file name.
+//! every error names the file, the line and the dotted key (`helistab_models::toml_lines`).
 //! Angles are degrees in the file (`_deg`) and radians everywhere after [`load`].
 
 mod check;
@@ -14,7 +14,7 @@ pub use rotors_file::{LiftFluctuationFile, RotorStateFile, Rotors, RotorsFile};
 pub use wind_file::WindFile;
 
 use crate::error::HarnessError;
-use check::Check;
+pub(crate) use check::Check;
 use helistab_models::DeckMotion;
 use helistab_models::Placement;
 use helistab_sim::SolverSettings;
@@ -247,49 +247,6 @@ pub struct Scenario {
     pub wind: Option<Box<dyn helistab_models::wind::WindSource>>,
 }
 
-/// The toml error as one line: `line L, column C: key `K`: message`. The key is the dotted path of the table
-/// and the key on the offending line (the parser's span points at it).
-pub(crate) fn one_line(text: &str, e: &toml::de::Error) -> String {
-    let message = e.message().trim().replace('\n', " ");
-    let Some(span) = e.span() else { return message };
-    if message.starts_with("missing field") {
-        // The span covers the whole table that lacks the key: name the table, not a line.
-        // The table header at or before the span's line.
-        let start = span.start.min(text.len());
-        let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
-        let table = text[..line_end]
-            .lines()
-            .map(str::trim)
-            .rfind(|l| l.starts_with('['))
-            .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
-        return match table {
-            Some(t) => format!("table [{t}]: {message}"),
-            None => format!("top level: {message}"),
-        };
-    }
-    let before = &text[..span.start.min(text.len())];
-    let line_no = before.matches('\n').count() + 1;
-    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-    let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
-    let table = text
-        .lines()
-        .take(line_no)
-        .map(str::trim)
-        .filter(|l| l.starts_with('['))
-        .last()
-        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
-    let key = if line.starts_with('[') {
-        table.clone().unwrap_or_default()
-    } else {
-        let k = line.split('=').next().unwrap_or("").trim();
-        match &table {
-            Some(t) => format!("{t}.{k}"),
-            None => k.to_string(),
-        }
-    };
-    format!("line {line_no}, column {col}: key `{key}`: {message}")
-}
-
 /// Reads, parses and validates a scenario file.
 pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     let text = std::fs::read_to_string(file).map_err(|source| HarnessError::Read {
@@ -298,9 +255,9 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     })?;
     let raw: ScenarioFile = toml::from_str(&text).map_err(|e| HarnessError::Scenario {
         file: file.to_path_buf(),
-        message: one_line(&text, &e),
+        message: helistab_models::toml_lines::describe(&text, &e),
     })?;
-    let c = Check { file };
+    let c = Check { file, text: &text };
     let bad = |key: &str, message: String| c.bad(key, message);
     let positive = |key: &str, v: f64| c.positive(key, v);
     let finite = |key: &str, v: f64| c.finite(key, v);
@@ -411,7 +368,7 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     Ok(Scenario {
         name,
         file: file.to_path_buf(),
-        text,
+        text: text.clone(),
         helicopter_urdf: c.relative(&raw.helicopter),
         mu,
         duration_s,

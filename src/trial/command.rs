@@ -134,11 +134,8 @@ pub struct TrialSummary {
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
     let (raw, text): (TrialFile, String) = crate::calibration::read_toml(file)?;
     let base = file.parent().unwrap_or(Path::new("."));
-    let bad = |key: &str, message: String| HarnessError::ScenarioValue {
-        file: file.to_path_buf(),
-        key: key.to_string(),
-        message,
-    };
+    let check = crate::scenario::Check { file, text: &text };
+    let bad = |key: &str, message: String| check.bad(key, message);
     for (k, m) in raw.mpog.iter().enumerate() {
         if !(m.end_s > m.start_s) {
             return Err(bad(

@@ -249,6 +249,11 @@ pub fn compare(
         };
         let expected = tol.expect_disagreement.iter().any(|m| m == mode.name());
         let (pass, reason) = match (expected, reason) {
+            // Nothing is asserted of a run that did not reach its end: it does not pass.
+            _ if run.failure.is_some() => (
+                false,
+                Some("the run stopped early (see `failure`): only the steps before it were compared"),
+            ),
             (false, r) => (r.is_none(), r),
             (true, Some(r)) => (true, Some(r)),
             (true, None) => (

@@ -129,7 +129,7 @@ fn urdf_with_two_wheels_is_bad_input() {
 }
 
 /// A run that fails part way (here: g = 5000 m/s² pushes the soft contacts ~0.14 m into the deck, beyond the
-/// health bound of 0.05 m) exits 1, says where it stopped, and still writes what it computed.
+/// health bound of 0.05 m) exits 1, says where it stopped, still writes what it computed, and passes nothing.
 #[test]
 fn a_run_that_fails_part_way_flushes_its_outputs() {
     let dir = tempfile::tempdir().unwrap();
@@ -146,6 +146,14 @@ fn a_run_that_fails_part_way_flushes_its_outputs() {
             .unwrap();
     assert_eq!(summary["completed"], false);
     assert!(summary["failure"].as_str().unwrap().contains("penetrates"));
+    // Nothing is asserted of a run that did not reach its end: no mode passes.
+    assert_eq!(summary["agreement"]["pass"], false);
+    let modes = summary["agreement"]["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 5);
+    for m in modes {
+        assert_eq!(m["pass"], false, "{m}");
+        assert!(m["reason"].as_str().unwrap().contains("stopped early"), "{m}");
+    }
     assert!(std::fs::read(out.path().join("o/recording.rrd"))
         .unwrap()
         .starts_with(b"RRF2"));

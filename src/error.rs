@@ -22,6 +22,8 @@ pub enum HarnessError {
         key: String,
         message: String,
     },
+    #[error("{}: no scenario files here (*.toml outside helicopters/ and trials/)", dir.display())]
+    NoScenarios { dir: PathBuf },
     #[error(transparent)]
     Model(#[from] helistab_models::ModelError),
     #[error("run stopped at t = {t:.4} s (step {step}): {reason}")]
@@ -37,6 +39,7 @@ impl HarnessError {
             HarnessError::Read { .. }
             | HarnessError::Scenario { .. }
             | HarnessError::ScenarioValue { .. }
+            | HarnessError::NoScenarios { .. }
             | HarnessError::Model(_) => 2,
             HarnessError::RunFailed { .. } | HarnessError::Write { .. } => 1,
         }

@@ -41,7 +41,7 @@ pub struct Validation {
     pub scenarios: Vec<ScenarioResult>,
 }
 
-/// The scenario files under `dir`, sorted.
+/// The scenario files under `dir`, sorted; none is bad input.
 pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, HarnessError> {
     let mut files = Vec::new();
     for entry in walkdir::WalkDir::new(dir).sort_by_file_name() {
@@ -59,6 +59,11 @@ pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, HarnessError> {
         {
             files.push(path.to_path_buf());
         }
+    }
+    if files.is_empty() {
+        return Err(HarnessError::NoScenarios {
+            dir: dir.to_path_buf(),
+        });
     }
     Ok(files)
 }

@@ -152,10 +152,35 @@ fn a_run_that_fails_part_way_flushes_its_outputs() {
     assert_eq!(modes.len(), 5);
     for m in modes {
         assert_eq!(m["pass"], false, "{m}");
-        assert!(m["reason"].as_str().unwrap().contains("stopped early"), "{m}");
+        assert!(
+            m["reason"].as_str().unwrap().contains("stopped early"),
+            "{m}"
+        );
     }
     assert!(std::fs::read(out.path().join("o/recording.rrd"))
         .unwrap()
         .starts_with(b"RRF2"));
     assert!(out.path().join("o/timeseries.csv").exists());
+}
+
+/// `validate` on a folder without scenarios is bad input (exit 2), not a validation that passes.
+#[test]
+fn validate_of_a_folder_without_scenarios_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(dir.path().join("empty/helicopters")).unwrap();
+    std::fs::write(dir.path().join("empty/helicopters/x.toml"), "").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("validate")
+        .arg(dir.path().join("empty"))
+        .arg("--out")
+        .arg(dir.path().join("out"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("no scenario files") && stderr.contains("empty"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("out/validation.json").exists());
 }

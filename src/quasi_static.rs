@@ -12,6 +12,9 @@ use nalgebra::{Isometry3, Vector3};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QuasiStaticSample {
     pub attitude: DeckAttitude,
+    /// The deck reference point O, world frame, m (the deck's surge, sway and heave displacements when the
+    /// motion has its centre at rest).
+    pub p_o_world: Vector3<f64>,
     pub severity: MotionSeverity,
     /// Indexed by `Fidelity as usize`: point mass, rigid body.
     pub ros: [ModeRos; 2],
@@ -81,6 +84,7 @@ impl<'a> QuasiStatic<'a> {
         }
         QuasiStaticSample {
             attitude: deck.attitude(),
+            p_o_world: deck.iso_world_deck.translation.vector,
             severity: MotionSeverity::from_specific_force(&f_specific_body),
             ros,
         }

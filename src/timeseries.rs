@@ -12,7 +12,7 @@ use std::path::Path;
 /// The header, in column order.
 pub fn header() -> String {
     let mut s = String::from(
-        "step,t_s,t_mid_s,deck_roll_deg,deck_pitch_deg,mms,a_z_m_s2,wind_speed_m_s,wind_beta_deg,lift_n",
+        "step,t_s,t_mid_s,deck_roll_deg,deck_pitch_deg,deck_yaw_deg,deck_x_m,deck_y_m,deck_z_m,mms,a_z_m_s2,wind_speed_m_s,wind_beta_deg,lift_n",
     );
     for fid in ["point_mass", "rigid_body", "sim"] {
         for mode in Mode::ALL {
@@ -64,6 +64,10 @@ pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
             row.num(smp.sim.t_mid);
             row.num(a.attitude.roll.to_degrees());
             row.num(a.attitude.pitch.to_degrees());
+            row.num(a.attitude.yaw.to_degrees());
+            for x in a.p_o_world.iter() {
+                row.num(*x);
+            }
             row.num(a.severity.mms);
             row.num(a.severity.a_z);
             row.opt(smp.air.map(|w| w.speed));
@@ -91,4 +95,70 @@ pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
         }
         Ok(())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    /// The deck-pose columns are the scenario's own motion at each row's `t_mid_s`: with the vessel's centre of
+    /// motion at O, O moves by (−surge, sway, heave) in the world frame (x aft), and the angles are the harmonics'.
+    #[test]
+    fn the_deck_pose_columns_are_the_scenarios_motion_at_t_mid() {
+        let dir = tempfile::tempdir().unwrap();
+        let urdf =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/helicopters/reference.urdf");
+        let file = dir.path().join("pose.toml");
+        std::fs::write(
+            &file,
+            format!(
+                "helicopter = {urdf:?}\nmu = 0.65\nduration_s = 0.1\n[deck_motion]\nkind = \"vessel\"\n\
+                 centre_deck_m = [0.0, 0.0, 0.0]\nsurge = [{{ amplitude = 0.3, period_s = 7.0 }}]\n\
+                 sway = [{{ amplitude = 0.2, period_s = 9.0, phase_deg = 30.0 }}]\n\
+                 heave = [{{ amplitude = 0.5, period_s = 6.0 }}]\nroll = [{{ amplitude = 1.0, period_s = 8.0 }}]\n\
+                 pitch = [{{ amplitude = 0.5, period_s = 10.0 }}]\nyaw = [{{ amplitude = 2.0, period_s = 11.0 }}]\n"
+            ),
+        )
+        .unwrap();
+        let scenario = crate::scenario::load(&file).unwrap();
+        let model = crate::run_command::helicopter_of(&scenario).unwrap();
+        let run = crate::runner::run(&scenario, &model);
+        assert!(run.failure.is_none());
+        let csv_path = dir.path().join("timeseries.csv");
+        write_csv(&run, &csv_path).unwrap();
+        let text = std::fs::read_to_string(&csv_path).unwrap();
+        let mut lines = text.lines();
+        let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| names.iter().position(|n| *n == name).unwrap();
+        let harmonic = |amplitude: f64, period: f64, phase_deg: f64, t: f64| {
+            amplitude * (TAU * t / period + phase_deg.to_radians()).sin()
+        };
+        let mut rows = 0;
+        for line in lines {
+            let v: Vec<f64> = line
+                .split(',')
+                .map(|x| x.parse().unwrap_or(f64::NAN))
+                .collect();
+            let t = v[col("t_mid_s")];
+            let expect = [
+                ("deck_x_m", -harmonic(0.3, 7.0, 0.0, t)),
+                ("deck_y_m", harmonic(0.2, 9.0, 30.0, t)),
+                ("deck_z_m", harmonic(0.5, 6.0, 0.0, t)),
+                ("deck_roll_deg", harmonic(1.0, 8.0, 0.0, t)),
+                ("deck_pitch_deg", harmonic(0.5, 10.0, 0.0, t)),
+                ("deck_yaw_deg", harmonic(2.0, 11.0, 0.0, t)),
+            ];
+            for (name, e) in expect {
+                let got = v[col(name)];
+                assert!(
+                    (got - e).abs() < 1e-9,
+                    "{name} at t = {t}: {got} against {e}"
+                );
+            }
+            rows += 1;
+        }
+        assert_eq!(rows, run.samples.len());
+        assert!(rows >= 20, "{rows} rows");
+    }
 }

@@ -21,13 +21,17 @@
 //! Only the first failure is compared: crossings later than `settle_s` after the first crossing of any mode (on
 //! either side) belong to a helicopter that is already rolling over or sliding, which is no longer quasi-static;
 //! they are reported, not compared. ROS is compared up to the first onset on either side (a simulated onset or the
-//! rigid-body model's first zero crossing), leaving out a settling window
+//! compared model's first zero crossing), leaving out a settling window
 //! (`settle_s`) after the start and after every jump of the deck velocity, where the contacts ring.
+//!
+//! The simulation is compared with the rigid-body model always, and with the paper's point-mass model too when the
+//! scenario gives tolerances for it (`[agreement.point_mass]`): each comparison has its own first failure and
+//! windows, and the simulation's crossings are the same in both.
 
 use crate::modes::Mode;
 use crate::quasi_static::QuasiStatic;
 use crate::runner::{Run, Sample};
-use crate::scenario::AgreementFile;
+use crate::scenario::{AgreementFile, Tolerances};
 use helistab_analytic::Fidelity;
 use helistab_models::{DeckAttitude, DeckMotion};
 use helistab_sim::{extrapolated_crossing, OnsetEvent};
@@ -52,9 +56,11 @@ pub struct Onset {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeAgreement {
     pub mode: Mode,
-    /// max |ROS_sim − ROS_analytic(rigid body)| between the settling windows and the first onset.
+    /// The analytic model the simulation is compared with.
+    pub model: Fidelity,
+    /// max |ROS_sim − ROS_analytic(model)| between the settling windows and the first onset.
     pub ros_max_abs_diff: f64,
-    /// The compared analytic rigid-body crossing, s.
+    /// The compared analytic crossing, s.
     pub analytic_t: Option<f64>,
     /// The compared sim crossing (ROS from measured forces), s.
     pub sim_t: Option<f64>,
@@ -180,26 +186,71 @@ pub fn compare(
         })
         .collect();
 
+    let windows = Windows {
+        settled: &settled,
+        settle_s: tol.settle_s,
+    };
+    let modes = tol
+        .compared()
+        .iter()
+        .flat_map(|(model, t)| {
+            agreement(
+                run,
+                motion,
+                &zero_crossings,
+                &sim_crossings,
+                *model,
+                t,
+                &windows,
+            )
+        })
+        .collect();
+    Comparison {
+        zero_crossings,
+        sim_crossings,
+        onsets,
+        modes,
+    }
+}
+
+/// The settling windows of a comparison: `settled(t)` is false inside one.
+struct Windows<'a> {
+    settled: &'a dyn Fn(f64) -> bool,
+    settle_s: f64,
+}
+
+/// Every mode's agreement of the simulation with analytic model `model` under tolerances `tol`: ROS is compared up
+/// to the first onset on either side (a simulated onset or that model's first zero crossing), crossings up to
+/// `settle_s` after the first failure on either side.
+fn agreement(
+    run: &Run,
+    motion: &dyn DeckMotion,
+    zero_crossings: &[ZeroCrossing],
+    sim_crossings: &[ZeroCrossing],
+    model: Fidelity,
+    tol: &Tolerances,
+    windows: &Windows,
+) -> Vec<ModeAgreement> {
     // The first failure on either side; what comes later than settle_s after it is not compared.
     let t_first = zero_crossings
         .iter()
-        .filter(|z| z.fidelity == Fidelity::RigidBody)
+        .filter(|z| z.fidelity == model)
         .chain(sim_crossings.iter())
         .map(|z| z.t)
         .fold(f64::INFINITY, f64::min);
-    let t_cut = t_first + tol.settle_s;
+    let t_cut = t_first + windows.settle_s;
     // Onsets inside a settling window are the contacts ringing, not failures (they are still reported).
     let t_first_onset = run
         .onsets
         .iter()
         .map(|e| e.t)
-        .filter(|&t| settled(t))
+        .filter(|&t| (windows.settled)(t))
         .chain(sim_crossings.iter().map(|z| z.t))
         // Past the analytic model's own first failure quasi-static statics no longer describes the helicopter.
         .chain(
             zero_crossings
                 .iter()
-                .filter(|z| z.fidelity == Fidelity::RigidBody)
+                .filter(|z| z.fidelity == model)
                 .map(|z| z.t),
         )
         .fold(f64::INFINITY, f64::min);
@@ -209,18 +260,14 @@ pub fn compare(
         let ros_max_abs_diff = run
             .samples
             .iter()
-            .filter(|s| settled(s.sim.t_mid) && s.sim.t < t_first_onset)
+            .filter(|s| (windows.settled)(s.sim.t_mid) && s.sim.t < t_first_onset)
             .filter_map(|s| {
-                Some(
-                    (s.ros_sim.get(mode)?
-                        - s.analytic.ros[Fidelity::RigidBody as usize].get(mode)?)
-                    .abs(),
-                )
+                Some((s.ros_sim.get(mode)? - s.analytic.ros[model as usize].get(mode)?).abs())
             })
             .fold(0.0, f64::max);
         let analytic_t = zero_crossings
             .iter()
-            .find(|z| z.mode == mode && z.fidelity == Fidelity::RigidBody && z.t <= t_cut)
+            .find(|z| z.mode == mode && z.fidelity == model && z.t <= t_cut)
             .map(|z| z.t);
         let sim_t = sim_crossings
             .iter()
@@ -237,13 +284,13 @@ pub fn compare(
             _ => (None, None),
         };
         let reason = if ros_max_abs_diff > tol.ros_max_abs {
-            Some("ROS_sim departs from ROS_analytic(rigid_body) beyond agreement.ros_max_abs")
+            Some("ROS_sim departs from the analytic ROS beyond ros_max_abs")
         } else if sim_t.is_some() != analytic_t.is_some() {
             Some("one of sim and analytic reaches the onset and the other does not")
         } else if onset_dangle.is_some_and(|d| d.abs() > tol.onset_angle_deg.to_radians()) {
-            Some("onset deck angles differ beyond agreement.onset_angle_deg")
+            Some("onset deck angles differ beyond onset_angle_deg")
         } else if onset_dt.is_some_and(|d| d.abs() > tol.onset_time_s) {
-            Some("onset times differ beyond agreement.onset_time_s")
+            Some("onset times differ beyond onset_time_s")
         } else {
             None
         };
@@ -252,17 +299,22 @@ pub fn compare(
             // Nothing is asserted of a run that did not reach its end: it does not pass.
             _ if run.failure.is_some() => (
                 false,
-                Some("the run stopped early (see `failure`): only the steps before it were compared"),
+                Some(
+                    "the run stopped early (see `failure`): only the steps before it were compared",
+                ),
             ),
             (false, r) => (r.is_none(), r),
             (true, Some(r)) => (true, Some(r)),
             (true, None) => (
                 false,
-                Some("agrees, but the scenario expects this mode to disagree (agreement.expect_disagreement)"),
+                Some(
+                    "agrees, but the scenario expects this mode to disagree (expect_disagreement)",
+                ),
             ),
         };
         modes.push(ModeAgreement {
             mode,
+            model,
             ros_max_abs_diff,
             analytic_t,
             sim_t,
@@ -273,12 +325,7 @@ pub fn compare(
             expected_disagreement: expected,
         });
     }
-    Comparison {
-        zero_crossings,
-        sim_crossings,
-        onsets,
-        modes,
-    }
+    modes
 }
 
 /// First crossing from > 0 to ≤ 0 of a sampled ROS (at the step midpoints), extrapolated from the last two

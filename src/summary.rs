@@ -68,7 +68,9 @@ pub struct AgreementSummary {
 #[derive(Debug, Serialize)]
 pub struct ModeJson {
     pub mode: String,
-    /// max |ROS_sim − ROS_analytic(rigid_body)| before the first onset.
+    /// The analytic model compared with: `rigid_body` (always) or `point_mass` (when the scenario asks).
+    pub model: &'static str,
+    /// max |ROS_sim − ROS_analytic(model)| before the first onset.
     pub ros_max_abs_diff: f64,
     /// The compared analytic zero crossing (rigid body) and simulated unload, s; null when that side did not
     /// fail first in this mode.
@@ -82,6 +84,16 @@ pub struct ModeJson {
     pub reason: Option<&'static str>,
     /// The scenario expects this mode to disagree (its documented finding); `pass` then means it did.
     pub expected_disagreement: bool,
+}
+
+impl ModeJson {
+    /// The mode, prefixed by the model when it is not the rigid body (`point_mass tip_NS`).
+    pub fn label(&self) -> String {
+        match self.model {
+            "rigid_body" => self.mode.clone(),
+            model => format!("{model} {}", self.mode),
+        }
+    }
 }
 
 fn roll_pitch(a: &DeckAttitude) -> (f64, f64) {
@@ -128,6 +140,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         .iter()
         .map(|m| ModeJson {
             mode: m.mode.name().to_string(),
+            model: m.model.name(),
             ros_max_abs_diff: m.ros_max_abs_diff,
             analytic_onset_t: m.analytic_t,
             sim_onset_t: m.sim_t,
@@ -232,7 +245,11 @@ pub fn table(summary: &Summary) -> String {
         "{:<12} {:>11} {:>10} {:>11} {:>10} {:>12} {:>6}",
         "mode", "analytic t", "tilt", "sim t", "tilt", "max|dROS|", "pass"
     );
-    for m in &summary.agreement.modes {
+    for (i, m) in summary.agreement.modes.iter().enumerate() {
+        // The rigid-body rows come first; the point-mass ones (when the scenario asks for them) under a heading.
+        if i > 0 && m.model != summary.agreement.modes[i - 1].model {
+            let _ = writeln!(s, "against the {} model:", m.model.replace('_', "-"));
+        }
         let angle = |t: Option<f64>, list: &[ZeroCrossingJson]| {
             t.and_then(|t| list.iter().find(|z| z.mode == m.mode && z.t == t))
                 .map(|z| z.deck_roll_deg.hypot(z.deck_pitch_deg))

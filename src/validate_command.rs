@@ -117,13 +117,13 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                         first_sim = first(&o.summary.sim.zero_crossings, "sim");
                         max_ros_diff = modes
                             .iter()
-                            .filter(|m| !m.expected_disagreement)
+                            .filter(|m| m.model == "rigid_body" && !m.expected_disagreement)
                             .map(|m| m.ros_max_abs_diff)
                             .reduce(f64::max);
                         expected_disagreement = modes
                             .iter()
                             .filter(|m| m.expected_disagreement)
-                            .map(|m| m.mode.clone())
+                            .map(|m| m.label())
                             .collect();
                         let simulated = o.summary.steps as f64 * o.summary.dt_s;
                         real_time_factor = Some(simulated / started.elapsed().as_secs_f64());
@@ -133,7 +133,7 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                             .modes
                             .iter()
                             .filter(|m| !m.pass)
-                            .map(|m| format!("{}: {}", m.mode, m.reason.unwrap_or("failed")))
+                            .map(|m| format!("{}: {}", m.label(), m.reason.unwrap_or("failed")))
                             .collect();
                         if let Some(f) = o.failure {
                             problems.push(f.to_string());

@@ -15,6 +15,7 @@ pub use wind_file::WindFile;
 
 use crate::error::HarnessError;
 pub(crate) use check::Check;
+use helistab_analytic::Fidelity;
 use helistab_models::DeckMotion;
 use helistab_models::Placement;
 use helistab_sim::SolverSettings;
@@ -171,7 +172,8 @@ impl Default for SolverFile {
     }
 }
 
-/// What counts as agreement between the simulation and the rigid-body analytic model.
+/// What counts as agreement between the simulation and the analytic models: the rigid-body model always (the keys
+/// of `[agreement]`), the paper's point-mass model too when `[agreement.point_mass]` gives its tolerances.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AgreementFile {
@@ -193,6 +195,38 @@ pub struct AgreementFile {
     /// asserted. Default none.
     #[serde(default)]
     pub expect_disagreement: Vec<String>,
+    /// `[agreement.point_mass]`: compare the simulation with the point-mass model as well, with these tolerances
+    /// (the settling windows are the ones above). Default: not compared.
+    pub point_mass: Option<Tolerances>,
+}
+
+/// The tolerances of the comparison with one analytic model; each key as in `[agreement]`, with its default.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tolerances {
+    #[serde(default = "default_onset_angle_deg")]
+    pub onset_angle_deg: f64,
+    #[serde(default = "default_onset_time_s")]
+    pub onset_time_s: f64,
+    #[serde(default = "default_ros_max_abs")]
+    pub ros_max_abs: f64,
+    #[serde(default)]
+    pub expect_disagreement: Vec<String>,
+}
+
+impl AgreementFile {
+    /// The compared models, the rigid body first, each with its tolerances.
+    pub fn compared(&self) -> Vec<(Fidelity, Tolerances)> {
+        let rigid_body = Tolerances {
+            onset_angle_deg: self.onset_angle_deg,
+            onset_time_s: self.onset_time_s,
+            ros_max_abs: self.ros_max_abs,
+            expect_disagreement: self.expect_disagreement.clone(),
+        };
+        std::iter::once((Fidelity::RigidBody, rigid_body))
+            .chain(self.point_mass.clone().map(|t| (Fidelity::PointMass, t)))
+            .collect()
+    }
 }
 
 fn default_onset_angle_deg() -> f64 {
@@ -216,8 +250,34 @@ impl Default for AgreementFile {
             ros_max_abs: default_ros_max_abs(),
             settle_s: default_settle_s(),
             expect_disagreement: Vec::new(),
+            point_mass: None,
         }
     }
+}
+
+/// Checks one model's tolerances; `prefix` is their table (`agreement`, `agreement.point_mass`).
+fn check_tolerances(c: &Check, prefix: &str, t: &Tolerances) -> Result<(), HarnessError> {
+    let key = |k: &str| format!("{prefix}.{k}");
+    c.positive(&key("onset_angle_deg"), t.onset_angle_deg)?;
+    c.positive(&key("ros_max_abs"), t.ros_max_abs)?;
+    if !(t.onset_time_s > 0.0) {
+        return Err(c.bad(
+            &key("onset_time_s"),
+            format!("must be > 0 (got {})", t.onset_time_s),
+        ));
+    }
+    for m in &t.expect_disagreement {
+        if !crate::modes::Mode::ALL.iter().any(|x| x.name() == m) {
+            return Err(c.bad(
+                &key("expect_disagreement"),
+                format!(
+                    "unknown mode {m:?} (one of: {})",
+                    crate::modes::Mode::ALL.map(|x| x.name()).join(", ")
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A validated scenario, SI units.
@@ -305,26 +365,14 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         deck_frame: raw.solver.deck_frame,
     };
     let agreement = raw.agreement;
-    positive("agreement.onset_angle_deg", agreement.onset_angle_deg)?;
-    positive("agreement.ros_max_abs", agreement.ros_max_abs)?;
-    if !(agreement.onset_time_s > 0.0) {
-        return Err(bad(
-            "agreement.onset_time_s",
-            format!("must be > 0 (got {})", agreement.onset_time_s),
-        ));
+    for (fidelity, t) in agreement.compared() {
+        let prefix = match fidelity {
+            Fidelity::RigidBody => "agreement".to_string(),
+            f => format!("agreement.{}", f.name()),
+        };
+        check_tolerances(&c, &prefix, &t)?;
     }
     finite("agreement.settle_s", agreement.settle_s)?;
-    for m in &agreement.expect_disagreement {
-        if !crate::modes::Mode::ALL.iter().any(|x| x.name() == m) {
-            return Err(bad(
-                "agreement.expect_disagreement",
-                format!(
-                    "unknown mode {m:?} (one of: {})",
-                    crate::modes::Mode::ALL.map(|x| x.name()).join(", ")
-                ),
-            ));
-        }
-    }
 
     let onset = raw.onset;
     c.in_range("onset.unload_fraction", onset.unload_fraction, 0.0, 0.5)?;

@@ -180,3 +180,124 @@ fn mpog_lift_extrapolates_the_hover_line_to_minimum_pitch() {
     let e = mpog_lift::from_file(&file).unwrap_err().to_string();
     assert!(e.contains("hover") && e.contains("two or more"), "{e}");
 }
+
+/// `helistab mpog-lift` on the shipped synthetic hovers (scenarios/trials/s76_hover.toml). Its comments state the
+/// truth, L = 20 kN + 9 kN/° · θ, and "±1 %" noise on the masses. One of its points is 1.13 % off the truth, so the
+/// ±1 % is read as a standard deviation σ = 1 % of each hover's lift: the fit is linear in the lifts, L̂(θ_MPOG) =
+/// Σ wᵢ·Lᵢ with wᵢ = 1/n + (θ_MPOG − θ̄)(θᵢ − θ̄)/Sθθ (slope: vᵢ = (θᵢ − θ̄)/Sθθ), so its error has the standard
+/// deviation √Σ(wᵢ·σ·Lᵢ)²; the command's lift and slope must be within 3 of those of the truth. And the command's
+/// numbers are the least-squares line through the file's points, computed here.
+#[test]
+fn mpog_lift_command_recovers_the_shipped_hovers_truth() {
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/trials/s76_hover.toml");
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("mpog-lift")
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v:#}"));
+    let text: toml::Table = std::fs::read_to_string(&file).unwrap().parse().unwrap();
+    let theta_mpog = text["theta_mpog_deg"].as_float().unwrap();
+    let points: Vec<(f64, f64)> = text["hover"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|h| {
+            (
+                h["collective_deg"].as_float().unwrap(),
+                h["mass_kg"].as_float().unwrap() * G,
+            )
+        })
+        .collect();
+    let truth = |theta: f64| 20_000.0 + 9_000.0 * theta;
+    // The comment's own arithmetic: 29 kN ≈ 2960 kgf at θ = 1°.
+    assert_eq!(theta_mpog, 1.0);
+    assert!((truth(1.0) / G - 2960.0).abs() < 5.0);
+    let n = points.len() as f64;
+    let mean = points.iter().map(|p| p.0).sum::<f64>() / n;
+    let sxx: f64 = points.iter().map(|p| (p.0 - mean).powi(2)).sum();
+    let w = |t: f64| 1.0 / n + (theta_mpog - mean) * (t - mean) / sxx;
+    let sigma_lift = points
+        .iter()
+        .map(|p| (w(p.0) * 0.01 * truth(p.0)).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let sigma_slope = points
+        .iter()
+        .map(|p| ((p.0 - mean) / sxx * 0.01 * truth(p.0)).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let (lift, slope) = (f("lift_mpog_n"), f("slope_n_per_deg"));
+    assert!(
+        (lift - truth(theta_mpog)).abs() < 3.0 * sigma_lift,
+        "lift {lift} vs {} (σ {sigma_lift})",
+        truth(theta_mpog)
+    );
+    assert!(
+        (slope - 9_000.0).abs() < 3.0 * sigma_slope,
+        "slope {slope} (σ {sigma_slope})"
+    );
+    // The least-squares line, from the file's points.
+    let lifts: Vec<f64> = points.iter().map(|p| p.1).collect();
+    let my = lifts.iter().sum::<f64>() / n;
+    let b = points
+        .iter()
+        .map(|p| (p.0 - mean) * (p.1 - my))
+        .sum::<f64>()
+        / sxx;
+    let a = my - b * mean;
+    let rel = |x: f64, y: f64| ((x - y) / y).abs() < 1e-9;
+    assert!(rel(slope, b) && rel(f("intercept_n"), a), "{v:#}");
+    assert!(rel(lift, a + b * theta_mpog));
+    assert!(rel(f("lift_mpog_kgf"), lift / G));
+    assert_eq!(f("wind_m_s"), text["wind_m_s"].as_float().unwrap());
+    // Six points: a standard error from the residuals (n − 2 = 4 degrees of freedom), and the truth within 3 of it.
+    let se = f("lift_mpog_std_error_n");
+    assert!(se > 0.0 && (lift - truth(1.0)).abs() < 3.0 * se, "se {se}");
+}
+
+/// Bad hover files through the command: exit 2 and one message naming the file, the key and the value.
+#[test]
+fn mpog_lift_command_rejects_bad_input_with_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("hover.toml");
+    let mpog = |text: &str| {
+        std::fs::write(&file, text).unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+            .arg("mpog-lift")
+            .arg(&file)
+            .output()
+            .unwrap();
+        assert!(o.stdout.is_empty(), "no JSON for bad input");
+        let e = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(o.status.code(), Some(2), "{e}");
+        assert_eq!(e.lines().count(), 1, "{e}");
+        assert!(e.contains("hover.toml"), "{e}");
+        e
+    };
+    let head = "wind_m_s = 10.0\ntheta_mpog_deg = 1.0\n";
+    let e = mpog(&format!(
+        "{head}[[hover]]\ncollective_deg = 5.0\nmass_kg = 6600.0\n[[hover]]\ncollective_deg = 6.0\nmass_kg = -7.5\n"
+    ));
+    assert!(e.contains("hover[1].mass_kg") && e.contains("-7.5"), "{e}");
+    let e = mpog(&format!(
+        "{head}[[hover]]\ncollective_deg = 5.0\nmass_kg = 6600.0\n[[hover]]\ncollective_deg = 5.0\nmass_kg = 6700.0\n"
+    ));
+    assert!(e.contains("two or more"), "{e}");
+    let e = mpog(&format!("{head}hovers = 3\n"));
+    assert!(e.contains("hovers"), "{e}");
+    // A missing file.
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("mpog-lift")
+        .arg(dir.path().join("absent.toml"))
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        o.status.code() == Some(2) && e.contains("absent.toml") && e.contains("cannot read"),
+        "{e}"
+    );
+}

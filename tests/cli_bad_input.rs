@@ -184,3 +184,49 @@ fn validate_of_a_folder_without_scenarios_exits_2() {
     );
     assert!(!dir.path().join("out/validation.json").exists());
 }
+
+/// An output that cannot be written (here the out folder would be below a regular file) is a failed write: exit
+/// 1, one message naming the path. A recording path below a regular file fails the same way, and the summary and
+/// time series are still written.
+#[test]
+fn an_output_that_cannot_be_written_exits_1_naming_the_path() {
+    let dir = tempfile::tempdir().unwrap();
+    let blocker = dir.path().join("a_file");
+    std::fs::write(&blocker, "not a folder").unwrap();
+    let scenario = repo("scenarios/reference/dynamic_roll_deck_frame.toml");
+    let out = blocker.join("o");
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("run")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains(&out.display().to_string()) && stderr.contains("cannot write"),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_to_string(&blocker).unwrap(), "not a folder");
+
+    let out = dir.path().join("ok");
+    let rrd = blocker.join("run.rrd");
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("run")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .arg("--rrd")
+        .arg(&rrd)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains(&rrd.display().to_string()) && stderr.contains("cannot write"),
+        "{stderr}"
+    );
+    assert!(out.join("summary.json").exists() && out.join("timeseries.csv").exists());
+}

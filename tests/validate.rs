@@ -69,3 +69,215 @@ fn a_missed_tolerance_exits_1_and_bad_input_exits_2() {
     let (code, v) = validate(dir.path(), out.path());
     assert_eq!(code, 2, "{v:#}");
 }
+
+/// A small scenario library in `root/scenarios/`: two quick shipped scenarios, one that misses its tolerances, and
+/// the helicopters folder they refer to (`../helicopters/…`, not scenarios). Returns the scenario names, sorted by
+/// file, with whether each must pass.
+fn small_library(root: &Path) -> Vec<(&'static str, bool)> {
+    let scenarios = root.join("scenarios");
+    std::fs::create_dir_all(scenarios.join("reference")).unwrap();
+    std::fs::create_dir_all(scenarios.join("helicopters")).unwrap();
+    for f in ["reference.urdf", "reference.toml"] {
+        std::fs::copy(
+            repo("scenarios/helicopters").join(f),
+            scenarios.join("helicopters").join(f),
+        )
+        .unwrap();
+    }
+    for f in ["dynamic_roll_deck_frame.toml", "gusts_rollover.toml"] {
+        std::fs::copy(
+            repo("scenarios/reference").join(f),
+            scenarios.join("reference").join(f),
+        )
+        .unwrap();
+    }
+    // The deck-frame unload is 0.15 ms from the rigid-body crossing (its comments): a 1 µs tolerance must fail.
+    let text = std::fs::read_to_string(repo("scenarios/reference/dynamic_roll_deck_frame.toml"))
+        .unwrap()
+        .replace("onset_time_s = 0.002", "onset_time_s = 0.000001");
+    std::fs::write(scenarios.join("reference/strict_deck_frame.toml"), text).unwrap();
+    vec![
+        ("dynamic_roll_deck_frame", true),
+        ("gusts_rollover", true),
+        ("strict_deck_frame", false),
+    ]
+}
+
+/// `helistab validate ARGS` in `cwd`: (exit code, stdout, stderr).
+fn validate_in(cwd: &Path, args: &[&str]) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("validate")
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+fn read_json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// What a validation concludes about each scenario, without the timings (wall_s, real_time_factor).
+fn verdicts(v: &serde_json::Value) -> Vec<serde_json::Value> {
+    v["scenarios"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            let mut s = s.clone();
+            let o = s.as_object_mut().unwrap();
+            assert!(o.remove("wall_s").is_some() && o.remove("real_time_factor").is_some());
+            s
+        })
+        .collect()
+}
+
+/// The rows of a validation's markdown table (after its header and separator): (scenario, pass column).
+fn table_rows(table: &str) -> Vec<(String, String)> {
+    let lines: Vec<&str> = table.lines().collect();
+    assert!(lines[0].starts_with("| scenario | pass |"), "{table}");
+    assert!(lines[1].starts_with("|---|---|"), "{table}");
+    lines[2..]
+        .iter()
+        .map(|l| {
+            let cells: Vec<&str> = l.split(" | ").collect();
+            (
+                cells[0].trim_start_matches("| ").to_string(),
+                cells[1].to_string(),
+            )
+        })
+        .collect()
+}
+
+/// Without arguments, validate runs `./scenarios` (skipping `helicopters/`) into `./out/validate`; each verdict is
+/// its scenario's summary.json (agreement met and run completed); stdout is the table of validation.md, one row
+/// per scenario with its verdict, then where the reports are.
+#[test]
+fn validate_defaults_to_scenarios_in_the_current_directory() {
+    let cwd = tempfile::tempdir().unwrap();
+    let expected = small_library(cwd.path());
+    let (code, stdout, stderr) = validate_in(cwd.path(), &[]);
+    // One scenario misses its tolerances: exit 1.
+    assert_eq!(code, 1, "{stderr}");
+    let out = cwd.path().join("out/validate");
+    let v = read_json(&out.join("validation.json"));
+    assert_eq!(v["pass"], false);
+    assert_eq!(v["bad_input"], false);
+    let scenarios = v["scenarios"].as_array().unwrap();
+    let got: Vec<(&str, bool)> = scenarios
+        .iter()
+        .map(|s| {
+            (
+                s["scenario"].as_str().unwrap(),
+                s["pass"].as_bool().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(got, expected);
+    for s in scenarios {
+        let name = s["scenario"].as_str().unwrap();
+        assert_eq!(
+            s["file"].as_str().unwrap(),
+            format!("scenarios/reference/{name}.toml")
+        );
+        let summary = read_json(&out.join(name).join("summary.json"));
+        assert_eq!(
+            s["pass"].as_bool().unwrap(),
+            summary["agreement"]["pass"] == true && summary["completed"] == true,
+            "{name}"
+        );
+        // Validation runs write no recordings.
+        assert!(!out.join(name).join("recording.rrd").exists());
+    }
+    let md = std::fs::read_to_string(out.join("validation.md")).unwrap();
+    assert_eq!(stdout, format!("{md}reports in out/validate\n"));
+    let rows = table_rows(&md);
+    let want: Vec<(String, String)> = expected
+        .iter()
+        .map(|(n, pass)| (n.to_string(), if *pass { "yes" } else { "**no**" }.into()))
+        .collect();
+    assert_eq!(rows, want, "{md}");
+}
+
+/// `--jobs 1` runs the same scenarios to the same verdicts as the default (one run per core).
+#[test]
+fn validate_with_one_job_gives_the_default_verdicts() {
+    let cwd = tempfile::tempdir().unwrap();
+    let expected = small_library(cwd.path());
+    let (code_default, _, stderr) = validate_in(cwd.path(), &["scenarios", "--out", "default"]);
+    assert_eq!(code_default, 1, "{stderr}");
+    let (code_one, _, stderr) =
+        validate_in(cwd.path(), &["scenarios", "--jobs", "1", "--out", "one"]);
+    assert_eq!(code_one, code_default, "{stderr}");
+    let one = read_json(&cwd.path().join("one/validation.json"));
+    let default = read_json(&cwd.path().join("default/validation.json"));
+    assert_eq!(one["pass"], default["pass"]);
+    assert_eq!(verdicts(&one), verdicts(&default));
+    assert_eq!(verdicts(&one).len(), expected.len());
+    assert_eq!(
+        table_rows(&std::fs::read_to_string(cwd.path().join("one/validation.md")).unwrap()),
+        table_rows(&std::fs::read_to_string(cwd.path().join("default/validation.md")).unwrap())
+    );
+}
+
+/// `--update-table FILE` puts the table between FILE's markers and keeps everything around them; a file without
+/// the markers is an error naming it, and is left as it was.
+#[test]
+fn update_table_rewrites_only_the_marked_block() {
+    let cwd = tempfile::tempdir().unwrap();
+    small_library(cwd.path());
+    let readme = cwd.path().join("README.md");
+    let before = "# Title\n\nSome text | with a pipe.\n\n<!-- validation:begin -->\n";
+    let after = "<!-- validation:end -->\n\nMore text after the table.\n";
+    std::fs::write(
+        &readme,
+        format!("{before}| old | table |\n|---|---|\n{after}"),
+    )
+    .unwrap();
+    let (code, stdout, stderr) = validate_in(
+        cwd.path(),
+        &["scenarios", "--out", "o", "--update-table", "README.md"],
+    );
+    assert_eq!(code, 1, "{stderr}");
+    let md = std::fs::read_to_string(cwd.path().join("o/validation.md")).unwrap();
+    assert!(stdout.starts_with(&md));
+    assert_eq!(
+        std::fs::read_to_string(&readme).unwrap(),
+        format!("{before}{md}{after}")
+    );
+    assert!(!std::fs::read_to_string(&readme)
+        .unwrap()
+        .contains("| old |"));
+    // Run again: the block is replaced, not added to.
+    let (code, _, stderr) = validate_in(
+        cwd.path(),
+        &["scenarios", "--out", "o", "--update-table", "README.md"],
+    );
+    assert_eq!(code, 1, "{stderr}");
+    let md = std::fs::read_to_string(cwd.path().join("o/validation.md")).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(&readme).unwrap(),
+        format!("{before}{md}{after}")
+    );
+    // No markers: an error that names the file (a failed write, exit 1), and the file is untouched.
+    let plain = cwd.path().join("plain.md");
+    std::fs::write(&plain, "no markers here\n").unwrap();
+    let (code, _, stderr) = validate_in(
+        cwd.path(),
+        &["scenarios", "--out", "o", "--update-table", "plain.md"],
+    );
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("plain.md") && stderr.contains("markers"),
+        "{stderr}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&plain).unwrap(),
+        "no markers here\n"
+    );
+}

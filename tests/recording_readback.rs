@@ -6,7 +6,7 @@
 use rerun::components::Text;
 use rerun::external::re_log_encoding::Decoder;
 use rerun::log::{Chunk, LogMsg};
-use rerun::{ComponentIdentifier, Points3D, Scalars, TextLog};
+use rerun::{Arrows3D, ComponentIdentifier, Points3D, Scalars, TextDocument, TextLog};
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
@@ -85,6 +85,38 @@ fn text_rows(
         for ((step, t), row) in steps.into_iter().zip(times).zip(texts) {
             out.push((step, t, row.iter().map(|t| t.as_str().to_owned()).collect()));
         }
+    }
+    out
+}
+
+/// The chunks of `entity` in the recording at `rrd`, in the order of the file.
+fn chunks_of(rrd: &Path, entity: &str) -> Vec<Chunk> {
+    let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
+    Decoder::<LogMsg>::decode_lazy(file)
+        .filter_map(|msg| match msg.expect("decodes") {
+            LogMsg::ArrowMsg(_, arrow) => Some(Chunk::from_arrow_msg(&arrow).expect("a chunk")),
+            _ => None,
+        })
+        .filter(|chunk| chunk.entity_path().to_string() == format!("/{entity}"))
+        .collect()
+}
+
+/// (step, 3-vectors) of every temporal row of the component `component` on `entity`, in the order of the file's
+/// rows.
+fn vec3_rows(
+    rrd: &Path,
+    entity: &str,
+    component: ComponentIdentifier,
+) -> Vec<(i64, Vec<[f32; 3]>)> {
+    let mut out = Vec::new();
+    for chunk in chunks_of(rrd, entity) {
+        if chunk.is_static() {
+            continue;
+        }
+        let steps = chunk.timelines()[&"step".into()].times_raw().to_vec();
+        let rows: Vec<&[[f32; 3]]> = chunk.iter_slices::<[f32; 3]>(component).collect();
+        assert_eq!(rows.len(), steps.len(), "{entity}");
+        out.extend(steps.into_iter().zip(rows.into_iter().map(<[_]>::to_vec)));
     }
     out
 }
@@ -259,4 +291,203 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
             "{row:?}"
         );
     }
+}
+
+/// Beyond the ROS plots: the static `scenario` document holds the scenario file's text; `plots/mms` one row per
+/// logged step with timeseries.csv's MMS; the wheel-reaction arrows (`world/reactions`) one row per 3D-scene step
+/// (every 16th step of this 960 Hz run: the scene is at 60 Hz), N, P and S, of lengths in proportion to the
+/// reactions of the CSV; the critical instantaneous centre (`world/deck/critical_centre`) one row per scene step
+/// with at most one point.
+#[test]
+fn the_recording_holds_the_scenario_text_the_mms_and_the_3d_scene() {
+    let scenario = "scenarios/reference/dynamic_roll.toml";
+    let out = helistab(&["run", scenario]);
+    let rrd = out.path().join("recording.rrd");
+    let file_text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(scenario)).unwrap();
+
+    // The scenario's text, once, static.
+    let text = TextDocument::descriptor_text().component;
+    let docs: Vec<String> = chunks_of(&rrd, "scenario")
+        .iter()
+        .inspect(|c| assert!(c.is_static(), "the scenario document is static"))
+        .flat_map(|c| {
+            c.iter_component::<Text>(text)
+                .flat_map(|row| {
+                    row.iter()
+                        .map(|t| t.as_str().to_owned())
+                        .collect::<Vec<_>>()
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert_eq!(docs.len(), 1, "{docs:?}");
+    assert!(docs[0].starts_with("# dynamic_roll\n"), "{}", docs[0]);
+    assert!(
+        docs[0].contains(&format!("```toml\n{file_text}\n```")),
+        "the document holds the file's text: {}",
+        docs[0]
+    );
+
+    let csv = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let num = |r: &[&str], name: &str| r[col(name)].parse::<f64>().unwrap();
+    let step_of = |r: &[&str]| r[col("step")].parse::<i64>().unwrap();
+
+    // MMS: every 4th step (960 Hz plotted at 240 Hz), the CSV's values.
+    let mms = scalar_series(&rrd, "plots/mms", "step", (0, 1));
+    let plotted: Vec<&Vec<&str>> = rows.iter().filter(|r| (step_of(r) - 1) % 4 == 0).collect();
+    assert_eq!(
+        mms.keys().copied().collect::<Vec<_>>(),
+        plotted.iter().map(|r| step_of(r)).collect::<Vec<_>>(),
+        "plots/mms: one row per logged step"
+    );
+    for r in &plotted {
+        assert_eq!(
+            mms[&step_of(r)],
+            num(r, "mms"),
+            "mms at step {}",
+            step_of(r)
+        );
+    }
+
+    // The 3D scene: steps 1, 17, 33, … (960 Hz / 60 Hz).
+    let every = (960.0 / helistab::recording::SCENE_HZ).round() as i64;
+    assert_eq!(every, 16);
+    let scene: Vec<&Vec<&str>> = rows
+        .iter()
+        .filter(|r| (step_of(r) - 1) % every == 0)
+        .collect();
+    let scene_steps: Vec<i64> = scene.iter().map(|r| step_of(r)).collect();
+    let arrows = vec3_rows(
+        &rrd,
+        "world/reactions",
+        Arrows3D::descriptor_vectors().component,
+    );
+    let origins = vec3_rows(
+        &rrd,
+        "world/reactions",
+        Arrows3D::descriptor_origins().component,
+    );
+    assert_eq!(
+        arrows.iter().map(|a| a.0).collect::<Vec<_>>(),
+        scene_steps,
+        "world/reactions: one row per scene step"
+    );
+    assert_eq!(origins.len(), arrows.len());
+    assert!(origins.iter().all(|(_, o)| o.len() == 3));
+    // Each arrow is the wheel's reaction (normal and friction) at a common scale: the largest fixes it.
+    let reaction = |r: &[&str], w: &str| {
+        let (n, fx, fy) = (
+            num(r, &format!("normal_{w}_n")),
+            num(r, &format!("friction_x_{w}_n")),
+            num(r, &format!("friction_y_{w}_n")),
+        );
+        (n * n + fx * fx + fy * fy).sqrt()
+    };
+    let pairs: Vec<(f64, f64)> = arrows
+        .iter()
+        .zip(&scene)
+        .flat_map(|((step, row), r)| {
+            assert_eq!(row.len(), 3, "N, P, S at step {step}");
+            row.iter()
+                .zip(["N", "P", "S"])
+                .map(|(a, w)| {
+                    let a = a.map(f64::from);
+                    (
+                        (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt(),
+                        reaction(r, w),
+                    )
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let &(a_max, f_max) = pairs.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    assert!(f_max > 0.0 && a_max > 0.0);
+    let scale = a_max / f_max;
+    // f32 components: 1e-6 of the largest arrow.
+    for (a, f) in &pairs {
+        assert!((a - scale * f).abs() <= 1e-6 * a_max, "{a} vs {} N", f);
+    }
+    // Some wheel unloads in this run: the arrows follow the reactions down, not a constant.
+    assert!(pairs.iter().any(|(_, f)| *f < 0.1 * f_max));
+
+    // This slide is a translation or a pivot about a wheel (its exact ROS is the paper's pivot/translation
+    // ROS at every step); undefined after a wheel unloads.
+    let centres = check_centres(&rrd, &header, &rows, every);
+    assert!(centres.iter().any(|(_, p)| p.is_empty()));
+    // yaw_moment slides by rotating about a point that is not a wheel: its centre is in the scene.
+    let out = helistab(&["run", "scenarios/reference/yaw_moment.toml"]);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).unwrap())
+            .unwrap();
+    let every =
+        (1.0 / summary["dt_s"].as_f64().unwrap() / helistab::recording::SCENE_HZ).round() as i64;
+    let csv = std::fs::read_to_string(out.path().join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let centres = check_centres(&out.path().join("recording.rrd"), &header, &rows, every);
+    assert!(
+        centres.iter().filter(|(_, p)| p.len() == 1).count() > centres.len() / 4,
+        "a centre for much of the run"
+    );
+}
+
+/// `world/deck/critical_centre` has one row per scene step (every `every`-th step, from step 1), each with at most
+/// one point: none where the exact sliding ROS is undefined (timeseries.csv's empty cell), one where the exact ROS is
+/// below the paper's pivot/translation ROS (the critical motion is then a rotation about a point that is not a
+/// wheel: a centre, not a translation). Returns the rows.
+fn check_centres(
+    rrd: &Path,
+    header: &[&str],
+    rows: &[Vec<&str>],
+    every: i64,
+) -> Vec<(i64, Vec<[f32; 3]>)> {
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (i_step, i_exact, i_pivot) = (
+        col("step"),
+        col("ros_slide_exact_rigid_body"),
+        col("ros_slide_pivot_rigid_body"),
+    );
+    let scene: Vec<&Vec<&str>> = rows
+        .iter()
+        .filter(|r| (r[i_step].parse::<i64>().unwrap() - 1) % every == 0)
+        .collect();
+    let centres = vec3_rows(
+        rrd,
+        "world/deck/critical_centre",
+        Points3D::descriptor_positions().component,
+    );
+    assert_eq!(
+        centres.iter().map(|c| c.0).collect::<Vec<_>>(),
+        scene
+            .iter()
+            .map(|r| r[i_step].parse::<i64>().unwrap())
+            .collect::<Vec<_>>(),
+        "world/deck/critical_centre: one row per scene step"
+    );
+    let mut interior = 0;
+    for ((step, points), r) in centres.iter().zip(&scene) {
+        assert!(points.len() <= 1, "step {step}: {points:?}");
+        match (r[i_exact], r[i_pivot]) {
+            ("", _) => assert!(points.is_empty(), "step {step}: no exact slide, {points:?}"),
+            (exact, pivot) => {
+                let (exact, pivot) = (exact.parse::<f64>().unwrap(), pivot.parse::<f64>().unwrap());
+                assert!(exact <= pivot + 1e-12, "step {step}: {exact} > {pivot}");
+                if exact < pivot - 1e-9 {
+                    interior += 1;
+                    assert_eq!(points.len(), 1, "step {step}: a centre");
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{interior} of {} scene steps slide about an interior centre",
+        centres.len()
+    );
+    centres
 }

@@ -324,3 +324,215 @@ fn a_run_that_stops_early_hands_out_every_step_once_in_order() {
         "{lengths:?}"
     );
 }
+
+/// A run of a shipped scenario in process, kept whole: its scenario, helicopter, samples and summary (no files).
+struct Kept {
+    scenario: helistab::scenario::Scenario,
+    model: helistab_models::HelicopterModel,
+    run: helistab::runner::Run,
+    summary: Summary,
+}
+
+fn run_kept(path: &str) -> Kept {
+    let scenario = helistab::scenario::load(&repo(&format!("scenarios/{path}.toml"))).unwrap();
+    let model = helistab::run_command::helicopter_of(&scenario).unwrap();
+    let run = helistab::runner::run(&scenario, &model);
+    assert!(run.failure.is_none(), "{:?}", run.failure);
+    let analytic = helistab::quasi_static::QuasiStatic::new(&model, &scenario);
+    let cmp = helistab::comparison::compare(
+        &run,
+        &analytic,
+        scenario.deck_motion.as_ref(),
+        &scenario.agreement,
+    );
+    let summary = helistab::summary::build(&scenario, &model, &run, &cmp);
+    Kept {
+        scenario,
+        model,
+        run,
+        summary,
+    }
+}
+
+/// The rigid-body ROS of `mode` at every sample: (t, ROS), at the time the analytic model is evaluated for the
+/// step (its midpoint, as timeseries.csv's `t_mid_s`).
+fn rigid_body_ros(run: &helistab::runner::Run, mode: helistab::modes::Mode) -> Vec<(f64, f64)> {
+    run.samples
+        .iter()
+        .filter_map(|s| {
+            s.analytic.ros[helistab_analytic::Fidelity::RigidBody as usize]
+                .get(mode)
+                .map(|r| (s.sim.t_mid, r))
+        })
+        .collect()
+}
+
+fn capsizes(s: &Summary) -> bool {
+    s.sim.onsets.iter().any(|o| o.kind == "capsize")
+}
+
+/// gusts.toml's comments: one gust takes the rigid-body N–P ROS below zero from t ≈ 20.65 s for ≈ 0.18 s, down to
+/// −0.002; the sim's starboard wheel unloads within 12 ms; and it does not roll over (no capsize, the run goes to
+/// its end). Tolerances: the claims' last digit (±0.005 s, ±0.0005), and one 1/240 s step for a duration read off
+/// the samples.
+#[test]
+fn gusts_dip_below_zero_without_a_roll_over() {
+    let k = run_kept("reference/gusts");
+    let s = &k.summary;
+    assert!(
+        !capsizes(s) && s.capsized_at_s.is_none(),
+        "{:?}",
+        s.sim.onsets
+    );
+    let planned = (k.scenario.duration_s / k.scenario.solver.dt).round() as u64;
+    assert!(
+        s.completed && s.steps == planned,
+        "{} of {planned}",
+        s.steps
+    );
+    let z = crossing(&s.analytic.zero_crossings, "tip_NP", "rigid_body");
+    assert!((z.t - 20.65).abs() <= 0.005, "crosses at {} s", z.t);
+    let sim = crossing(&s.sim.zero_crossings, "tip_NP", "sim");
+    assert!((sim.t - z.t).abs() <= 0.012, "sim {} vs {}", sim.t, z.t);
+    // The dip: the samples from the crossing on while the ROS stays below zero.
+    let dip: Vec<(f64, f64)> = rigid_body_ros(
+        &k.run,
+        helistab::modes::Mode::Tip(helistab_analytic::TipAxis::NP),
+    )
+    .into_iter()
+    .skip_while(|(t, _)| *t < z.t)
+    .take_while(|(_, r)| *r < 0.0)
+    .collect();
+    let duration = dip.last().unwrap().0 - z.t;
+    let lowest = dip.iter().map(|d| d.1).fold(f64::INFINITY, f64::min);
+    assert!(
+        (duration - 0.18).abs() <= 0.005 + k.scenario.solver.dt,
+        "below zero for {duration} s"
+    );
+    assert!((lowest + 0.002).abs() <= 0.0005, "down to {lowest}");
+}
+
+/// gusts_rollover.toml's comments: the same gusts 2 m/s stronger; the rigid-body N–P ROS crosses zero at
+/// t ≈ 18.98 s, the sim's starboard wheel unloads at the same step, lifts off at ≈ 19.1 s, slides as it rolls, and
+/// capsizes at ≈ 20.8 s; the run ends 0.5 s later. Tolerances: the claims' last digit, and one step.
+#[test]
+fn gusts_rollover_capsizes() {
+    let s = run("gusts_rollover");
+    let dt = s.dt_s;
+    let capsize: Vec<_> = s
+        .sim
+        .onsets
+        .iter()
+        .filter(|o| o.kind == "capsize")
+        .collect();
+    assert_eq!(capsize.len(), 1, "{:?}", s.sim.onsets);
+    let t_capsize = capsize[0].t;
+    assert_eq!(s.capsized_at_s, Some(t_capsize));
+    assert!((t_capsize - 20.8).abs() <= 0.05, "capsize at {t_capsize} s");
+    // The last step is the first at or after capsize + 0.5 s, within a step (and rounding) of it.
+    let end = s.steps as f64 * dt;
+    assert!(
+        (0.0..=dt * (1.0 + 1e-6)).contains(&(end - (t_capsize + 0.5))),
+        "ends at {end} s, capsized at {t_capsize} s"
+    );
+    let z = crossing(&s.analytic.zero_crossings, "tip_NP", "rigid_body");
+    assert!((z.t - 18.98).abs() <= 0.005, "crosses at {} s", z.t);
+    let sim = crossing(&s.sim.zero_crossings, "tip_NP", "sim");
+    assert!((sim.t - z.t).abs() < dt, "sim {} vs {}", sim.t, z.t);
+    let first = |kind: &str| {
+        s.sim
+            .onsets
+            .iter()
+            .filter(|o| o.kind == kind)
+            .map(|o| o.t)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let liftoff = first("liftoff");
+    assert!((liftoff - 19.1).abs() <= 0.05, "lift-off at {liftoff} s");
+    let slip = first("slip");
+    assert!(liftoff < slip && slip < t_capsize, "slips at {slip} s");
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}
+
+/// west_navion_like.toml's comments: neither the analytic model nor the simulation tips or slides within its
+/// 13 minutes; the rigid-body N–S ROS falls to a minimum of ≈ 0.71 (±0.005, the claim's digit), and sim and
+/// analytic agree within 2e-4 about N–S. Every rigid-body ROS stays positive.
+#[test]
+fn west_navion_like_never_tips() {
+    let k = run_kept("as332l2/west_navion_like");
+    let s = &k.summary;
+    assert!(s.completed && !capsizes(s) && s.capsized_at_s.is_none());
+    assert!(
+        s.analytic.zero_crossings.is_empty(),
+        "no zero crossing, tipping or sliding: {:?}",
+        s.analytic.zero_crossings
+    );
+    assert!(
+        s.sim.zero_crossings.is_empty(),
+        "{:?}",
+        s.sim.zero_crossings
+    );
+    assert!(
+        !s.sim
+            .onsets
+            .iter()
+            .any(|o| ["unload", "liftoff", "slip", "capsize"].contains(&o.kind)),
+        "{:?}",
+        s.sim.onsets
+    );
+    for mode in helistab::modes::Mode::ALL {
+        let ros = rigid_body_ros(&k.run, mode);
+        assert_eq!(ros.len() as u64, s.steps, "{mode:?} defined throughout");
+        let min = ros.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
+        assert!(min > 0.0, "{mode:?}: min {min}");
+        if mode == helistab::modes::Mode::Tip(helistab_analytic::TipAxis::NS) {
+            assert!((min - 0.71).abs() <= 0.005, "N–S minimum {min}");
+        }
+    }
+    let ns = s
+        .agreement
+        .modes
+        .iter()
+        .find(|m| m.mode == "tip_NS")
+        .unwrap();
+    assert!(ns.ros_max_abs_diff < 2e-4, "{ns:?}");
+}
+
+/// heave_sway.toml's comments: the rigid-body N–S ROS crosses zero at t ≈ 19.655 s, deck rolled 15.56°, MMS 0.593,
+/// a_z 7.89 m/s², the sim unloading the port wheel within 0.4 ms; the point-mass ROS, a function of MMS and θ_h
+/// alone, crosses 124 ms later at MMS ≈ 0.61. The last is exact by hand: the deck only rolls, heaves and sways, so
+/// the in-plane force is lateral, and the point mass tips about N–S where MMS = (LY·CGX − FR·CGY)/(FR·CGZ) =
+/// 1.22·4/(5·1.6) = 0.61 (the tangent of tilt_ramp_tip's static limit, 31.383°). Tolerances: the claims' last
+/// digit; 1e-6 for the hand MMS (the crossing is refined to 1e-9 s).
+#[test]
+fn heave_sway_point_mass_tips_124_ms_after_the_rigid_body() {
+    let k = run_kept("reference/heave_sway");
+    let s = &k.summary;
+    let rb = crossing(&s.analytic.zero_crossings, "tip_NS", "rigid_body");
+    let pm = crossing(&s.analytic.zero_crossings, "tip_NS", "point_mass");
+    let later = pm.t - rb.t;
+    assert!((later - 0.124).abs() <= 0.0005, "{later} s later");
+    let analytic = helistab::quasi_static::QuasiStatic::new(&k.model, &k.scenario);
+    let at_pm = analytic.at(pm.t).severity;
+    assert!(
+        pm.deck_pitch_deg == 0.0 && at_pm.a_x.abs() < 1e-9,
+        "{at_pm:?}"
+    );
+    let hand = 1.22 * 4.0 / (5.0 * 1.6);
+    assert!((at_pm.mms - hand).abs() < 1e-6, "{} vs {hand}", at_pm.mms);
+    assert!((31.383f64.to_radians().tan() - hand).abs() < 1e-4);
+    let at_rb = analytic.at(rb.t).severity;
+    assert!((rb.t - 19.655).abs() <= 0.0005, "{}", rb.t);
+    assert!(
+        (rb.deck_roll_deg - 15.56).abs() <= 0.005,
+        "{}",
+        rb.deck_roll_deg
+    );
+    assert!((at_rb.mms - 0.593).abs() <= 0.0005, "{}", at_rb.mms);
+    assert!((at_rb.a_z - 7.89).abs() <= 0.005, "{}", at_rb.a_z);
+    // The rigid body tips at a lower MMS than any point mass would (its inertia moment adds to the tipping one).
+    assert!(at_rb.mms < hand);
+    let sim = crossing(&s.sim.zero_crossings, "tip_NS", "sim");
+    assert!((sim.t - rb.t).abs() <= 0.0004, "sim {} vs {}", sim.t, rb.t);
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}

@@ -212,10 +212,13 @@ pub fn update_marked_table(file: &Path, table: &str) -> Result<(), HarnessError>
         file: file.to_path_buf(),
         source,
     })?;
-    let (Some(a), Some(b)) = (text.find(BEGIN), text.find(END)) else {
+    // The end marker is the first one after the begin marker: one in the wrong order is no block.
+    let a = text.find(BEGIN);
+    let b = a.and_then(|a| text[a..].find(END).map(|i| a + i));
+    let (Some(a), Some(b)) = (a, b) else {
         return Err(HarnessError::Write {
             file: file.to_path_buf(),
-            message: format!("no {BEGIN} … {END} markers"),
+            message: format!("no {BEGIN} … {END} markers, in that order"),
         });
     };
     let updated = format!("{}{BEGIN}\n{table}{}", &text[..a], &text[b..]);

@@ -264,20 +264,23 @@ fn update_table_rewrites_only_the_marked_block() {
         std::fs::read_to_string(&readme).unwrap(),
         format!("{before}{md}{after}")
     );
-    // No markers: an error that names the file (a failed write, exit 1), and the file is untouched.
-    let plain = cwd.path().join("plain.md");
-    std::fs::write(&plain, "no markers here\n").unwrap();
-    let (code, _, stderr) = validate_in(
-        cwd.path(),
-        &["scenarios", "--out", "o", "--update-table", "plain.md"],
-    );
-    assert_eq!(code, 1, "{stderr}");
-    assert!(
-        stderr.contains("plain.md") && stderr.contains("markers"),
-        "{stderr}"
-    );
-    assert_eq!(
-        std::fs::read_to_string(&plain).unwrap(),
-        "no markers here\n"
-    );
+    // No markers, or the markers in the wrong order: an error that names the file (a failed write, exit 1), and
+    // the file is untouched.
+    for text in [
+        "no markers here\n",
+        "A\n<!-- validation:end -->\nB\n<!-- validation:begin -->\nC\n",
+    ] {
+        let plain = cwd.path().join("plain.md");
+        std::fs::write(&plain, text).unwrap();
+        let (code, _, stderr) = validate_in(
+            cwd.path(),
+            &["scenarios", "--out", "o", "--update-table", "plain.md"],
+        );
+        assert_eq!(code, 1, "{stderr}");
+        assert!(
+            stderr.contains("plain.md") && stderr.contains("markers"),
+            "{stderr}"
+        );
+        assert_eq!(std::fs::read_to_string(&plain).unwrap(), text);
+    }
 }

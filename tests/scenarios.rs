@@ -207,6 +207,51 @@ fn dynamic_roll_unload_matches_the_rigid_body_model_within_2ms() {
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }
 
+/// `[agreement.point_mass]` on the dynamic roll: that comparison is made against the point-mass model (its
+/// hand-derived crossing, k = 0 above), its N–S unload date is the rigid body's sim unload, and the disagreement —
+/// the paper's model late by the hand-derived t_pm − t_rb — is recorded as the expected finding; P–S and the slides
+/// agree as with the rigid body.
+#[test]
+fn dynamic_roll_compares_the_point_mass_model_and_finds_it_late() {
+    let (t_rb, t_pm) = dynamic_roll_crossings();
+    let s = run("dynamic_roll");
+    let modes = &s.agreement.modes;
+    assert_eq!(modes.len(), 10, "five modes per compared model");
+    assert!(modes[..5].iter().all(|m| m.model == "rigid_body"));
+    let pm = |mode: &str| {
+        modes
+            .iter()
+            .find(|m| m.model == "point_mass" && m.mode == mode)
+            .unwrap_or_else(|| panic!("point_mass {mode}"))
+    };
+    let ns = pm("tip_NS");
+    assert!(
+        (ns.analytic_onset_t.unwrap() - t_pm).abs() < 1e-6,
+        "{ns:?} against the hand-derived {t_pm}"
+    );
+    // The sim's unload is the one compared with the rigid body (within the sim issue's 2 ms of t_rb), so the
+    // point mass is late by t_pm − t_rb within those 2 ms.
+    let dt = ns.onset_dt_s.unwrap();
+    assert!(
+        (dt + (t_pm - t_rb)).abs() < 0.002,
+        "{dt} against {}",
+        t_rb - t_pm
+    );
+    assert!(t_pm - t_rb > 0.04, "the hand derivation: {t_rb} vs {t_pm}");
+    assert!(
+        ns.expected_disagreement && ns.pass && ns.reason.is_some(),
+        "{ns:?}"
+    );
+    for mode in ["tip_PS", "slide_pivot", "slide_exact"] {
+        let m = pm(mode);
+        assert!(
+            m.pass && !m.expected_disagreement && m.ros_max_abs_diff < 1e-3,
+            "{m:?}"
+        );
+    }
+    assert!(s.agreement.pass, "{:?}", s.agreement);
+}
+
 #[test]
 fn pitch_ramp_lifts_the_nose_about_ps() {
     let s = run("pitch_ramp");

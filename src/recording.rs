@@ -197,7 +197,7 @@ fn transport(store_id: &StoreId, chunk: &Chunk) -> Result<proto::ArrowMsg, RecEr
 /// the same input carry the same content.
 pub(crate) fn open(path: &Path, recording_id: &str) -> Result<Recording, HarnessError> {
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| write_error(path, &e))?;
+        crate::summary::create_folder(dir).map_err(|e| write_error(path, &e))?;
     }
     // The store's identity, announced first as a stream announces it.
     let store_id = StoreId::recording("helistab", recording_id);

@@ -179,6 +179,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HarnessError> {
     write_atomic_with(path, |w| w.write_all(bytes))
 }
 
+/// `create_dir_all`, with a plain message when a part of the path is a file (the OS says "File exists").
+pub fn create_folder(dir: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| match dir.ancestors().find(|a| a.is_file()) {
+        Some(file) => std::io::Error::other(format!("{} is a file, not a folder", file.display())),
+        None => e,
+    })
+}
+
 /// Capacity of the buffer a streamed output is written through, bytes: below glibc's mmap threshold (128 KiB), so
 /// the buffer comes from the heap and is kept when freed. A buffer the size of the whole output (a 283-step run's
 /// CSV is 167 kB; sea_state's 85 MB) was mapped, grown by `mremap` and unmapped: with the recording thread on the
@@ -195,7 +203,7 @@ pub fn write_atomic_with(
         message: e.to_string(),
     };
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(werr)?;
+        create_folder(dir).map_err(werr)?;
     }
     let tmp = path.with_extension("tmp");
     let streamed = (|| {

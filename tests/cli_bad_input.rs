@@ -149,7 +149,8 @@ fn a_run_that_fails_part_way_flushes_its_outputs() {
     // Nothing is asserted of a run that did not reach its end: no mode passes.
     assert_eq!(summary["agreement"]["pass"], false);
     let modes = summary["agreement"]["modes"].as_array().unwrap();
-    assert_eq!(modes.len(), 5);
+    // tilt_ramp_tip compares the rigid-body and the point-mass model: five modes each.
+    assert_eq!(modes.len(), 10);
     for m in modes {
         assert_eq!(m["pass"], false, "{m}");
         assert!(
@@ -226,6 +227,11 @@ fn an_output_that_cannot_be_written_exits_1_naming_the_path() {
     assert_eq!(o.status.code(), Some(1), "{stderr}");
     assert!(
         stderr.contains(&rrd.display().to_string()) && stderr.contains("cannot write"),
+        "{stderr}"
+    );
+    // The message says what is wrong with the path, not the OS's "File exists".
+    assert!(
+        stderr.contains(&format!("{} is a file, not a folder", blocker.display())),
         "{stderr}"
     );
     assert!(out.join("summary.json").exists() && out.join("timeseries.csv").exists());

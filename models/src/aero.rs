@@ -184,11 +184,7 @@ pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelEr
         message: crate::toml_lines::describe(&text, &e),
     })?;
     let bad = |key: &str, msg: String| {
-        let element = match crate::toml_lines::key_line(&text, key) {
-            Some(line) => format!("line {line}: key `{key}`"),
-            None => format!("key `{key}`"),
-        };
-        ModelError::invalid(path, element, msg)
+        ModelError::invalid(path, crate::toml_lines::located(&text, key), msg)
     };
     let non_negative = |key: &str, v: f64| {
         if v.is_finite() && v >= 0.0 {
@@ -253,7 +249,11 @@ pub fn load_aero(path: &Path, model: &mut HelicopterModel) -> Result<(), ModelEr
         k_y: raw.rotor.control_y_n,
         k_pedal: raw.rotor.control_pedal_n,
     };
-    model.oleos = raw.oleo.as_ref().map(|o| o.build(path)).transpose()?;
+    model.oleos = raw
+        .oleo
+        .as_ref()
+        .map(|o| o.build(path, &text))
+        .transpose()?;
     model.aero = Some(AeroModel {
         drag,
         lift,

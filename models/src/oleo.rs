@@ -44,7 +44,7 @@ pub(crate) struct OleosFile {
 
 impl OleosFile {
     /// The three struts N, P, S, validated.
-    pub(crate) fn build(&self, path: &Path) -> Result<[Oleo; 3], ModelError> {
+    pub(crate) fn build(&self, path: &Path, text: &str) -> Result<[Oleo; 3], ModelError> {
         let one = |key: &str, o: &OleoFile| -> Result<Oleo, ModelError> {
             let check = |field: &str, v: f64, zero_ok: bool| {
                 if v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0)) {
@@ -52,7 +52,7 @@ impl OleosFile {
                 } else {
                     Err(ModelError::invalid(
                         path,
-                        format!("oleo.{key}.{field}"),
+                        crate::toml_lines::located(text, &format!("oleo.{key}.{field}")),
                         format!("must be {} (got {v})", if zero_ok { "≥ 0" } else { "> 0" }),
                     ))
                 }

@@ -83,6 +83,15 @@ pub fn key_line(text: &str, dotted: &str) -> Option<usize> {
         .map(|e| line_column(text, e.key.start).0)
 }
 
+/// `line L: key `K`` where `key` is written in `text`, `key `K`` where it is not (left to its default): how a
+/// value check names the key it rejects.
+pub fn located(text: &str, key: &str) -> String {
+    match key_line(text, key) {
+        Some(line) => format!("line {line}: key `{key}`"),
+        None => format!("key `{key}`"),
+    }
+}
+
 /// `line L, column C: key `K`: message` for a toml parse or deserialisation error, one line; the key is the
 /// dotted path of the offending key. A missing field names the table that lacks it (and the line of the table's
 /// first key or header), a syntax error its line and column.

@@ -72,8 +72,8 @@ pub struct ModeJson {
     pub model: &'static str,
     /// max |ROS_sim − ROS_analytic(model)| before the first onset.
     pub ros_max_abs_diff: f64,
-    /// The compared analytic zero crossing (rigid body) and simulated unload, s; null when that side did not
-    /// fail first in this mode.
+    /// The compared zero crossing of `model` and the simulated onset, s; null when that side did not fail first in
+    /// this mode.
     pub analytic_onset_t: Option<f64>,
     pub sim_onset_t: Option<f64>,
     /// Sim onset time − analytic zero-crossing time, s.

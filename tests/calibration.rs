@@ -121,7 +121,7 @@ fn a_level_only_weighing_says_cgz_is_unobservable() {
         e.contains("w.toml") && e.contains("roll_deg") && e.contains("unobservable"),
         "{e}"
     );
-    // A negative jack load names the jack and the value.
+    // A negative jack load names its line, the jack and the value.
     std::fs::write(
         &file,
         weighing_toml(&POINTS, [level[0], -5.0, level[2]], level, 1.5, 0.05),
@@ -134,14 +134,18 @@ fn a_level_only_weighing_says_cgz_is_unobservable() {
         .unwrap();
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(
-        o.status.code() == Some(2) && e.contains("jack[1] (port).level_n") && e.contains("-5"),
+        // The file's lines: roll_deg, roll_uncertainty_deg, then five per jack; jack[1]'s level_n is line 11.
+        o.status.code() == Some(2)
+            && e.contains("line 11: key `jack[1].level_n`")
+            && e.contains("jack \"port\"")
+            && e.contains("-5"),
         "{e}"
     );
 }
 
 #[test]
 fn mpog_lift_extrapolates_the_hover_line_to_minimum_pitch() {
-    // Lift = 20 kN + 9 kN/° · θ (truth); hovers at 5–9° with ±1 % weight noise; θ_MPOG = 1°.
+    // Lift = 20 kN + 9 kN/° · θ (truth); hovers at 5–9° with about 1 % weight noise; θ_MPOG = 1°.
     let truth = |theta: f64| 20_000.0 + 9_000.0 * theta;
     let noise = [0.004, -0.007, 0.01, -0.002, 0.006, -0.009];
     let mut s = String::from("wind_m_s = 10.0\ntheta_mpog_deg = 1.0\n");
@@ -182,8 +186,8 @@ fn mpog_lift_extrapolates_the_hover_line_to_minimum_pitch() {
 }
 
 /// `helistab mpog-lift` on the shipped synthetic hovers (scenarios/trials/s76_hover.toml). Its comments state the
-/// truth, L = 20 kN + 9 kN/° · θ, and "±1 %" noise on the masses. One of its points is 1.13 % off the truth, so the
-/// ±1 % is read as a standard deviation σ = 1 % of each hover's lift: the fit is linear in the lifts, L̂(θ_MPOG) =
+/// truth, L = 20 kN + 9 kN/° · θ, and noise of about 1 % on the masses (−0.9 to +1.1 %), read here as a standard
+/// deviation σ = 1 % of each hover's lift: the fit is linear in the lifts, L̂(θ_MPOG) =
 /// Σ wᵢ·Lᵢ with wᵢ = 1/n + (θ_MPOG − θ̄)(θᵢ − θ̄)/Sθθ (slope: vᵢ = (θᵢ − θ̄)/Sθθ), so its error has the standard
 /// deviation √Σ(wᵢ·σ·Lᵢ)²; the command's lift and slope must be within 3 of those of the truth. And the command's
 /// numbers are the least-squares line through the file's points, computed here.

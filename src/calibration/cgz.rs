@@ -119,16 +119,23 @@ pub fn from_file(file: &Path) -> Result<CgResult, HarnessError> {
     }
     let mut jacks = [([0.0; 3], 0.0, 0.0); 3];
     for (i, j) in raw.jack.iter().enumerate() {
-        let key = |f: &str| format!("jack[{i}] ({}).{f}", j.name);
+        // The key is the document's path (so that the error can name its line); the message names the jack.
+        let key = |f: &str| format!("jack[{i}].{f}");
         if !j.position_body_m.iter().all(|v| v.is_finite()) {
             return Err(bad(
                 &key("position_body_m"),
-                format!("must be finite (got {:?})", j.position_body_m),
+                format!(
+                    "jack {:?}: must be finite (got {:?})",
+                    j.name, j.position_body_m
+                ),
             ));
         }
         for (f, v) in [("level_n", j.level_n), ("rolled_n", j.rolled_n)] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(bad(&key(f), format!("a jack load must be > 0 N (got {v})")));
+                return Err(bad(
+                    &key(f),
+                    format!("jack {:?}: a jack load must be > 0 N (got {v})", j.name),
+                ));
             }
         }
         jacks[i] = (j.position_body_m, j.level_n, j.rolled_n);

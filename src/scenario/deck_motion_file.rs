@@ -58,67 +58,98 @@ fn default_seed() -> u64 {
 }
 
 #[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum DeckMotionFile {
     /// Still for `hold_s`, then tilting at `rate_deg_s` until `max_deg`, about an axis through `pivot_deck_m`.
-    TiltRamp {
-        axis: TiltAxisFile,
-        hold_s: f64,
-        rate_deg_s: f64,
-        max_deg: f64,
-        /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
-        pivot_deck_m: Option<[f64; 3]>,
-    },
+    TiltRamp(TiltRampFile),
     /// A fixed helideck. A struct variant with no fields, not a unit variant: serde ignores extra keys beside
     /// the tag of a unit variant, so `kind = "still"` with a stray key would be accepted silently.
-    Still {},
+    Still(StillFile),
     /// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
-    Harmonic {
-        axis: TiltAxisFile,
-        amplitude_deg: f64,
-        period_s: f64,
-        pivot_deck_m: Option<[f64; 3]>,
-    },
+    Harmonic(HarmonicMotionFile),
     /// Six-DOF vessel motion: sums of harmonics per DOF about the motion centre `centre_deck_m`.
-    Vessel {
-        /// The vessel's centre of motion, deck frame (x aft, y starboard, z up), m.
-        centre_deck_m: [f64; 3],
-        #[serde(default)]
-        surge: Vec<HarmonicFile>,
-        #[serde(default)]
-        sway: Vec<HarmonicFile>,
-        #[serde(default)]
-        heave: Vec<HarmonicFile>,
-        #[serde(default)]
-        roll: Vec<HarmonicFile>,
-        #[serde(default)]
-        pitch: Vec<HarmonicFile>,
-        #[serde(default)]
-        yaw: Vec<HarmonicFile>,
-        yaw_drift: Option<DriftFile>,
-    },
+    Vessel(VesselFile),
     /// A recorded MRU time series (CSV), the MRU at `mru_deck_m`.
-    MruCsv {
-        file: PathBuf,
-        /// The MRU's position, deck frame, m (its translations are those of this point).
-        mru_deck_m: [f64; 3],
-        yaw_drift: Option<DriftFile>,
-    },
+    MruCsv(MruCsvFile),
     /// A JONSWAP sea state through a vessel response table (CSV), seeded.
-    SeaState {
-        hs_m: f64,
-        tp_s: f64,
-        #[serde(default = "default_gamma")]
-        gamma: f64,
-        response_table: PathBuf,
-        /// The response table's reference point (the vessel's centre of motion), deck frame, m.
-        centre_deck_m: [f64; 3],
-        #[serde(default = "default_components")]
-        components: usize,
-        #[serde(default = "default_seed")]
-        seed: u64,
-        yaw_drift: Option<DriftFile>,
-    },
+    SeaState(SeaStateFile),
+}
+
+/// Still for `hold_s`, then tilting at `rate_deg_s` until `max_deg`, about an axis through `pivot_deck_m`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TiltRampFile {
+    pub axis: TiltAxisFile,
+    pub hold_s: f64,
+    pub rate_deg_s: f64,
+    pub max_deg: f64,
+    /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
+    pub pivot_deck_m: Option<[f64; 3]>,
+}
+
+/// A fixed helideck. A struct variant with no fields, not a unit variant: serde ignores extra keys beside
+/// the tag of a unit variant, so `kind = "still"` with a stray key would be accepted silently.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StillFile {}
+
+/// `amplitude_deg`·sin(2π t / `period_s`) about an axis through `pivot_deck_m`, moving at t = 0.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HarmonicMotionFile {
+    pub axis: TiltAxisFile,
+    pub amplitude_deg: f64,
+    pub period_s: f64,
+    pub pivot_deck_m: Option<[f64; 3]>,
+}
+
+/// Six-DOF vessel motion: sums of harmonics per DOF about the motion centre `centre_deck_m`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VesselFile {
+    /// The vessel's centre of motion, deck frame (x aft, y starboard, z up), m.
+    pub centre_deck_m: [f64; 3],
+    #[serde(default)]
+    pub surge: Vec<HarmonicFile>,
+    #[serde(default)]
+    pub sway: Vec<HarmonicFile>,
+    #[serde(default)]
+    pub heave: Vec<HarmonicFile>,
+    #[serde(default)]
+    pub roll: Vec<HarmonicFile>,
+    #[serde(default)]
+    pub pitch: Vec<HarmonicFile>,
+    #[serde(default)]
+    pub yaw: Vec<HarmonicFile>,
+    pub yaw_drift: Option<DriftFile>,
+}
+
+/// A recorded MRU time series (CSV), the MRU at `mru_deck_m`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MruCsvFile {
+    pub file: PathBuf,
+    /// The MRU's position, deck frame, m (its translations are those of this point).
+    pub mru_deck_m: [f64; 3],
+    pub yaw_drift: Option<DriftFile>,
+}
+
+/// A JONSWAP sea state through a vessel response table (CSV), seeded.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeaStateFile {
+    pub hs_m: f64,
+    pub tp_s: f64,
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    pub response_table: PathBuf,
+    /// The response table's reference point (the vessel's centre of motion), deck frame, m.
+    pub centre_deck_m: [f64; 3],
+    #[serde(default = "default_components")]
+    pub components: usize,
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    pub yaw_drift: Option<DriftFile>,
 }
 
 /// Roll > 0 starboard down: +rotation about the forward axis (−x of the x-aft deck frame); pitch > 0 bow up:
@@ -184,6 +215,23 @@ fn with_drift(
 }
 
 impl DeckMotionFile {
+    /// Reads a `[deck_motion]` table without its `kind` as the struct of that kind (see `super::kind_tables`);
+    /// `None` for an unknown kind. The names are the variants' (`rename_all = "snake_case"`).
+    pub(crate) fn read_kind(
+        kind: &str,
+        de: toml::de::ValueDeserializer<'_>,
+    ) -> Option<Result<(), toml::de::Error>> {
+        Some(match kind {
+            "tilt_ramp" => TiltRampFile::deserialize(de).map(drop),
+            "still" => StillFile::deserialize(de).map(drop),
+            "harmonic" => HarmonicMotionFile::deserialize(de).map(drop),
+            "vessel" => VesselFile::deserialize(de).map(drop),
+            "mru_csv" => MruCsvFile::deserialize(de).map(drop),
+            "sea_state" => SeaStateFile::deserialize(de).map(drop),
+            _ => return None,
+        })
+    }
+
     /// The source, with `p_n_deck` the default pivot; also the time span a recording covers (if it is one).
     pub(crate) fn build(
         self,
@@ -196,13 +244,13 @@ impl DeckMotionFile {
         };
         let rad = 1f64.to_radians();
         Ok(match self {
-            DeckMotionFile::TiltRamp {
+            DeckMotionFile::TiltRamp(TiltRampFile {
                 axis,
                 hold_s,
                 rate_deg_s,
                 max_deg,
                 pivot_deck_m,
-            } => (
+            }) => (
                 Box::new(SingleAxisRotation {
                     axis_deck: axis_of(axis),
                     pivot_deck: pivot(pivot_deck_m)?,
@@ -216,7 +264,7 @@ impl DeckMotionFile {
                 }),
                 None,
             ),
-            DeckMotionFile::Still {} => (
+            DeckMotionFile::Still(StillFile {}) => (
                 Box::new(SingleAxisRotation {
                     axis_deck: Unit::new_unchecked(Vector3::x()),
                     pivot_deck: p_n_deck,
@@ -224,12 +272,12 @@ impl DeckMotionFile {
                 }),
                 None,
             ),
-            DeckMotionFile::Harmonic {
+            DeckMotionFile::Harmonic(HarmonicMotionFile {
                 axis,
                 amplitude_deg,
                 period_s,
                 pivot_deck_m,
-            } => (
+            }) => (
                 Box::new(SingleAxisRotation {
                     axis_deck: axis_of(axis),
                     pivot_deck: pivot(pivot_deck_m)?,
@@ -242,7 +290,7 @@ impl DeckMotionFile {
                 }),
                 None,
             ),
-            DeckMotionFile::Vessel {
+            DeckMotionFile::Vessel(VesselFile {
                 centre_deck_m,
                 surge,
                 sway,
@@ -251,7 +299,7 @@ impl DeckMotionFile {
                 pitch,
                 yaw,
                 yaw_drift,
-            } => {
+            }) => {
                 let dof = SixDof {
                     surge: harmonics(c, "surge", &surge, 1.0)?,
                     sway: harmonics(c, "sway", &sway, 1.0)?,
@@ -269,11 +317,11 @@ impl DeckMotionFile {
                     None,
                 )
             }
-            DeckMotionFile::MruCsv {
+            DeckMotionFile::MruCsv(MruCsvFile {
                 file,
                 mru_deck_m,
                 yaw_drift,
-            } => {
+            }) => {
                 let record = load_mru_csv(&c.relative(&file))?;
                 (
                     Box::new(VesselMotion {
@@ -284,7 +332,7 @@ impl DeckMotionFile {
                     Some(record.duration_s),
                 )
             }
-            DeckMotionFile::SeaState {
+            DeckMotionFile::SeaState(SeaStateFile {
                 hs_m,
                 tp_s,
                 gamma,
@@ -293,7 +341,7 @@ impl DeckMotionFile {
                 components,
                 seed,
                 yaw_drift,
-            } => {
+            }) => {
                 let table = ResponseTable::load(&c.relative(&response_table))?;
                 if components == 0 {
                     return Err(c.bad("deck_motion.components", "must be ≥ 1 (got 0)".into()));

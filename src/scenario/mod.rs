@@ -6,6 +6,7 @@
 
 mod check;
 mod deck_motion_file;
+mod kind_tables;
 mod rotors_file;
 mod wind_file;
 
@@ -315,7 +316,10 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
     })?;
     let raw: ScenarioFile = toml::from_str(&text).map_err(|e| HarnessError::Scenario {
         file: file.to_path_buf(),
-        message: helistab_models::toml_lines::describe(&text, &e),
+        message: helistab_models::toml_lines::describe(
+            &text,
+            &kind_tables::located(&text, &e).unwrap_or(e),
+        ),
     })?;
     let c = Check { file, text: &text };
     let bad = |key: &str, message: String| c.bad(key, message);

@@ -9,47 +9,64 @@ use serde::Deserialize;
 use std::path::PathBuf;
 
 #[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum WindFile {
     /// A steady or ramping wind: `speed_m_s` until `start_s`, then rising at `rate_m_s2` up to `max_m_s`.
-    Ramp {
-        /// Where the wind comes from, measured from the vessel's bow, > 0 to starboard, degrees.
-        from_deg: f64,
-        speed_m_s: f64,
-        #[serde(default)]
-        rate_m_s2: f64,
-        #[serde(default)]
-        start_s: f64,
-        max_m_s: Option<f64>,
-        /// Updraft angle θ_u, degrees.
-        #[serde(default)]
-        updraft_deg: f64,
-    },
+    Ramp(RampWindFile),
     /// Frøya turbulence about a mean at rotor height, seeded, with an optional direction drift.
-    Turbulent {
-        from_deg: f64,
-        /// Mean horizontal speed at the rotor, m/s.
-        mean_speed_m_s: f64,
-        /// Rotor height above the sea, m (the Frøya spectrum depends on it). Default 40.
-        #[serde(default = "default_height")]
-        height_m: f64,
-        #[serde(default)]
-        updraft_deg: f64,
-        /// Multiplies the spectrum's gust amplitude (1 = Frøya's intensity). Default 1.
-        #[serde(default = "one")]
-        gust_scale: f64,
-        /// Longest gust period realised, s. Default 600 (slower variation belongs to the 10-minute mean).
-        #[serde(default = "default_longest")]
-        longest_period_s: f64,
-        #[serde(default = "default_components")]
-        components: usize,
-        #[serde(default = "default_seed")]
-        seed: u64,
-        /// The direction coming round: `rate_deg_s` > 0 turns it towards starboard.
-        direction_drift: Option<DriftFile>,
-    },
+    Turbulent(TurbulentWindFile),
     /// A recorded wind (CSV: time_s, speed_m_s, from_deg[, updraft_deg]).
-    Csv { file: PathBuf },
+    Csv(CsvWindFile),
+}
+
+/// A steady or ramping wind: `speed_m_s` until `start_s`, then rising at `rate_m_s2` up to `max_m_s`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RampWindFile {
+    /// Where the wind comes from, measured from the vessel's bow, > 0 to starboard, degrees.
+    pub from_deg: f64,
+    pub speed_m_s: f64,
+    #[serde(default)]
+    pub rate_m_s2: f64,
+    #[serde(default)]
+    pub start_s: f64,
+    pub max_m_s: Option<f64>,
+    /// Updraft angle θ_u, degrees.
+    #[serde(default)]
+    pub updraft_deg: f64,
+}
+
+/// Frøya turbulence about a mean at rotor height, seeded, with an optional direction drift.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TurbulentWindFile {
+    pub from_deg: f64,
+    /// Mean horizontal speed at the rotor, m/s.
+    pub mean_speed_m_s: f64,
+    /// Rotor height above the sea, m (the Frøya spectrum depends on it). Default 40.
+    #[serde(default = "default_height")]
+    pub height_m: f64,
+    #[serde(default)]
+    pub updraft_deg: f64,
+    /// Multiplies the spectrum's gust amplitude (1 = Frøya's intensity). Default 1.
+    #[serde(default = "one")]
+    pub gust_scale: f64,
+    /// Longest gust period realised, s. Default 600 (slower variation belongs to the 10-minute mean).
+    #[serde(default = "default_longest")]
+    pub longest_period_s: f64,
+    #[serde(default = "default_components")]
+    pub components: usize,
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    /// The direction coming round: `rate_deg_s` > 0 turns it towards starboard.
+    pub direction_drift: Option<DriftFile>,
+}
+
+/// A recorded wind (CSV: time_s, speed_m_s, from_deg[, updraft_deg]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CsvWindFile {
+    pub file: PathBuf,
 }
 
 fn default_height() -> f64 {
@@ -69,20 +86,34 @@ fn default_seed() -> u64 {
 }
 
 impl WindFile {
+    /// Reads a `[wind]` table without its `kind` as the struct of that kind (see `super::kind_tables`); `None`
+    /// for an unknown kind.
+    pub(crate) fn read_kind(
+        kind: &str,
+        de: toml::de::ValueDeserializer<'_>,
+    ) -> Option<Result<(), toml::de::Error>> {
+        Some(match kind {
+            "ramp" => RampWindFile::deserialize(de).map(drop),
+            "turbulent" => TurbulentWindFile::deserialize(de).map(drop),
+            "csv" => CsvWindFile::deserialize(de).map(drop),
+            _ => return None,
+        })
+    }
+
     /// The source and the time span a recording covers (if it is one).
     pub(crate) fn build(
         self,
         c: &Check,
     ) -> Result<(Box<dyn WindSource>, Option<f64>), HarnessError> {
         Ok(match self {
-            WindFile::Ramp {
+            WindFile::Ramp(RampWindFile {
                 from_deg,
                 speed_m_s,
                 rate_m_s2,
                 start_s,
                 max_m_s,
                 updraft_deg,
-            } => (
+            }) => (
                 Box::new(RampWind {
                     from: c.finite("wind.from_deg", from_deg)?.to_radians(),
                     speed0: c.non_negative("wind.speed_m_s", speed_m_s)?,
@@ -95,7 +126,7 @@ impl WindFile {
                 }),
                 None,
             ),
-            WindFile::Turbulent {
+            WindFile::Turbulent(TurbulentWindFile {
                 from_deg,
                 mean_speed_m_s,
                 height_m,
@@ -105,7 +136,7 @@ impl WindFile {
                 components,
                 seed,
                 direction_drift,
-            } => {
+            }) => {
                 let from = Constant(c.finite("wind.from_deg", from_deg)?.to_radians());
                 let from: Box<dyn Signal> = match direction_drift {
                     None => Box::new(from),
@@ -132,7 +163,7 @@ impl WindFile {
                     None,
                 )
             }
-            WindFile::Csv { file } => {
+            WindFile::Csv(CsvWindFile { file }) => {
                 let w = load_wind_csv(&c.relative(&file))?;
                 let span = w.duration_s;
                 (Box::new(w), Some(span))

@@ -215,17 +215,28 @@ fn check_table(scenario: &str) -> Vec<TableRow> {
     );
     assert_eq!(lines[1].split_whitespace().next(), Some("mode"));
     let modes = s["agreement"]["modes"].as_array().unwrap();
-    let rows: Vec<TableRow> = lines[2..2 + modes.len()]
-        .iter()
-        .map(|l| parse_row(l))
-        .collect();
-    assert_eq!(
-        rows.iter().map(|r| r.mode.as_str()).collect::<Vec<_>>(),
-        ["tip_NS", "tip_NP", "tip_PS", "slide_pivot", "slide_exact"]
-    );
+    // One row per entry; the rigid-body ones first, each other model's under its heading.
+    let mut next = 2;
+    let mut rows = Vec::new();
+    for (i, m) in modes.iter().enumerate() {
+        if i > 0 && m["model"] != modes[i - 1]["model"] {
+            assert_eq!(m["model"], "point_mass");
+            assert_eq!(lines[next], "against the point-mass model:", "{stdout}");
+            next += 1;
+        }
+        rows.push(parse_row(lines[next]));
+        next += 1;
+    }
+    assert_eq!(modes[0]["model"], "rigid_body");
+    for block in rows.chunks(5) {
+        assert_eq!(
+            block.iter().map(|r| r.mode.as_str()).collect::<Vec<_>>(),
+            ["tip_NS", "tip_NP", "tip_PS", "slide_pivot", "slide_exact"]
+        );
+    }
     // After the rows: a line per solver warning, then where the outputs are.
     let warnings = s["sim"]["warnings"].as_array().unwrap();
-    let tail = &lines[2 + modes.len()..];
+    let tail = &lines[next..];
     assert_eq!(tail.len(), warnings.len() + 1, "{stdout}");
     for (line, w) in tail.iter().zip(warnings) {
         assert_eq!(*line, format!("warning: {}", w.as_str().unwrap()));
@@ -244,9 +255,10 @@ fn check_table(scenario: &str) -> Vec<TableRow> {
         let (ta, ts) = (m["analytic_onset_t"].as_f64(), m["sim_onset_t"].as_f64());
         assert!(close(row.analytic_t, ta), "{row:?} vs {m:#}");
         assert!(close(row.sim_t, ts), "{row:?} vs {m:#}");
-        // A printed analytic time is that of the mode's rigid-body zero crossing, with its tilt; the sim's the
-        // crossing of the ROS from the measured forces.
-        let za = ta.map(|t| tilt_at(&s["analytic"]["zero_crossings"], &row.mode, "rigid_body", t));
+        // A printed analytic time is that of the mode's zero crossing in the row's model, with its tilt; the
+        // sim's the crossing of the ROS from the measured forces.
+        let model = m["model"].as_str().unwrap();
+        let za = ta.map(|t| tilt_at(&s["analytic"]["zero_crossings"], &row.mode, model, t));
         let zs = ts.map(|t| tilt_at(&s["sim"]["zero_crossings"], &row.mode, "sim", t));
         assert!(close(row.analytic_tilt, za), "{row:?}");
         assert!(close(row.sim_tilt, zs), "{row:?}");
@@ -259,13 +271,13 @@ fn check_table(scenario: &str) -> Vec<TableRow> {
         };
         assert_eq!(row.pass, expected, "{row:?} vs {m:#}");
     }
-    // The analytic times are rigid-body zero crossings: any mode whose rigid-body model never crosses shows none.
-    for row in &rows {
+    // The analytic times are the row's model's zero crossings: a mode that model never crosses shows none.
+    for (row, m) in rows.iter().zip(modes) {
         let crosses = s["analytic"]["zero_crossings"]
             .as_array()
             .unwrap()
             .iter()
-            .any(|z| z["mode"] == row.mode.as_str() && z["model"] == "rigid_body");
+            .any(|z| z["mode"] == row.mode.as_str() && z["model"] == m["model"]);
         assert!(crosses || row.analytic_t.is_none(), "{row:?}");
     }
     rows
@@ -284,4 +296,12 @@ fn the_stdout_table_says_what_summary_json_says() {
     // An expected disagreement (slide_pivot: sim only).
     let rows = check_table("scenarios/reference/yaw_moment.toml");
     assert_eq!(rows[3].pass, "yes (expected disagreement)");
+    // The point-mass rows under their heading ([agreement.point_mass]): late about N–S, the expected finding.
+    let rows = check_table("scenarios/reference/dynamic_roll.toml");
+    assert_eq!(rows.len(), 10);
+    assert_eq!(rows[5].pass, "yes (expected disagreement)");
+    assert!(
+        rows[5].analytic_t.unwrap() > rows[0].analytic_t.unwrap(),
+        "{rows:?}"
+    );
 }

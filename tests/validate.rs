@@ -41,6 +41,28 @@ fn every_shipped_scenario_meets_its_tolerances() {
     assert!(std::fs::read_to_string(out.path().join("validation.md"))
         .unwrap()
         .contains("| tilt_ramp_tip | yes |"));
+    // The findings about the paper's point-mass model (`[agreement.point_mass]`) are asserted and labelled by
+    // model: it fails about N–S and N–P on the accelerating decks, and holds on the slow tilt.
+    let scenario = |name: &str| {
+        v["scenarios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["scenario"] == name)
+            .unwrap()
+            .clone()
+    };
+    for name in ["dynamic_roll", "heave_sway"] {
+        assert_eq!(
+            scenario(name)["expected_disagreement"],
+            serde_json::json!(["point_mass tip_NS", "point_mass tip_NP"]),
+            "{name}"
+        );
+    }
+    assert_eq!(
+        scenario("tilt_ramp_tip")["expected_disagreement"],
+        serde_json::json!([])
+    );
 }
 
 #[test]

@@ -149,6 +149,9 @@ mod tests {
                 ("deck_pitch_deg", harmonic(0.5, 10.0, 0.0, t)),
                 ("deck_yaw_deg", harmonic(2.0, 11.0, 0.0, t)),
             ];
+            // 1e-9 (m, degrees): the CSV's numbers read back exactly (ryu), and the angles come back from the
+            // deck's quaternion through DeckAttitude, a round trip good to ~1e-15 rad; a wrong column, time
+            // (t_s instead of t_mid_s, half a 1/240 s step later: ≥ 2e-4 here) or sign is off by far more.
             for (name, e) in expect {
                 let got = v[col(name)];
                 assert!(

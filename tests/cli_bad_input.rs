@@ -8,21 +8,28 @@ fn repo(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
 }
 
-/// Runs `helistab run FILE --out <tmp>`; returns (exit code, stderr, out dir).
-fn run(scenario: &Path) -> (i32, String, tempfile::TempDir) {
-    let out = tempfile::tempdir().unwrap();
+/// Runs `helistab ARGS…`; returns (exit code, stderr).
+fn helistab<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> (i32, String) {
     let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("run")
-        .arg(scenario)
-        .arg("--out")
-        .arg(out.path().join("o"))
+        .args(args)
         .output()
         .unwrap();
     (
         o.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&o.stderr).into_owned(),
-        out,
     )
+}
+
+/// Runs `helistab run FILE --out <tmp>`; returns (exit code, stderr, out dir).
+fn run(scenario: &Path) -> (i32, String, tempfile::TempDir) {
+    let out = tempfile::tempdir().unwrap();
+    let (code, stderr) = helistab(&[
+        Path::new("run"),
+        scenario,
+        Path::new("--out"),
+        &out.path().join("o"),
+    ]);
+    (code, stderr, out)
 }
 
 /// Writes a scenario next to a copy of the reference URDF and returns its path.
@@ -170,15 +177,13 @@ fn validate_of_a_folder_without_scenarios_exits_2() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir_all(dir.path().join("empty/helicopters")).unwrap();
     std::fs::write(dir.path().join("empty/helicopters/x.toml"), "").unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("validate")
-        .arg(dir.path().join("empty"))
-        .arg("--out")
-        .arg(dir.path().join("out"))
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    let (code, stderr) = helistab(&[
+        Path::new("validate"),
+        &dir.path().join("empty"),
+        Path::new("--out"),
+        &dir.path().join("out"),
+    ]);
+    assert_eq!(code, 2, "{stderr}");
     assert!(
         stderr.contains("no scenario files") && stderr.contains("empty"),
         "{stderr}"
@@ -196,15 +201,8 @@ fn an_output_that_cannot_be_written_exits_1_naming_the_path() {
     std::fs::write(&blocker, "not a folder").unwrap();
     let scenario = repo("scenarios/reference/dynamic_roll_deck_frame.toml");
     let out = blocker.join("o");
-    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("run")
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    let (code, stderr) = helistab(&[Path::new("run"), &scenario, Path::new("--out"), &out]);
+    assert_eq!(code, 1, "{stderr}");
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
     assert!(
         stderr.contains(&out.display().to_string()) && stderr.contains("cannot write"),
@@ -214,17 +212,15 @@ fn an_output_that_cannot_be_written_exits_1_naming_the_path() {
 
     let out = dir.path().join("ok");
     let rrd = blocker.join("run.rrd");
-    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("run")
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&out)
-        .arg("--rrd")
-        .arg(&rrd)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    let (code, stderr) = helistab(&[
+        Path::new("run"),
+        &scenario,
+        Path::new("--out"),
+        &out,
+        Path::new("--rrd"),
+        &rrd,
+    ]);
+    assert_eq!(code, 1, "{stderr}");
     assert!(
         stderr.contains(&rrd.display().to_string()) && stderr.contains("cannot write"),
         "{stderr}"

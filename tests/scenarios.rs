@@ -225,6 +225,7 @@ fn dynamic_roll_compares_the_point_mass_model_and_finds_it_late() {
             .unwrap_or_else(|| panic!("point_mass {mode}"))
     };
     let ns = pm("tip_NS");
+    // 1e-6 s, as in the test above: the harness refines crossings to 1e-9 s; the hand formula is exact.
     assert!(
         (ns.analytic_onset_t.unwrap() - t_pm).abs() < 1e-6,
         "{ns:?} against the hand-derived {t_pm}"
@@ -242,10 +243,17 @@ fn dynamic_roll_compares_the_point_mass_model_and_finds_it_late() {
         ns.expected_disagreement && ns.pass && ns.reason.is_some(),
         "{ns:?}"
     );
+    // The point-mass table's own ros_max_abs (the default, 1e-3: dynamic_roll.toml gives none).
+    let tol = helistab::scenario::load(&repo("scenarios/reference/dynamic_roll.toml"))
+        .unwrap()
+        .agreement
+        .point_mass
+        .expect("dynamic_roll compares the point-mass model")
+        .ros_max_abs;
     for mode in ["tip_PS", "slide_pivot", "slide_exact"] {
         let m = pm(mode);
         assert!(
-            m.pass && !m.expected_disagreement && m.ros_max_abs_diff < 1e-3,
+            m.pass && !m.expected_disagreement && m.ros_max_abs_diff < tol,
             "{m:?}"
         );
     }

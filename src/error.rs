@@ -22,8 +22,20 @@ pub enum HarnessError {
         key: String,
         message: String,
     },
-    #[error("{}: no scenario files here (*.toml outside helicopters/, trials/ and limits/)", dir.display())]
+    #[error("{}: no scenario files here (*.toml outside helicopters/, trials/, limits/ and sweeps/)", dir.display())]
     NoScenarios { dir: PathBuf },
+    /// A sweep point that is not a valid scenario: the sweep file, the line of the swept key the error is about
+    /// (when it is one), the point and its values, and the scenario's own error.
+    #[error("{}: {}point {index} ({values}): {source}", file.display(), at_line(*line))]
+    SweepPoint {
+        file: PathBuf,
+        line: Option<usize>,
+        index: usize,
+        values: String,
+        source: Box<HarnessError>,
+    },
+    #[error("sweep stopped by Ctrl-C with {remaining} points still to run; their results are kept in {}: run the same command with --resume to finish", dir.display())]
+    SweepStopped { dir: PathBuf, remaining: usize },
     #[error(transparent)]
     Model(#[from] helistab_models::ModelError),
     #[error("run stopped at t = {t:.4} s (step {step}): {reason}")]
@@ -40,12 +52,15 @@ impl HarnessError {
     pub fn exit_code(&self) -> u8 {
         match self {
             HarnessError::Stopped(e) => e.exit_code(),
+            HarnessError::SweepPoint { source, .. } => source.exit_code(),
             HarnessError::Read { .. }
             | HarnessError::Scenario { .. }
             | HarnessError::ScenarioValue { .. }
             | HarnessError::NoScenarios { .. }
             | HarnessError::Model(_) => 2,
-            HarnessError::RunFailed { .. } | HarnessError::Write { .. } => 1,
+            HarnessError::RunFailed { .. }
+            | HarnessError::Write { .. }
+            | HarnessError::SweepStopped { .. } => 1,
         }
     }
 }

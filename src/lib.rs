@@ -12,9 +12,11 @@
 pub mod calibration;
 pub mod cli;
 pub mod limits;
+pub mod pipeline;
 pub mod runner;
 pub mod scenario;
 pub mod summary;
+pub mod sweep;
 pub mod trial;
 
 mod comparison;
@@ -25,13 +27,14 @@ mod io;
 mod modes;
 mod quasi_static;
 mod recording;
+mod svg;
 mod timeseries;
 
-pub use cli::run::{run_scenario, RunOptions, RunOutcome};
 pub use comparison::{compare, Comparison, ModeAgreement, Onset, ZeroCrossing};
 pub use environment::{AeroAt, Environment, Rotors};
 pub use error::HarnessError;
 pub use interrupt::install as stop_on_ctrl_c;
 pub use modes::{Mode, ModeRos};
+pub use pipeline::{run_scenario, RunOptions, RunOutcome};
 pub use quasi_static::{QuasiStatic, QuasiStaticSample};
 pub use recording::{PLOT_HZ, SCENE_HZ};

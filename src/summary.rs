@@ -5,7 +5,7 @@ use crate::error::HarnessError;
 use crate::runner::Run;
 use crate::scenario::Scenario;
 use helistab_models::{DeckAttitude, HelicopterModel};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 #[derive(Debug, Serialize)]
@@ -31,10 +31,10 @@ pub struct AnalyticSummary {
     pub zero_crossings: Vec<ZeroCrossingJson>,
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ZeroCrossingJson {
     pub mode: String,
-    pub model: &'static str,
+    pub model: String,
     pub t: f64,
     pub deck_roll_deg: f64,
     pub deck_pitch_deg: f64,
@@ -49,10 +49,10 @@ pub struct SimSummary {
     pub warnings: Vec<String>,
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OnsetJson {
-    pub kind: &'static str,
-    pub wheel: Option<&'static str>,
+    pub kind: String,
+    pub wheel: Option<String>,
     pub t: f64,
     pub step: u64,
     pub deck_roll_deg: f64,
@@ -105,7 +105,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         let (r, p) = roll_pitch(&z.attitude);
         ZeroCrossingJson {
             mode: z.mode.name().to_string(),
-            model: z.fidelity.name(),
+            model: z.fidelity.name().to_string(),
             t: z.t,
             deck_roll_deg: r,
             deck_pitch_deg: p,
@@ -115,7 +115,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         .sim_crossings
         .iter()
         .map(|z| ZeroCrossingJson {
-            model: "sim",
+            model: "sim".to_string(),
             ..crossing_json(z)
         })
         .collect();
@@ -126,8 +126,8 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         .map(|o| {
             let (r, p) = roll_pitch(&o.attitude);
             OnsetJson {
-                kind: o.event.kind.name(),
-                wheel: Some(o.event.wheel.name()),
+                kind: o.event.kind.name().to_string(),
+                wheel: Some(o.event.wheel.name().to_string()),
                 t: o.event.t,
                 step: o.event.step,
                 deck_roll_deg: r,

@@ -6,6 +6,7 @@ mod limits;
 mod mpog_lift;
 pub mod ros;
 pub mod run;
+mod sweep;
 mod trial;
 pub mod validate;
 
@@ -37,6 +38,9 @@ enum Command {
     Ros(ros::Args),
     /// The operating envelope: critical MMS and wind per mode and wind direction; writes limits.json, plots.
     Limits(limits::Args),
+    /// A parameter study or Monte Carlo over a base scenario, in parallel, sharded or on Slurm; writes
+    /// points.jsonl, points.csv, sweep.json, plots.
+    Sweep(sweep::Args),
 }
 
 /// Runs the command `cli` asks for.
@@ -49,6 +53,7 @@ pub fn execute(cli: Cli) -> Result<ExitCode, HarnessError> {
         Command::MpogLift(args) => mpog_lift::execute(args),
         Command::Ros(args) => ros::execute(args),
         Command::Limits(args) => limits::execute(args),
+        Command::Sweep(args) => sweep::execute(args),
     }
 }
 

@@ -2,12 +2,13 @@
 //! `validation.md`, and say whether all of them meet their agreement tolerances.
 //!
 //! Scenario files are the `*.toml` files under DIR, except under folders named `helicopters` (type parameter
-//! files), `trials` (trial descriptions) or `limits` (envelope files). Scenarios run in parallel (rayon, one per core by default) without
+//! files), `trials` (trial descriptions), `limits` (envelope files) or `sweeps` (sweep files and their bases).
+//! Scenarios run in parallel (rayon, one per core by default) without
 //! recordings; each one's summary and time series go to `<out>/<scenario>/`.
 
-use super::run::{run_scenario, RunOptions};
 use crate::error::HarnessError;
 use crate::io::write_atomic;
+use crate::pipeline::{run_scenario, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -16,7 +17,7 @@ use std::process::ExitCode;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Folder of scenarios (searched recursively; `helicopters/`, `trials/` and `limits/` are skipped).
+    /// Folder of scenarios (searched recursively; `helicopters/`, `trials/`, `limits/` and `sweeps/` are skipped).
     #[arg(default_value = "scenarios")]
     dir: PathBuf,
     /// Parallel runs (default: one per core).
@@ -82,7 +83,8 @@ pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, HarnessError> {
         })?;
         let path = entry.path();
         let excluded = path.components().any(|c| {
-            ["helicopters", "trials", "limits"].contains(&c.as_os_str().to_str().unwrap_or(""))
+            ["helicopters", "trials", "limits", "sweeps"]
+                .contains(&c.as_os_str().to_str().unwrap_or(""))
         });
         if entry.file_type().is_file() && path.extension().is_some_and(|e| e == "toml") && !excluded
         {

@@ -7,4 +7,4 @@ mod write;
 
 pub(crate) use check::Check;
 pub(crate) use read::read_toml;
-pub(crate) use write::{write_atomic, write_atomic_with, AtomicFile};
+pub(crate) use write::{create_folder, write_atomic, write_atomic_with, AtomicFile};

@@ -9,8 +9,7 @@ use super::file::LimitsSpec;
 use super::output::mode_names;
 use super::Limits;
 use crate::error::HarnessError;
-use crate::io::write_atomic;
-use plotters::coord::Shift;
+use crate::svg::{s, write_svg as write, Area};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -30,8 +29,6 @@ const LEVEL_COLOURS: [RGBColor; 6] = [
     RGBColor(60, 60, 160),
 ];
 
-type Area<'b> = DrawingArea<SVGBackend<'b>, Shift>;
-
 /// Writes the three plots into `dir`.
 pub fn write_all(dir: &Path, spec: &LimitsSpec, l: &Limits) -> Result<(), HarnessError> {
     if !l.wind_limits.is_empty() {
@@ -50,30 +47,6 @@ pub fn write_all(dir: &Path, spec: &LimitsSpec, l: &Limits) -> Result<(), Harnes
         })?;
     }
     Ok(())
-}
-
-fn write(
-    path: &Path,
-    size: (u32, u32),
-    draw: impl FnOnce(&Area<'_>) -> Result<(), String>,
-) -> Result<(), HarnessError> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        root.fill(&WHITE)
-            .map_err(|e| e.to_string())
-            .and_then(|_| draw(&root))
-            .and_then(|_| root.present().map_err(|e| e.to_string()))
-            .map_err(|message| HarnessError::Write {
-                file: path.to_path_buf(),
-                message,
-            })?;
-    }
-    write_atomic(path, svg.as_bytes())
-}
-
-fn s<E: std::fmt::Display>(e: E) -> String {
-    e.to_string()
 }
 
 fn wind_limits(root: &Area<'_>, spec: &LimitsSpec, l: &Limits) -> Result<(), String> {

@@ -201,6 +201,12 @@ pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
         file: file.to_path_buf(),
         source,
     })?;
+    parse(file, text)
+}
+
+/// Parses and validates a scenario document as if it were `file` (errors name it, and its relative paths are
+/// resolved from its folder).
+pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     let raw: ScenarioFile = toml::from_str(&text).map_err(|e| HarnessError::Scenario {
         file: file.to_path_buf(),
         message: helistab_models::toml_lines::describe(

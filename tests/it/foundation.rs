@@ -79,7 +79,7 @@ fn tilt_ramp_tip_unloads_the_port_wheel_at_the_analytic_angle() {
         .sim
         .onsets
         .iter()
-        .find(|o| o.kind == "unload" && o.wheel == Some("P"))
+        .find(|o| o.kind == "unload" && o.wheel.as_deref() == Some("P"))
         .expect("the port wheel unloads");
     let lead = sim_zero.deck_roll_deg - unload.deck_roll_deg;
     let (d_p, d_g) = (
@@ -100,12 +100,15 @@ fn tilt_ramp_tip_unloads_the_port_wheel_at_the_analytic_angle() {
         .iter()
         .min_by(|a, b| a.t.total_cmp(&b.t))
         .unwrap();
-    assert_eq!((first.kind, first.wheel), ("unload", Some("P")));
+    assert_eq!(
+        (first.kind.as_str(), first.wheel.as_deref()),
+        ("unload", Some("P"))
+    );
     assert!(summary
         .sim
         .onsets
         .iter()
-        .any(|o| o.kind == "liftoff" && o.wheel == Some("P") && o.t > unload.t));
+        .any(|o| o.kind == "liftoff" && o.wheel.as_deref() == Some("P") && o.t > unload.t));
 
     let ns = summary
         .agreement

@@ -13,6 +13,7 @@ mod pivot_slide;
 mod recording_readback;
 mod ros_command;
 mod scenarios;
+mod sweep;
 mod trial_analysis;
 mod trial_command;
 mod validate;

@@ -46,7 +46,7 @@ fn timings(s: &Summary) -> (f64, [Option<f64>; 3]) {
         s.sim
             .onsets
             .iter()
-            .find(|o| o.kind == "slip" && o.wheel == Some(wheel))
+            .find(|o| o.kind == "slip" && o.wheel.as_deref() == Some(wheel))
             .map(|o| o.t)
     };
     (exact, [slip("N"), slip("P"), slip("S")])

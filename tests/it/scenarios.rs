@@ -651,7 +651,7 @@ fn west_navion_like_never_tips() {
         !s.sim
             .onsets
             .iter()
-            .any(|o| ["unload", "liftoff", "slip", "capsize"].contains(&o.kind)),
+            .any(|o| ["unload", "liftoff", "slip", "capsize"].contains(&o.kind.as_str())),
         "{:?}",
         s.sim.onsets
     );

@@ -60,13 +60,28 @@ impl Environment {
 }
 
 /// The rotors over a run.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Rotors {
     pub mpog: bool,
     pub controls: ControlSchedule,
     pub fluctuation: Option<LiftFluctuation>,
     /// Run-up time, s: the rotor speed rises linearly from 0 at t = 0 to MPOG speed at `spin_up_s`.
     pub spin_up_s: f64,
+    /// Multiplies the lift, –.
+    pub lift_scale: f64,
+}
+
+impl Default for Rotors {
+    /// Stationary rotors.
+    fn default() -> Self {
+        Rotors {
+            mpog: false,
+            controls: ControlSchedule::default(),
+            fluctuation: None,
+            spin_up_s: 0.0,
+            lift_scale: 1.0,
+        }
+    }
 }
 
 impl Rotors {
@@ -77,10 +92,11 @@ impl Rotors {
             mpog: self.mpog,
             cyclic: (u.cyclic_lon, u.cyclic_lat),
             pedal: u.pedal,
-            lift_factor: self
-                .fluctuation
-                .as_ref()
-                .map_or(1.0, |f| f.factor(t, gust_normalised)),
+            lift_factor: self.lift_scale
+                * self
+                    .fluctuation
+                    .as_ref()
+                    .map_or(1.0, |f| f.factor(t, gust_normalised)),
             speed_factor: self.speed_factor(t),
         }
     }

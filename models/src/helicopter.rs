@@ -127,6 +127,24 @@ impl HelicopterModel {
         &self.wheels[wheel.index()]
     }
 
+    /// The same type at another loading: total mass `mass` (kg) and its CoG moved by `dp_cog_body` (m, body frame)
+    /// from the URDF's. The inertia about the CoG scales with the mass (the same distribution, heavier or lighter),
+    /// as a trial's loading changes the type's mass properties without a URDF of its own.
+    pub fn with_loading(
+        &self,
+        mass: f64,
+        dp_cog_body: Vector3<f64>,
+    ) -> Result<Self, helistab_analytic::GeometryError> {
+        let mut out = self.clone();
+        out.inertia_cog_body = self.inertia_cog_body * (mass / self.mass);
+        out.mass = mass;
+        out.p_cog_body = self.p_cog_body + dp_cog_body;
+        let xy = |w: &WheelDef| nalgebra::Vector2::new(w.p_contact_body.x, w.p_contact_body.y);
+        out.geometry =
+            Geometry::from_points(xy(&self.wheels[1]), xy(&self.wheels[2]), out.p_cog_body)?;
+        Ok(out)
+    }
+
     /// The same type standing with its fuselage rolled by `roll` (rad, > 0 starboard side down) relative to the
     /// deck, as uneven oleo deflection leaves it (section 5.6, Fig. 6; 7.1.4; the G-BKZE accident): the CoG, the
     /// inertia and the force points turn about the body x axis through N at deck level, the contact points stay.

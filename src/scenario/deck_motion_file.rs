@@ -76,7 +76,11 @@ pub enum DeckMotionFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TiltRampFile {
-    pub axis: TiltAxisFile,
+    /// `roll` or `pitch`; or, instead, `direction_deg`.
+    pub axis: Option<TiltAxisFile>,
+    /// The downhill direction in the deck plane, degrees from starboard (+y) towards aft (+x) — the θ_h of
+    /// `limits` for a helicopter facing the bow: 0 is roll starboard down, 90 pitch bow up.
+    pub direction_deg: Option<f64>,
     pub hold_s: f64,
     pub rate_deg_s: f64,
     pub max_deg: f64,
@@ -156,6 +160,13 @@ fn axis_of(a: TiltAxisFile) -> Unit<Vector3<f64>> {
         TiltAxisFile::Roll => Unit::new_unchecked(-Vector3::x()),
         TiltAxisFile::Pitch => Unit::new_unchecked(Vector3::y()),
     }
+}
+
+/// The tilt axis that sends the deck's downhill direction d = (sin θ, cos θ, 0) (θ from +y towards +x) down:
+/// ẑ × d, so that θ = 0 is `axis_of(Roll)` and θ = 90° `axis_of(Pitch)`.
+fn downhill_axis(theta: f64) -> Unit<Vector3<f64>> {
+    let d = Vector3::new(theta.sin(), theta.cos(), 0.0);
+    Unit::new_normalize(Vector3::z().cross(&d))
 }
 
 impl DriftFile {
@@ -243,13 +254,26 @@ impl DeckMotionFile {
         Ok(match self {
             DeckMotionFile::TiltRamp(TiltRampFile {
                 axis,
+                direction_deg,
                 hold_s,
                 rate_deg_s,
                 max_deg,
                 pivot_deck_m,
             }) => (
                 Box::new(SingleAxisRotation {
-                    axis_deck: axis_of(axis),
+                    axis_deck: match (axis, direction_deg) {
+                        (Some(a), None) => axis_of(a),
+                        (None, Some(d)) => {
+                            downhill_axis(c.finite("deck_motion.direction_deg", d)?.to_radians())
+                        }
+                        _ => {
+                            return Err(c.bad(
+                                "deck_motion.axis",
+                                "a tilt ramp needs exactly one of `axis` and `direction_deg`"
+                                    .into(),
+                            ))
+                        }
+                    },
                     pivot_deck: pivot(pivot_deck_m)?,
                     profile: AngleProfile::Ramp {
                         hold_s: c.non_negative("deck_motion.hold_s", hold_s)?,
@@ -360,5 +384,31 @@ impl DeckMotionFile {
                 )
             }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn a_downhill_direction_gives_the_roll_and_pitch_axes_at_0_and_90_degrees() {
+        assert_relative_eq!(
+            downhill_axis(0.0).into_inner(),
+            axis_of(TiltAxisFile::Roll).into_inner(),
+            epsilon = 1e-15
+        );
+        assert_relative_eq!(
+            downhill_axis(90f64.to_radians()).into_inner(),
+            axis_of(TiltAxisFile::Pitch).into_inner(),
+            epsilon = 1e-15
+        );
+        // Tilting by a small angle about the axis of 30° sends the 30° direction down (−z) and keeps its normal level.
+        let theta = 30f64.to_radians();
+        let r = nalgebra::Rotation3::from_axis_angle(&downhill_axis(theta), 0.1);
+        let d = Vector3::new(theta.sin(), theta.cos(), 0.0);
+        assert!((r * d).z < -0.09);
+        assert_relative_eq!((r * Vector3::z().cross(&d)).z, 0.0, epsilon = 1e-15);
     }
 }

@@ -57,6 +57,19 @@ pub struct ScenarioFile {
     pub onset: OnsetFile,
     #[serde(default)]
     pub undercarriage: UndercarriageFile,
+    #[serde(default)]
+    pub loading: LoadingFile,
+}
+
+/// `[loading]`: this run's mass and CoG when they differ from the type's URDF (a trial loading, a study's
+/// uncertainty), without a URDF of its own.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LoadingFile {
+    /// Total mass, kg (default: the URDF's). The inertia about the CoG scales with it.
+    pub mass_kg: Option<f64>,
+    /// The CoG's shift from the URDF's, body frame (x aft, y starboard, z up), m. Default [0, 0, 0].
+    pub cg_shift_body_m: [f64; 3],
 }
 
 /// `[undercarriage]`: whether to simulate the type's oleo struts.
@@ -190,6 +203,9 @@ pub struct Scenario {
     pub onset: OnsetFile,
     /// Simulate the type's oleos (when it has them).
     pub oleos: bool,
+    /// The run's mass, kg (None: the URDF's), and its CoG shift from the URDF's, body frame, m.
+    pub mass: Option<f64>,
+    pub dp_cog_body: Vector3<f64>,
     pub helicopter_params: Option<PathBuf>,
     /// The wind, the rotors and the air.
     pub environment: crate::environment::Environment,
@@ -259,6 +275,12 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     positive("onset.liftoff_mm", onset.liftoff_mm)?;
     positive("onset.slip_mm", onset.slip_mm)?;
     let air_density = positive("air_density_kg_m3", raw.air_density_kg_m3)?;
+    let mass = raw
+        .loading
+        .mass_kg
+        .map(|m| positive("loading.mass_kg", m))
+        .transpose()?;
+    let dp_cog_body = c.point("loading.cg_shift_body_m", raw.loading.cg_shift_body_m)?;
     let rotors = raw.rotors.build(&c)?;
     let wind = match raw.wind {
         None => None,
@@ -302,6 +324,8 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         agreement,
         onset,
         oleos: raw.undercarriage.oleos,
+        mass,
+        dp_cog_body,
         helicopter_params: raw.helicopter_params.map(|p| c.relative(&p)),
         environment: crate::environment::Environment {
             air_density,
@@ -313,19 +337,30 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
 
 impl Scenario {
     /// The scenario's helicopter: its URDF, its parameters file (if any), the oleos only when the scenario asks for
-    /// them, and the fuselage roll relative to the deck.
+    /// them, the loading (mass and CoG) and the fuselage roll relative to the deck.
     pub fn helicopter(&self) -> Result<HelicopterModel, HarnessError> {
         let mut model =
             HelicopterModel::load(&self.helicopter_urdf, self.helicopter_params.as_deref())?;
         if !self.oleos {
             model.oleos = None;
         }
-        model.with_fuselage_roll(self.fuselage_roll).map_err(|e| {
-            Check {
-                file: &self.file,
-                text: &self.text,
-            }
-            .bad("placement.fuselage_roll_deg", e.to_string())
-        })
+        let c = Check {
+            file: &self.file,
+            text: &self.text,
+        };
+        if self.mass.is_some() || self.dp_cog_body != Vector3::zeros() {
+            let mass = self.mass.unwrap_or(model.mass);
+            let key = if self.dp_cog_body != Vector3::zeros() {
+                "loading.cg_shift_body_m"
+            } else {
+                "loading.mass_kg"
+            };
+            model = model
+                .with_loading(mass, self.dp_cog_body)
+                .map_err(|e| c.bad(key, e.to_string()))?;
+        }
+        model
+            .with_fuselage_roll(self.fuselage_roll)
+            .map_err(|e| c.bad("placement.fuselage_roll_deg", e.to_string()))
     }
 }

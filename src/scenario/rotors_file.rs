@@ -16,7 +16,7 @@ pub enum RotorStateFile {
     Mpog,
 }
 
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RotorsFile {
     pub state: RotorStateFile,
@@ -30,6 +30,23 @@ pub struct RotorsFile {
     pub lift_fluctuation: Option<LiftFluctuationFile>,
     /// Run-up time from stationary to MPOG speed at the start of the run, s (0: at speed from the start).
     pub spin_up_s: f64,
+    /// Multiplies the type's MPOG lift (Eqs. 14–15), –: its uncertainty in a study (section 5.2). Default 1.
+    pub lift_scale: f64,
+}
+
+impl Default for RotorsFile {
+    fn default() -> Self {
+        RotorsFile {
+            state: RotorStateFile::default(),
+            cyclic_lon: 0.0,
+            cyclic_lat: 0.0,
+            pedal: 0.0,
+            control_schedule: None,
+            lift_fluctuation: None,
+            spin_up_s: 0.0,
+            lift_scale: 1.0,
+        }
+    }
 }
 
 /// See `helistab_models::forces::lift_fluctuation`.
@@ -132,11 +149,13 @@ impl RotorsFile {
                 format!("a run-up needs state = \"mpog\" (got {spin_up_s} s with the rotors stationary)"),
             ));
         }
+        let lift_scale = c.in_range("rotors.lift_scale", self.lift_scale, 0.0, 10.0)?;
         Ok(crate::environment::Rotors {
             mpog,
             controls,
             fluctuation,
             spin_up_s,
+            lift_scale,
         })
     }
 }

@@ -85,6 +85,7 @@ enum DistributionFile {
 struct ReportFile {
     metrics: Vec<String>,
     record: Vec<usize>,
+    envelope: bool,
 }
 
 /// A parameter's distribution in a sampled design; sampled through its inverse CDF (see `super::design`).
@@ -130,6 +131,9 @@ pub enum MetricField {
     RosMaxAbsDiff,
     /// The first onset time of the simulation (`side` None) or of an analytic model.
     OnsetT,
+    /// The `limits` envelope's critical tilt at the point, and the simulated onset tilt's difference from it.
+    EnvelopeTilt,
+    EnvelopeDTilt,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -162,6 +166,24 @@ impl Metric {
                     format!("unknown mode `{s}` (tip_NS, tip_NP, tip_PS, slide_pivot, slide_exact)")
                 })
         };
+        match parts.as_slice() {
+            ["envelope", "critical_tilt_deg"] | ["envelope", "dtilt_deg"] => {
+                return Ok(Metric {
+                    name: name.to_string(),
+                    field: if parts[1] == "dtilt_deg" {
+                        MetricField::EnvelopeDTilt
+                    } else {
+                        MetricField::EnvelopeTilt
+                    },
+                    model: None,
+                    mode: None,
+                })
+            }
+            ["envelope", ..] => {
+                return Err("is `envelope.critical_tilt_deg` or `envelope.dtilt_deg`".into())
+            }
+            _ => {}
+        }
         let field = match parts[0] {
             "onset_dt_s" => MetricField::OnsetDt,
             "onset_dangle_deg" => MetricField::OnsetDangle,
@@ -169,7 +191,7 @@ impl Metric {
             "onset_t" => MetricField::OnsetT,
             other => {
                 return Err(format!(
-                    "unknown metric `{other}` (onset_dt_s, onset_dangle_deg, ros_max_abs_diff, onset_t)"
+                    "unknown metric `{other}` (onset_dt_s, onset_dangle_deg, ros_max_abs_diff, onset_t, envelope)"
                 ))
             }
         };
@@ -200,7 +222,9 @@ impl Metric {
     pub fn unit(&self) -> &'static str {
         match self.field {
             MetricField::OnsetDt | MetricField::OnsetT => "s",
-            MetricField::OnsetDangle => "°",
+            MetricField::OnsetDangle | MetricField::EnvelopeTilt | MetricField::EnvelopeDTilt => {
+                "°"
+            }
             MetricField::RosMaxAbsDiff => "–",
         }
     }
@@ -223,6 +247,8 @@ pub struct Sweep {
     pub metrics: Vec<Metric>,
     /// Points that also write their full outputs and a recording.
     pub record: Vec<usize>,
+    /// Read the `limits` envelope at every point (`super::envelope`).
+    pub envelope: bool,
 }
 
 /// Reads and validates a sweep file (the base scenario is read; the points are built by `super::points`).
@@ -306,7 +332,18 @@ fn parse(file: &Path, text: &str, raw: SweepFile) -> Result<Sweep, HarnessError>
         .metrics
         .iter()
         .enumerate()
-        .map(|(i, m)| Metric::parse(m).map_err(|e| c.bad(&format!("report.metrics[{i}]"), e)))
+        .map(|(i, m)| {
+            let key = format!("report.metrics[{i}]");
+            let metric = Metric::parse(m).map_err(|e| c.bad(&key, e))?;
+            let of_envelope = matches!(
+                metric.field,
+                MetricField::EnvelopeTilt | MetricField::EnvelopeDTilt
+            );
+            if of_envelope && !raw.report.envelope {
+                return Err(c.bad(&key, format!("`{m}` needs `envelope = true` in [report]")));
+            }
+            Ok(metric)
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let sweep = Sweep {
         name: file
@@ -322,6 +359,7 @@ fn parse(file: &Path, text: &str, raw: SweepFile) -> Result<Sweep, HarnessError>
         parameters,
         metrics,
         record: raw.report.record,
+        envelope: raw.report.envelope,
     };
     let points = sweep.point_count();
     if let Some((i, &r)) = sweep.record.iter().enumerate().find(|(_, &r)| r >= points) {
@@ -367,13 +405,15 @@ fn parameter(
                 "is for sampled designs (latin_hypercube, monte_carlo); a grid lists values".into(),
             ))
         }
-        _ => return Err(c.bad(
-            &at("key"),
-            format!(
+        _ => {
+            return Err(c.bad(
+                &at("key"),
+                format!(
                 "`{}` needs exactly one of: values = [...], from/to/step, distribution = {{...}}",
                 p.key
             ),
-        )),
+            ))
+        }
     };
     let mut with = Vec::new();
     for (key, v) in p.with.iter().flatten() {

@@ -7,6 +7,7 @@
 //! tables (`points.csv`, `sweep.json`) and plots are written from those lines at the end, and again by `merge`.
 
 pub mod design;
+pub mod envelope;
 pub mod file;
 pub mod plots;
 pub mod points;
@@ -259,6 +260,7 @@ fn run_point(sweep: &Sweep, point: &Point, dir: &Path) -> Result<PointRecord, Ha
     let mut scenario = point.scenario(sweep)?;
     scenario.name = format!("{}_point_{}", sweep.name, point.index);
     let model = scenario.helicopter().map_err(|e| point.error(sweep, e))?;
+    let onset_of = |s: &summary::Summary| s.sim.zero_crossings.iter().map(|z| z.t).reduce(f64::min);
     let summary = if sweep.record.contains(&point.index) {
         let out = dir.join("points").join(point.index.to_string());
         let rrd = out.join("recording.rrd");
@@ -267,12 +269,13 @@ fn run_point(sweep: &Sweep, point: &Point, dir: &Path) -> Result<PointRecord, Ha
         let (run, comparison) = pipeline::simulate(&scenario, &model);
         summary::build(&scenario, &model, &run, &comparison)
     };
-    Ok(PointRecord::new(
-        point.index,
-        &point.parameters,
-        summary,
-        started.elapsed().as_secs_f64(),
-    ))
+    let envelope = sweep
+        .envelope
+        .then(|| envelope::at(&scenario, &model, onset_of(&summary)));
+    let mut record = PointRecord::new(point.index, &point.parameters, summary, 0.0);
+    record.envelope = envelope;
+    record.wall_s = started.elapsed().as_secs_f64();
+    Ok(record)
 }
 
 /// `points.csv`, `sweep.json` and `plots/` from the records.

@@ -182,6 +182,27 @@ fn set(doc: &mut DocumentMut, key: &str, value: toml_edit::Value) -> Result<(), 
         }
     }
     let table = item.as_table_like_mut().expect("checked on the way");
+    // `name[k]`: the k-th element of an array the base writes out.
+    if let Some((name, k)) = last
+        .strip_suffix(']')
+        .and_then(|l| l.split_once('['))
+        .and_then(|(n, k)| Some((n, k.parse::<usize>().ok()?)))
+    {
+        let array = table
+            .get_mut(name)
+            .and_then(Item::as_array_mut)
+            .ok_or_else(|| {
+                format!("cannot set `{key}`: the base scenario must write the array `{name}` to sweep one of its elements")
+            })?;
+        let len = array.len();
+        let element = array
+            .get_mut(k)
+            .ok_or_else(|| format!("cannot set `{key}`: `{name}` has {len} elements"))?;
+        let decor = element.decor().clone();
+        *element = value;
+        *element.decor_mut() = decor;
+        return Ok(());
+    }
     match table.get_mut(last) {
         Some(existing) if existing.is_value() => {
             // Keep the key's place and its comment.
@@ -220,6 +241,11 @@ mod tests {
         let back: toml::Table = toml::from_str(&text).unwrap();
         assert_eq!(back["d"]["e"].as_bool(), Some(true));
         assert!(set(&mut doc, "a.x", 1.into()).is_err());
+        let mut doc: DocumentMut = "v = [1.0, 2.0, 3.0]\n".parse().unwrap();
+        set(&mut doc, "v[2]", 5.5.into()).unwrap();
+        assert_eq!(doc.to_string(), "v = [1.0, 2.0, 5.5]\n");
+        assert!(set(&mut doc, "v[3]", 1.into()).is_err());
+        assert!(set(&mut doc, "w[0]", 1.into()).is_err());
         assert!(set(&mut doc, "b", 1.into()).is_err());
     }
 }

@@ -1,6 +1,7 @@
 //! One finished point, as a line of `points.jsonl` (field names as in `summary.json`), and reading such a file back
 //! for `--resume` and `sweep merge`.
 
+use super::envelope::EnvelopeRecord;
 use super::file::{Metric, MetricField};
 use crate::error::HarnessError;
 use crate::summary::{OnsetJson, Summary, ZeroCrossingJson};
@@ -25,6 +26,9 @@ pub struct PointRecord {
     pub sim: SimRecord,
     /// Per analytic model (`rigid_body`, and `point_mass` when the base compares it), per mode.
     pub agreement: BTreeMap<String, BTreeMap<String, ModeRecord>>,
+    /// The `limits` envelope at the point, when the sweep asks for it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub envelope: Option<EnvelopeRecord>,
     /// Wall time of the point, s (the one field that differs between two runs of the same point).
     pub wall_s: f64,
 }
@@ -83,6 +87,7 @@ impl PointRecord {
                 first_onsets: summary.sim.onsets,
             },
             agreement,
+            envelope: None,
             wall_s,
         }
     }
@@ -102,15 +107,20 @@ impl PointRecord {
     /// A metric's value at this point; None where it has none (no onset on one side, a model not compared).
     pub fn metric(&self, m: &Metric) -> Option<f64> {
         let model = m.model.map(|f| f.name());
-        if m.field == MetricField::OnsetT {
-            return self.onset_t(model);
+        match m.field {
+            MetricField::OnsetT => return self.onset_t(model),
+            MetricField::EnvelopeTilt => return self.envelope.as_ref()?.critical_tilt_deg,
+            MetricField::EnvelopeDTilt => return self.envelope.as_ref()?.dtilt_deg,
+            _ => {}
         }
         let modes = self.agreement.get(model?)?;
         let read = |r: &ModeRecord| match m.field {
             MetricField::OnsetDt => r.onset_dt_s,
             MetricField::OnsetDangle => r.onset_dangle_deg,
             MetricField::RosMaxAbsDiff => Some(r.ros_max_abs_diff),
-            MetricField::OnsetT => unreachable!("handled above"),
+            MetricField::OnsetT | MetricField::EnvelopeTilt | MetricField::EnvelopeDTilt => {
+                unreachable!("handled above")
+            }
         };
         match (m.mode, m.field) {
             (Some(mode), _) => read(modes.get(mode.name())?),

@@ -212,6 +212,21 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
             header.extend(FIELDS.map(|f| format!("{m}.{}.{f}", mode.name())));
         }
     }
+    let envelope = records.iter().any(|r| r.envelope.is_some());
+    if envelope {
+        header.extend(
+            [
+                "rwd_deg",
+                "wind_m_s",
+                "theta_h_deg",
+                "mode",
+                "critical_tilt_deg",
+                "sim_onset_tilt_deg",
+                "dtilt_deg",
+            ]
+            .map(|f| format!("envelope.{f}")),
+        );
+    }
     header.extend(["failure", "wall_s"].map(String::from));
     let num = |v: Option<f64>| {
         v.map(|x| ryu::Buffer::new().format(x).to_string())
@@ -247,6 +262,24 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                         }
                         None => row.extend(FIELDS.map(|_| String::new())),
                     }
+                }
+            }
+            if envelope {
+                match &r.envelope {
+                    Some(e) => {
+                        row.extend([
+                            num(Some(e.rwd_deg)),
+                            num(Some(e.wind_m_s)),
+                            num(Some(e.theta_h_deg)),
+                        ]);
+                        row.push(e.mode.clone().unwrap_or_default());
+                        row.extend([
+                            num(e.critical_tilt_deg),
+                            num(e.sim_onset_tilt_deg),
+                            num(e.dtilt_deg),
+                        ]);
+                    }
+                    None => row.extend((0..7).map(|_| String::new())),
                 }
             }
             row.push(r.failure.clone().unwrap_or_default());

@@ -14,6 +14,7 @@ mod recording_readback;
 mod ros_command;
 mod scenarios;
 mod sweep;
+mod sweep_studies;
 mod trial_analysis;
 mod trial_command;
 mod validate;

@@ -25,6 +25,11 @@ pub struct EnvelopeRecord {
     /// The envelope's governing mode and its critical tilt atan(MMS), degrees; null: no limit in that orientation.
     pub mode: Option<String>,
     pub critical_tilt_deg: Option<f64>,
+    /// The same statics and level-deck loads on a deck actually tilted by φ, whose normal specific force is
+    /// g·cos φ rather than the envelope's 1 g: φ = atan(MMS_crit(a_z = g·cos φ)), degrees. The difference from
+    /// `critical_tilt_deg` is what the envelope's fixed a_z costs; the rest of `dtilt_deg` is the tilted deck's
+    /// aerodynamics (and any dynamics).
+    pub static_tilt_deg: Option<f64>,
     /// The deck's inclination at the simulated onset, degrees.
     pub sim_onset_tilt_deg: Option<f64>,
     /// sim − envelope, degrees.
@@ -57,24 +62,40 @@ pub fn at(
     let f_body =
         (deck.iso_world_deck.rotation * iso_deck_body.rotation).inverse() * scenario.g_world;
     let theta_h = f_body.x.atan2(f_body.y);
-    let setting = Setting {
-        geometry: model.geometry(),
-        mass: model.mass,
-        a_z: scenario.g_world.norm(),
-        mu: scenario.mu,
-        mms_max: MMS_MAX,
-        evaluations: None,
+    let g = scenario.g_world.norm();
+    let governing_at = |a_z: f64| {
+        let setting = Setting {
+            geometry: model.geometry(),
+            mass: model.mass,
+            a_z,
+            mu: scenario.mu,
+            mms_max: MMS_MAX,
+            evaluations: None,
+        };
+        LimitMode::ALL
+            .into_iter()
+            .filter_map(|m| {
+                Some((
+                    m,
+                    critical_mms(&setting, m, &loads, theta_h, f64::INFINITY)?,
+                ))
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
     };
-    let governing = LimitMode::ALL
-        .into_iter()
-        .filter_map(|m| {
-            Some((
-                m,
-                critical_mms(&setting, m, &loads, theta_h, f64::INFINITY)?,
-            ))
-        })
-        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let governing = governing_at(g);
     let critical_tilt_deg = governing.map(|(_, mms)| mms.atan().to_degrees());
+    // A fixed point: the loads do not change with φ, and a_z = g·cos φ only a little, so it converges in a few steps.
+    let static_tilt_deg = governing.and_then(|(_, mms)| {
+        let mut phi = mms.atan();
+        for _ in 0..100 {
+            let next = governing_at(g * phi.cos())?.1.atan();
+            if (next - phi).abs() < 1e-12 {
+                return Some(next.to_degrees());
+            }
+            phi = next;
+        }
+        None
+    });
     let sim_onset_tilt_deg =
         t_sim_onset.map(|t| inclination(&scenario.deck_motion.state(t).attitude()).to_degrees());
     EnvelopeRecord {
@@ -84,6 +105,7 @@ pub fn at(
         theta_h_deg: theta_h.to_degrees(),
         mode: governing.map(|(m, _)| m.name().to_string()),
         critical_tilt_deg,
+        static_tilt_deg,
         sim_onset_tilt_deg,
         dtilt_deg: sim_onset_tilt_deg
             .zip(critical_tilt_deg)

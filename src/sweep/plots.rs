@@ -60,7 +60,7 @@ pub fn write_all(dir: &Path, sweep: &Sweep, records: &[PointRecord]) -> Result<(
                     .map(|(k, v)| format!("__{k}={}", label(v)))
                     .collect();
                 let file = format!("{}{}.svg", m.name, sanitise(&suffix));
-                write_svg(&dir.join(file), (1000, 800), |a| {
+                write_svg(&dir.join(file), (1200, 800), |a| {
                     heat_map(a, sweep, m, &cells, &facet)
                 })?;
             }
@@ -133,9 +133,29 @@ fn against_one(
     done: &[&PointRecord],
 ) -> Result<(), String> {
     let p = &sweep.parameters[0];
-    let values = listed(&p.values);
-    let numeric = values.iter().all(serde_json::Value::is_number);
+    let mut values = listed(&p.values);
+    // A list of explicit points (a value repeated, the point told apart by the keys tied to it) is plotted point
+    // by point, each labelled with all its values.
+    let explicit = values
+        .iter()
+        .enumerate()
+        .any(|(i, v)| values[..i].contains(v));
+    if explicit {
+        values = (0..values.len())
+            .map(|k| {
+                let mut l = label(&listed(&p.values)[k]);
+                for (_, tied) in &p.with {
+                    l.push_str(&format!(" / {}", tied[k]));
+                }
+                serde_json::Value::String(l)
+            })
+            .collect();
+    }
+    let numeric = !explicit && values.iter().all(serde_json::Value::is_number);
     let x_of = |r: &PointRecord| -> Option<f64> {
+        if explicit {
+            return Some(r.index as f64);
+        }
         let v = r.parameters.get(&p.key)?;
         if numeric {
             v.as_f64()
@@ -143,6 +163,7 @@ fn against_one(
             position(&values, Some(v)).map(|i| i as f64)
         }
     };
+    let keys: Vec<&str> = p.keys().collect();
     let mut pts: Vec<(f64, f64)> = done
         .iter()
         .filter_map(|r| Some((x_of(r)?, r.metric(m)?)))
@@ -152,7 +173,7 @@ fn against_one(
     let (y0, y1) = bounds(pts.iter().map(|p| p.1));
     let mut chart = ChartBuilder::on(a)
         .caption(
-            format!("{}: {} against {}", sweep.name, m.name, p.key),
+            format!("{}: {} against {}", sweep.name, m.name, keys.join(" / ")),
             ("sans-serif", 16),
         )
         .margin(20)
@@ -161,22 +182,26 @@ fn against_one(
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(s)?;
     let names = values.clone();
-    chart
-        .configure_mesh()
-        .x_desc(axis_title(sweep, 0))
+    let mut mesh = chart.configure_mesh();
+    if !numeric {
+        mesh.x_labels(values.len());
+    }
+    mesh.x_desc(keys.join(" / "))
         .y_desc(format!("{}, {}", m.name, m.unit()))
         .x_label_formatter(&|x| {
             if numeric {
                 format!("{x}")
             } else {
-                names.get(x.round() as usize).map(label).unwrap_or_default()
+                tick(&names, *x)
             }
         })
         .draw()
         .map_err(s)?;
-    chart
-        .draw_series(LineSeries::new(pts.iter().copied(), SIM))
-        .map_err(s)?;
+    if !explicit {
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), SIM))
+            .map_err(s)?;
+    }
     chart
         .draw_series(pts.iter().map(|&p| Circle::new(p, 4, SIM.filled())))
         .map_err(s)?;
@@ -207,12 +232,12 @@ fn heat_map(
     let mut chart = ChartBuilder::on(a)
         .caption(
             format!(
-                "{}: {}, {} (colour: dark {lo:.3e} … yellow {hi:.3e}; grey: none){at}",
+                "{}: {}, {}{at} (dark {lo:.3e} … yellow {hi:.3e}; grey: none)",
                 sweep.name,
                 m.name,
                 m.unit()
             ),
-            ("sans-serif", 15),
+            ("sans-serif", 13),
         )
         .margin(20)
         .x_label_area_size(45)

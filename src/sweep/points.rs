@@ -241,11 +241,11 @@ mod tests {
         let back: toml::Table = toml::from_str(&text).unwrap();
         assert_eq!(back["d"]["e"].as_bool(), Some(true));
         assert!(set(&mut doc, "a.x", 1.into()).is_err());
+        assert!(set(&mut doc, "b", 1.into()).is_err());
         let mut doc: DocumentMut = "v = [1.0, 2.0, 3.0]\n".parse().unwrap();
         set(&mut doc, "v[2]", 5.5.into()).unwrap();
         assert_eq!(doc.to_string(), "v = [1.0, 2.0, 5.5]\n");
         assert!(set(&mut doc, "v[3]", 1.into()).is_err());
         assert!(set(&mut doc, "w[0]", 1.into()).is_err());
-        assert!(set(&mut doc, "b", 1.into()).is_err());
     }
 }

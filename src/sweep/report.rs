@@ -221,6 +221,7 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                 "theta_h_deg",
                 "mode",
                 "critical_tilt_deg",
+                "static_tilt_deg",
                 "sim_onset_tilt_deg",
                 "dtilt_deg",
             ]
@@ -275,11 +276,12 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                         row.push(e.mode.clone().unwrap_or_default());
                         row.extend([
                             num(e.critical_tilt_deg),
+                            num(e.static_tilt_deg),
                             num(e.sim_onset_tilt_deg),
                             num(e.dtilt_deg),
                         ]);
                     }
-                    None => row.extend((0..7).map(|_| String::new())),
+                    None => row.extend((0..8).map(|_| String::new())),
                 }
             }
             row.push(r.failure.clone().unwrap_or_default());

@@ -54,3 +54,60 @@ fn sigint_stops_the_run_and_writes_every_output() {
         .collect();
     assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
 }
+
+/// Ctrl-C during a sweep: the points under way are dropped (not recorded as failures), the finished ones stay in
+/// points.jsonl with the tables written from them, exit 1; `--resume` then runs only what is missing.
+#[test]
+fn sigint_stops_a_sweep_and_resume_finishes_it() {
+    let out = tempfile::tempdir().unwrap();
+    let sweep = repo("scenarios/sweeps/ci/parallel_efficiency.toml");
+    let child = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("sweep")
+        .arg(&sweep)
+        .args(["--jobs", "1", "--out"])
+        .arg(out.path())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let jsonl = out.path().join("points.jsonl");
+    let started = std::time::Instant::now();
+    while std::fs::read_to_string(&jsonl).map_or(0, |t| t.lines().count()) < 2
+        && started.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("--resume"), "{stderr}");
+    let report = read_json(&out.path().join("sweep.json"));
+    let finished = report["finished"].as_u64().unwrap();
+    assert!(
+        (2..20).contains(&finished),
+        "{finished} of 20 points before the stop"
+    );
+    assert_eq!(
+        report["errors"], 0,
+        "an interrupted point is not recorded as a failed one"
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("sweep")
+        .arg(&sweep)
+        .args(["--resume", "--out"])
+        .arg(out.path())
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert_eq!(read_json(&out.path().join("sweep.json"))["finished"], 20);
+}

@@ -9,6 +9,7 @@ mod cli_options;
 mod foundation;
 mod interrupt;
 mod limits;
+mod loading;
 mod pivot_slide;
 mod recording_readback;
 mod ros_command;

@@ -325,3 +325,25 @@ fn slurm_scripts_run_one_shard_per_task_and_merge_after_all_succeed() {
     let o = helistab(&["sweep", "slurm", sweep.to_str().unwrap(), "--tasks", "13"]);
     assert_eq!(o.code, 2, "more tasks than points: {}", o.stderr);
 }
+
+#[test]
+fn a_recorded_point_writes_its_full_outputs_and_a_verified_recording() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sweep = small_sweep(tmp.path(), "record = [3]\n");
+    let out = tmp.path().join("out");
+    run_ok(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let point = out.join("points").join("3");
+    let summary = crate::util::read_json(&point.join("summary.json"));
+    assert_eq!(summary["scenario"], "small_point_3");
+    assert!(point.join("timeseries.csv").exists());
+    crate::util::verify_rrd(&point.join("recording.rrd"));
+    assert!(
+        !out.join("points").join("2").exists(),
+        "only the points asked for"
+    );
+}

@@ -2,12 +2,15 @@
 
 use crate::util::{helistab, repo};
 
+/// The points of a finished sweep, by index (points.jsonl holds them in the order they finished).
 fn records(dir: &std::path::Path) -> Vec<serde_json::Value> {
-    std::fs::read_to_string(dir.join("points.jsonl"))
+    let mut points: Vec<serde_json::Value> = std::fs::read_to_string(dir.join("points.jsonl"))
         .unwrap()
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
+        .collect();
+    points.sort_by_key(|p| p["index"].as_u64());
+    points
 }
 
 /// Quasi-static validity: the paper's point-mass model dates every compared onset late, by more than the study's
@@ -71,5 +74,102 @@ fn quasi_static_validity_point_mass_late_everywhere_rigid_body_within_its_tolera
     assert!(
         point_mass >= 4 && rigid >= 5,
         "{point_mass} point-mass and {rigid} rigid-body onsets compared"
+    );
+}
+
+/// Sea-state Monte Carlo: with the simulation converged (the deck frame at 120 Hz), the quasi-static rigid-body
+/// verdict and the simulation's agree in every realisation, and where both reach an onset the simulation's is never
+/// earlier by more than a step (its sliding onsets are 1 mm slip events, which lag).
+#[test]
+fn sea_state_monte_carlo_verdicts_agree_and_the_simulated_onset_never_leads() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("mc");
+    let o = helistab(&[
+        "sweep",
+        repo("scenarios/sweeps/ci/sea_state_monte_carlo.toml")
+            .to_str()
+            .unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let first = |list: &serde_json::Value, model: &str| {
+        list.as_array()
+            .unwrap()
+            .iter()
+            .filter(|z| z["model"] == model)
+            .filter_map(|z| z["t"].as_f64())
+            .reduce(f64::min)
+    };
+    let mut both = 0;
+    for p in records(&out) {
+        let sim = first(&p["sim"]["zero_crossings"], "sim");
+        let rigid = first(&p["analytic"], "rigid_body");
+        assert_eq!(
+            sim.is_some(),
+            rigid.is_some(),
+            "point {}: sim {sim:?}, rigid body {rigid:?}",
+            p["index"]
+        );
+        if let (Some(s), Some(r)) = (sim, rigid) {
+            both += 1;
+            assert!(
+                s - r > -1.0 / 120.0,
+                "point {}: the simulated onset leads by {} s",
+                p["index"],
+                r - s
+            );
+        }
+    }
+    let report = crate::util::read_json(&out.join("sweep.json"));
+    assert!(
+        report["onset_probability"]["sim"]["n"] == 6 && both > 0,
+        "{report}"
+    );
+}
+
+/// The envelope check: the `limits` envelope over-states the critical tilt for two reasons, both of which the
+/// simulation shows — its fixed deck-normal 1 g (on a deck tilted φ it is g·cos φ, so the rotor's lift and the
+/// wind weigh more against the weight: a tenth of a degree in still air), and its level-deck aerodynamics (in a
+/// 20 m/s head wind the tilted rotor and fuselage meet the wind at other angles: degrees). In still air, with the
+/// first removed, the simulation is within 0.02° of the envelope's statics.
+#[test]
+fn envelope_check_the_envelope_overstates_the_tilt_by_its_fixed_a_z_and_its_level_deck_aerodynamics(
+) {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("env");
+    let o = helistab(&[
+        "sweep",
+        repo("scenarios/sweeps/ci/envelope_check.toml")
+            .to_str()
+            .unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let points = records(&out);
+    let tilt = |p: &serde_json::Value, k: &str| p["envelope"][k].as_f64().unwrap();
+    for p in &points {
+        let (envelope, statics) = (tilt(p, "critical_tilt_deg"), tilt(p, "static_tilt_deg"));
+        assert!(
+            statics < envelope - 0.05,
+            "point {}: {statics}° against {envelope}°",
+            p["index"]
+        );
+        let a = &p["agreement"]["rigid_body"]["tip_PS"];
+        assert!(a["onset_dangle_deg"].as_f64().unwrap().abs() <= 0.02, "{a}");
+    }
+    let still = &points[0];
+    assert_eq!(still["parameters"]["wind.speed_m_s"], 0.0);
+    let d = tilt(still, "sim_onset_tilt_deg") - tilt(still, "static_tilt_deg");
+    assert!(
+        d.abs() <= 0.02,
+        "still air: the simulation {d}° from the envelope's statics at g·cos φ"
+    );
+    let head = &points[1];
+    let d = tilt(head, "sim_onset_tilt_deg") - tilt(head, "static_tilt_deg");
+    assert!(
+        d < -1.0,
+        "20 m/s head wind: the tilted deck's aerodynamics move the onset by {d}°"
     );
 }

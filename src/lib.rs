@@ -27,6 +27,7 @@ mod io;
 mod modes;
 mod quasi_static;
 mod recording;
+mod ros_plot;
 mod svg;
 mod timeseries;
 

@@ -1,5 +1,5 @@
 //! One scenario end to end: loaded, simulated and compared in lockstep with the analytic model, its outputs
-//! (summary.json, timeseries.csv, recording.rrd) written even when the run stops early.
+//! (summary.json, timeseries.csv, plots/ros.svg, recording.rrd) written even when the run stops early.
 
 use crate::comparison::{compare, Comparison};
 use crate::error::HarnessError;
@@ -94,7 +94,15 @@ pub fn run_loaded(
     let comparison = compare_run(scenario, model, &run);
     let summary = summary::build(scenario, model, &run, &comparison);
     let written = summary::write_json(&summary, &out_dir.join("summary.json"))
-        .and_then(|()| timeseries::write_csv(&run, &out_dir.join("timeseries.csv")));
+        .and_then(|()| timeseries::write_csv(&run, &out_dir.join("timeseries.csv")))
+        .and_then(|()| {
+            crate::ros_plot::write(
+                &out_dir.join("plots").join("ros.svg"),
+                &scenario.name,
+                &run,
+                &comparison,
+            )
+        });
     if let Some(recorder) = recorder {
         // What was logged is kept whether or not a batch failed; the first error is reported.
         let closed = match &recorded {

@@ -10,7 +10,7 @@ use rerun::archetypes::{Points3D, TextLog};
 use rerun::components::TextLogLevel;
 use rerun::TimeColumn;
 
-/// Rows of one entity: (sim_time ns, step), and what each row holds.
+/// Rows of one entity: (time ns, step), and what each row holds.
 #[derive(Debug)]
 struct Rows<T> {
     times: Vec<(i64, i64)>,
@@ -32,7 +32,7 @@ impl<T> Rows<T> {
         self.items.push(item);
     }
 
-    /// The rows in time order (`sim_time`, then `step`); rows at the same time keep their order.
+    /// The rows in time order (`time`, then `step`); rows at the same time keep their order.
     fn sorted_by_time(self) -> Self {
         let mut rows: Vec<_> = self.times.into_iter().zip(self.items).collect();
         rows.sort_by_key(|row| row.0);
@@ -59,7 +59,7 @@ pub struct RunEnd<'a> {
 pub(super) struct Events {
     /// The simulated onsets in step order, each at its step's end time (an unload's own time is interpolated
     /// back into its step, so it could come before an onset of the step before and the rows would be out of
-    /// order on `sim_time`): the wheel's position on the deck and a label.
+    /// order on `time`): the wheel's position on the deck and a label.
     markers: Rows<([f32; 3], String)>,
     /// One log, in time order, so that a simulated onset and the analytic crossing it is compared with read side by
     /// side: the onsets (warnings), where the run stopped early (an error), the analytic zero crossings (info).

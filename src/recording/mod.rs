@@ -4,12 +4,16 @@
 //! (analytic vs sim), wheel loads and MMS, onset events as text log entries, the scenario as static text; a trial's
 //! ([`write_trial`]) its measured and modelled series. The entities are listed in `docs/outputs.md`.
 //!
-//! Timelines `sim_time` (the step's end time) and `step`. Everything temporal is sent in columns (`send_columns`),
+//! Every recording carries its default layout ([`layout`]), its name and its properties (the scenario file, the
+//! type, μ, the duration, and at the end pass/fail and the first onset per side). Timelines `time` (the step's end
+//! time, seconds) and `step`. Everything temporal is sent in columns (`send_columns`),
 //! one chunk per entity and batch of steps, and the recording id is fixed, so two runs of a scenario carry the same
 //! content. Contact forces and ROS are step averages belonging to the step midpoint; they are plotted at the step's
-//! `sim_time`.
+//! `time`.
 
 mod events;
+mod layout;
+mod markers;
 mod run;
 mod scene;
 mod series;

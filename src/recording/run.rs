@@ -32,8 +32,13 @@ impl<'a> RunRecorder<'a> {
         scenario: &'a Scenario,
         model: &HelicopterModel,
     ) -> Result<Self, HarnessError> {
-        let rec = Recording::create(path, &format!("helistab-{}", scenario.name))?;
         let aero = scenario.environment.loads(model);
+        let rec = Recording::create(
+            path,
+            &format!("helistab-{}", scenario.name),
+            &scenario.name,
+            super::layout::run(aero),
+        )?;
         if let Err(e) = log_statics(&rec, scenario, model, aero) {
             let error = write_error(path, &e);
             let _ = rec.close(Ok(()));
@@ -58,8 +63,12 @@ impl<'a> RunRecorder<'a> {
     /// Logs the events of the run (whose steps have all been logged) and closes the file; what was logged is kept
     /// even when this fails.
     pub fn finish(self, end: RunEnd) -> Result<(), HarnessError> {
+        let result = result_properties(&end);
+        let comparison = end.comparison;
         let events = Events::of(self.scenario, &self.logged, end);
-        let logged = log_events(&self.rec, &events);
+        let logged = log_events(&self.rec, &events)
+            .and_then(|()| super::markers::log(&self.rec, self.scenario, comparison))
+            .and_then(|()| self.rec.properties("result", &result));
         self.rec.close(logged)
     }
 
@@ -67,6 +76,34 @@ impl<'a> RunRecorder<'a> {
     pub fn close(self) -> Result<(), HarnessError> {
         self.rec.close(Ok(()))
     }
+}
+
+/// The run's verdict as recording properties: pass/fail, why it stopped (if it did), and the first onset of the
+/// simulation and of each analytic model ("mode at t s", or "none").
+fn result_properties(end: &RunEnd) -> Vec<(&'static str, String)> {
+    let c = end.comparison;
+    let first = |list: &[crate::comparison::ZeroCrossing], fidelity: Option<Fidelity>| {
+        list.iter()
+            .filter(|z| fidelity.is_none_or(|f| z.fidelity == f))
+            .min_by(|a, b| a.t.total_cmp(&b.t))
+            .map_or_else(
+                || "none".to_string(),
+                |z| format!("{} at {:.3} s", z.mode.name(), z.t),
+            )
+    };
+    vec![
+        ("pass", (c.pass() && end.failure.is_none()).to_string()),
+        ("stopped", end.failure.unwrap_or("no").to_string()),
+        ("first_onset_sim", first(&c.sim_crossings, None)),
+        (
+            "first_onset_rigid_body",
+            first(&c.zero_crossings, Some(Fidelity::RigidBody)),
+        ),
+        (
+            "first_onset_point_mass",
+            first(&c.zero_crossings, Some(Fidelity::PointMass)),
+        ),
+    ]
 }
 
 /// The scenario, the scene's static geometry and the plots' styles (a series' name and colour), logged once, before
@@ -77,6 +114,15 @@ fn log_statics(
     model: &HelicopterModel,
     aero: bool,
 ) -> RecResult {
+    rec.properties(
+        "scenario",
+        &[
+            ("file", scenario.file.display().to_string()),
+            ("helicopter", model.name.clone()),
+            ("mu", format!("{}", scenario.mu)),
+            ("duration_s", format!("{}", scenario.duration_s)),
+        ],
+    )?;
     rec.log_static(
         "scenario",
         &TextDocument::from_markdown(format!(
@@ -87,7 +133,7 @@ fn log_statics(
             scenario.text
         )),
     )?;
-    super::scene::log_static(rec, model, aero)?;
+    super::scene::log_static(rec, scenario, model, aero)?;
     for mode in Mode::ALL {
         style_lines(
             rec,

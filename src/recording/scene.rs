@@ -15,12 +15,24 @@ use rerun::components::FillMode;
 const ARROW_M_PER_N: f64 = 1e-4;
 
 /// The scene's static geometry, in the frames of their parents, and the styles of its markers.
-pub(super) fn log_static(rec: &Recording, model: &HelicopterModel, aero: bool) -> RecResult {
+pub(super) fn log_static(
+    rec: &Recording,
+    scenario: &Scenario,
+    model: &HelicopterModel,
+    aero: bool,
+) -> RecResult {
+    // The helideck centred under the helicopter's CoG, square, `helideck_m` across.
+    let half = (scenario.helideck_m / 2.0) as f32;
+    let p_centre_deck = scenario.placement.iso_deck_body() * Point3::from(model.p_cog_body);
     rec.log_static(
         "world/deck/surface",
-        &Boxes3D::from_centers_and_half_sizes([[0.0f32, 0.0, -0.05]], [[12.0f32, 12.0, 0.05]])
-            .with_colors([rerun::Color::from_rgb(90, 90, 100)])
-            .with_fill_mode(FillMode::Solid),
+        &Boxes3D::from_centers_and_half_sizes(
+            [[p_centre_deck.x as f32, p_centre_deck.y as f32, -0.05]],
+            [[half, half, 0.05]],
+        )
+        // Translucent: the helicopter stays in sight from under a steeply tilted deck.
+        .with_colors([rerun::Color::from_unmultiplied_rgba(90, 90, 100, 110)])
+        .with_fill_mode(FillMode::Solid),
     )?;
     if !model.visuals.is_empty() {
         rec.log_static(

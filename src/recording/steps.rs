@@ -51,10 +51,10 @@ fn every_nth(samples: &[Sample], n: u64) -> Vec<&Sample> {
         .collect()
 }
 
-/// The two timelines of rows at (sim_time ns, step).
+/// The two timelines of rows at (time ns, step).
 pub(super) fn timelines(rows: impl Iterator<Item = (i64, i64)> + Clone) -> [TimeColumn; 2] {
     [
-        TimeColumn::new_duration_nanos("sim_time", rows.clone().map(|r| r.0)),
+        TimeColumn::new_duration_nanos("time", rows.clone().map(|r| r.0)),
         TimeColumn::new_sequence("step", rows.map(|r| r.1)),
     ]
 }

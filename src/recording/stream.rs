@@ -26,15 +26,36 @@ pub(crate) struct Recording {
 impl Recording {
     /// Opens a recording for the file `path` (its folder created). `recording_id` is fixed by the caller, so two
     /// runs on the same input carry the same content (the bytes differ: chunk and row ids embed the wall clock).
-    pub(crate) fn create(path: &Path, recording_id: &str) -> Result<Self, HarnessError> {
+    /// `layout` becomes the recording's default blueprint and `name` its name (the viewer's source list).
+    pub(crate) fn create(
+        path: &Path,
+        recording_id: &str,
+        name: &str,
+        layout: rerun::blueprint::Blueprint,
+    ) -> Result<Self, HarnessError> {
         let file = AtomicFile::new(path)?;
         // `enabled(true)`: the `RERUN` environment variable may not turn an asked-for output off.
         let stream = RecordingStreamBuilder::new("helistab")
             .recording_id(recording_id)
             .enabled(true)
+            .with_default_blueprint(layout)
             .save(file.tmp_path())
             .map_err(|e| write_error(path, &e))?;
+        // A fixed recording id leaves the name and properties to be sent (they then embed no wall clock).
+        stream
+            .send_recording_name(name)
+            .map_err(|e| write_error(path, &e))?;
         Ok(Recording { stream, file })
+    }
+
+    /// Recording properties (the viewer's selection panel shows them for the recording): named values, as text.
+    pub(crate) fn properties(&self, name: &str, values: &[(&'static str, String)]) -> RecResult {
+        let any = values
+            .iter()
+            .fold(rerun::AnyValues::default(), |any, (k, v)| {
+                any.with_component::<rerun::components::Text>(*k, [v.as_str()])
+            });
+        Ok(self.stream.send_property(name, &any)?)
     }
 
     /// Temporal columns on `entity`, one row per entry of the time columns.

@@ -1,4 +1,4 @@
-//! The Rerun recording of an analysed trial (`recording.rrd`, Rerun 0.36), on the timeline `trial_time` (the loads'
+//! The Rerun recording of an analysed trial (`recording.rrd`, Rerun 0.36), on the timeline `time` (the loads'
 //! clock, s) and `sample`: the wheel loads, FZT_exp against FGZ_mod, LIFT_exp, ROS_exp against ROS_mod per axis,
 //! FLAT_exp against FLAT_mod and their residual, the rotor state; the trial file as static text. Every sample is
 //! logged, in columns; the lines of a plot are the instances of one entity (`plots/ros_NS`: ROS_exp, ROS_mod).
@@ -16,7 +16,16 @@ const MODEL: [u8; 3] = [40, 110, 220];
 
 /// Writes the recording of the analysed trial `s`; what was logged is kept even when logging fails part way.
 pub fn write(path: &Path, s: &TrialSeries, trial_text: &str) -> Result<(), HarnessError> {
-    let rec = Recording::create(path, &format!("helistab-trial-{}", s.name))?;
+    let rec = Recording::create(
+        path,
+        &format!("helistab-trial-{}", s.name),
+        &if s.name.contains("trial") {
+            s.name.clone()
+        } else {
+            format!("trial {}", s.name)
+        },
+        super::layout::trial(),
+    )?;
     let logged = log_all(&rec, s, trial_text);
     rec.close(logged)
 }
@@ -36,7 +45,7 @@ fn log_all(rec: &Recording, s: &TrialSeries, trial_text: &str) -> RecResult {
         .collect();
     let times = || {
         [
-            TimeColumn::new_duration_nanos("trial_time", t_ns.iter().copied()),
+            TimeColumn::new_duration_nanos("time", t_ns.iter().copied()),
             TimeColumn::new_sequence("sample", 0..t_ns.len() as i64),
         ]
     };

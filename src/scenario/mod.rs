@@ -59,6 +59,23 @@ pub struct ScenarioFile {
     pub undercarriage: UndercarriageFile,
     #[serde(default)]
     pub loading: LoadingFile,
+    #[serde(default)]
+    pub recording: RecordingFile,
+}
+
+/// `[recording]`: how the recording draws the scene.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RecordingFile {
+    /// The helideck drawn under the helicopter, m across (default 22: a D-value of about 20 m, CAP 437). The
+    /// simulation's deck is larger; this is only what the viewer shows.
+    pub helideck_m: f64,
+}
+
+impl Default for RecordingFile {
+    fn default() -> Self {
+        RecordingFile { helideck_m: 22.0 }
+    }
 }
 
 /// `[loading]`: this run's mass and CoG when they differ from the type's URDF (a trial loading, a study's
@@ -206,6 +223,8 @@ pub struct Scenario {
     /// The run's mass, kg (None: the URDF's), and its CoG shift from the URDF's, body frame, m.
     pub mass: Option<f64>,
     pub dp_cog_body: Vector3<f64>,
+    /// The helideck the recording draws, m across.
+    pub helideck_m: f64,
     pub helicopter_params: Option<PathBuf>,
     /// The wind, the rotors and the air.
     pub environment: crate::environment::Environment,
@@ -281,6 +300,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         .map(|m| positive("loading.mass_kg", m))
         .transpose()?;
     let dp_cog_body = c.point("loading.cg_shift_body_m", raw.loading.cg_shift_body_m)?;
+    let helideck_m = c.in_range("recording.helideck_m", raw.recording.helideck_m, 1.0, 200.0)?;
     let rotors = raw.rotors.build(&c)?;
     let wind = match raw.wind {
         None => None,
@@ -326,6 +346,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         oleos: raw.undercarriage.oleos,
         mass,
         dp_cog_body,
+        helideck_m,
         helicopter_params: raw.helicopter_params.map(|p| c.relative(&p)),
         environment: crate::environment::Environment {
             air_density,

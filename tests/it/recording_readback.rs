@@ -55,7 +55,7 @@ fn scalar_series(
     out
 }
 
-/// (step, sim_time ns, texts) of every row of the text component `component` on `entity` in the recording at
+/// (step, time ns, texts) of every row of the text component `component` on `entity` in the recording at
 /// `rrd`, in the order of the file's rows.
 fn text_rows(
     rrd: &Path,
@@ -73,7 +73,7 @@ fn text_rows(
             continue;
         }
         let steps = chunk.timelines()[&"step".into()].times_raw().to_vec();
-        let times = chunk.timelines()[&"sim_time".into()].times_raw().to_vec();
+        let times = chunk.timelines()[&"time".into()].times_raw().to_vec();
         let texts: Vec<_> = chunk.iter_component::<Text>(component).collect();
         assert_eq!(texts.len(), steps.len());
         for ((step, t), row) in steps.into_iter().zip(times).zip(texts) {
@@ -248,7 +248,7 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
         assert_eq!(*step, onsets[k]["step"].as_i64().unwrap());
         assert_eq!(row, &labels[..=k], "row {k}: the onsets so far");
     }
-    // In order on sim_time too (a viewer shows the latest row at a time: a later row stamped earlier would hide
+    // In order on time too (a viewer shows the latest row at a time: a later row stamped earlier would hide
     // the markers of the rows between).
     assert!(markers.windows(2).all(|w| w[0].1 <= w[1].1), "{markers:?}");
     let text = TextLog::descriptor_text().component;
@@ -485,8 +485,9 @@ fn check_centres(
     centres
 }
 
-/// The recording id of every message, and every chunk's entity and columns with its row ids zeroed (row and chunk
-/// ids embed the wall clock), in the order of the file.
+/// The recording id of every message of the recording (not of its layout, whose store, container and view ids are
+/// random), and every chunk's entity and columns with its row ids zeroed (row and chunk ids embed the wall clock),
+/// in the order of the file.
 fn content(
     rrd: &Path,
 ) -> (
@@ -497,6 +498,9 @@ fn content(
     let (mut ids, mut chunks) = (Vec::new(), Vec::new());
     for msg in Decoder::<LogMsg>::decode_lazy(file) {
         let msg = msg.expect("decodes");
+        if msg.store_id().is_blueprint() {
+            continue;
+        }
         ids.push(msg.store_id().recording_id().to_string());
         if let LogMsg::ArrowMsg(_, arrow) = msg {
             let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk").zeroed();
@@ -529,4 +533,159 @@ fn the_recording_id_is_pinned_and_two_runs_record_the_same() {
         assert_eq!(x.0, y.0);
         assert!(x.1 == y.1, "{} differs between the runs", x.0);
     }
+}
+
+/// What a recording's layout and identity hold: the blueprint store's views (class and name), its time panel's
+/// timeline, whether it was sent as the default blueprint; the recording's name and properties (entity path →
+/// the texts logged there under `__properties`); and the timelines of its data.
+struct Identity {
+    views: Vec<(String, String)>,
+    time_panel_timeline: Option<String>,
+    made_default: bool,
+    properties: BTreeMap<String, Vec<String>>,
+    timelines: std::collections::BTreeSet<String>,
+}
+
+/// Every string a chunk holds, whatever its components.
+fn texts(chunk: &Chunk) -> Vec<String> {
+    chunk
+        .components()
+        .values()
+        .flat_map(|column| {
+            column
+                .list_array
+                .values()
+                .as_any()
+                .downcast_ref::<rerun::external::arrow::array::StringArray>()
+                .map(|a| a.iter().flatten().map(String::from).collect::<Vec<_>>())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+fn identity(rrd: &Path) -> Identity {
+    let file = std::io::BufReader::new(std::fs::File::open(rrd).unwrap());
+    let mut id = Identity {
+        views: Vec::new(),
+        time_panel_timeline: None,
+        made_default: false,
+        properties: BTreeMap::new(),
+        timelines: Default::default(),
+    };
+    for msg in Decoder::<LogMsg>::decode_lazy(file) {
+        match msg.expect("decodes") {
+            LogMsg::BlueprintActivationCommand(c) => id.made_default |= c.make_default,
+            LogMsg::ArrowMsg(store, arrow) => {
+                let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
+                let path = chunk.entity_path().to_string();
+                if store.is_blueprint() {
+                    let text_of = |component: &'static str| {
+                        chunk
+                            .iter_component::<Text>(ComponentIdentifier::from(component))
+                            .flat_map(|row| {
+                                row.iter()
+                                    .map(|t| t.as_str().to_owned())
+                                    .collect::<Vec<_>>()
+                            })
+                            .next()
+                    };
+                    if let (Some(class), Some(name)) = (
+                        text_of("ViewBlueprint:class_identifier"),
+                        text_of("ViewBlueprint:display_name"),
+                    ) {
+                        id.views.push((class, name));
+                    } else if path == "/time_panel" {
+                        id.time_panel_timeline = text_of("TimePanelBlueprint:timeline");
+                    }
+                } else if path.starts_with("/__properties") {
+                    id.properties.entry(path).or_default().extend(texts(&chunk));
+                } else {
+                    id.timelines
+                        .extend(chunk.timelines().keys().map(|t| t.to_string()));
+                }
+            }
+            LogMsg::SetStoreInfo(_) => {}
+        }
+    }
+    id
+}
+
+/// A run's recording opens in its own layout (a 3D scene, the event log, the ROS plots), on the `time` timeline in
+/// seconds, under the scenario's name with its properties and verdict; and the run writes plots/ros.svg.
+#[test]
+fn a_run_recording_carries_its_layout_name_and_properties() {
+    let out = helistab(&["run", "scenarios/reference/dynamic_roll.toml"]);
+    let id = identity(&out.path().join("recording.rrd"));
+    assert!(
+        id.made_default,
+        "the layout is sent as the default blueprint"
+    );
+    assert_eq!(id.time_panel_timeline.as_deref(), Some("time"));
+    for (class, name) in [
+        ("3D", "scene"),
+        ("TextLog", "events"),
+        ("TimeSeries", "ROS tip N–S"),
+        ("TimeSeries", "ROS sliding"),
+        ("TimeSeries", "wheel loads, N"),
+    ] {
+        assert!(
+            id.views.iter().any(|v| v.0 == class && v.1 == name),
+            "no {class} view {name:?} in {:?}",
+            id.views
+        );
+    }
+    assert!(
+        id.timelines.contains("time") && id.timelines.contains("step"),
+        "{:?}",
+        id.timelines
+    );
+    let all: Vec<&String> = id.properties.values().flatten().collect();
+    for expected in [
+        "dynamic_roll",
+        "reference",
+        "0.65",
+        "true",
+        "tip_NS at 0.977 s",
+    ] {
+        assert!(
+            all.iter().any(|t| t.contains(expected)),
+            "no {expected:?} in {:?}",
+            id.properties
+        );
+    }
+    // The onsets on the plot: the ROS = 0 line over the run, and a marker at 0 at the simulated crossing.
+    let rrd = out.path().join("recording.rrd");
+    let zero = scalar_series(&rrd, "plots/ros_tip_NS/zero", "step", (0, 1));
+    assert_eq!(zero.values().copied().collect::<Vec<_>>(), vec![0.0, 0.0]);
+    let onset = scalar_series(&rrd, "plots/ros_tip_NS/onset_sim", "step", (0, 1));
+    let summary = crate::util::read_json(&out.path().join("summary.json"));
+    let t_sim = summary["sim"]["zero_crossings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|z| z["mode"] == "tip_NS")
+        .unwrap()["t"]
+        .as_f64()
+        .unwrap();
+    let dt = summary["dt_s"].as_f64().unwrap();
+    assert_eq!(onset.len(), 1);
+    assert_eq!(*onset.keys().next().unwrap(), (t_sim / dt).round() as i64);
+    let svg = std::fs::read_to_string(out.path().join("plots").join("ros.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("tip_NS") && svg.contains("slide_exact"));
+}
+
+#[test]
+fn a_trial_recording_carries_its_layout() {
+    let out = helistab(&["trial", "scenarios/trials/s76_synthetic/trial.toml"]);
+    let id = identity(&out.path().join("recording.rrd"));
+    assert!(id.made_default);
+    assert_eq!(id.time_panel_timeline.as_deref(), Some("time"));
+    for name in ["ROS_exp and ROS_mod, NS", "lift, N", "lateral force, N"] {
+        assert!(
+            id.views.iter().any(|v| v.1 == name),
+            "no view {name:?} in {:?}",
+            id.views
+        );
+    }
+    assert!(id.timelines.contains("time"), "{:?}", id.timelines);
 }

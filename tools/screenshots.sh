@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Regenerates docs/img/*.png: Rerun's viewer (rerun-sdk 0.36.3) renders each recording headlessly, in the layout
+# the recording carries, under Xvfb with Mesa's software Vulkan (the viewer needs an R32Float target that Mesa's GL
+# lacks). Needs, on Debian: xvfb mesa-vulkan-drivers xdotool pngquant, and a `rerun` CLI on PATH (or in $RERUN).
+#
+#     tools/screenshots.sh          # from the repository root; builds helistab in release mode
+#
+# The viewer opens a finished recording at its end, so each scene is run only up to the instant the picture shows.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rerun="${RERUN:-rerun}"
+cargo build --release --quiet
+bin="$PWD/target/release/helistab"
+work="$(mktemp -d /tmp/helistab-shots.XXXXXX)"
+display=":${SCREENSHOT_DISPLAY:-97}"
+Xvfb "$display" -screen 0 1920x1200x24 >"$work/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true' EXIT
+export DISPLAY="$display" WGPU_BACKEND=vulkan
+sleep 1
+
+# A scenario cut at `duration_s` (its relative paths made absolute), run into $work/NAME.
+cut_run() {
+    local name="$1" scenario="$2" duration="$3"
+    local dir
+    dir="$(cd "$(dirname "$scenario")" && pwd)"
+    sed -e "s|^duration_s = .*|duration_s = $duration|" \
+        -e "s|\"\.\./|\"$dir/../|g" "$scenario" >"$work/$name.toml"
+    "$bin" run "$work/$name.toml" --out "$work/$name" >/dev/null
+}
+
+# The viewer exits with 102 once it has written the picture.
+shot() {
+    local rrd="$1" png="$2"
+    local rc=0
+    # The pointer kept off the window while the viewer starts, so that no hover tooltip is in the picture.
+    (for _ in $(seq 200); do xdotool mousemove 1919 1199 2>/dev/null || true; sleep 0.1; done) &
+    local mover=$!
+    timeout 120 "$rerun" "$rrd" --window-size 1600x1000 --screenshot-to "$png" >"$work/viewer.log" 2>&1 || rc=$?
+    kill "$mover" 2>/dev/null || true
+    if [[ ! -s "$png" ]]; then
+        echo "screenshots: the viewer wrote no $png (exit $rc):" >&2
+        tail -20 "$work/viewer.log" >&2
+        exit 1
+    fi
+    # 256 colours: a sixth of the size, the same picture to the eye.
+    pngquant --quality 60-90 --speed 1 --force --output "$png" "$png"
+    echo "$png"
+}
+
+# The dynamic roll just after the port wheel unloads (0.977 s).
+cut_run dynamic_roll scenarios/reference/dynamic_roll.toml 1.0
+shot "$work/dynamic_roll/recording.rrd" docs/img/dynamic_roll_onset.png
+# The tilt ramp at its tipping onset (64.76 s).
+cut_run tilt_ramp_tip scenarios/reference/tilt_ramp_tip.toml 64.8
+shot "$work/tilt_ramp_tip/recording.rrd" docs/img/tilt_ramp_tip_onset.png
+# The synthetic trial, whole.
+"$bin" trial scenarios/trials/s76_synthetic/trial.toml --out "$work/trial" >/dev/null
+shot "$work/trial/recording.rrd" docs/img/trial_s76_synthetic.png
+rm -rf "$work"

@@ -1,7 +1,9 @@
 //! The default layouts (Rerun blueprints) the recordings carry, so that a recording opens readable: a run's large
 //! 3D scene with its event log under it and the ROS plots stacked beside it; a trial's ROS_exp/ROS_mod plots, lift
 //! and lateral force. The time panel shows the `time` timeline (seconds). Built with the Rust SDK's blueprint API
-//! (`rerun::blueprint`); the recording holds it as its default blueprint, which a user's own layout overrides.
+//! (`rerun::blueprint`, in 0.36.3: containers, views and their contents, panels; no 3D camera setting, which only
+//! the Python API has, so the 3D view frames its contents itself: the helideck and the helicopter on it); the
+//! recording holds it as its default blueprint, which a user's own layout overrides.
 
 use crate::modes::Mode;
 use rerun::blueprint::components::{PanelState, PlayState};

@@ -8,8 +8,7 @@
 
 use super::series::{TrialSeries, AXES};
 use crate::error::HarnessError;
-use crate::io::write_atomic;
-use plotters::coord::Shift;
+use crate::svg::{s, write_svg, Area};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -98,34 +97,19 @@ fn write_plot(
     t: &[f64],
     panels: &[(&str, &str, &[Line])],
 ) -> Result<(), HarnessError> {
-    let mut svg = String::new();
-    draw(&mut svg, title, t, panels).map_err(|message| HarnessError::Write {
-        file: path.to_path_buf(),
-        message,
-    })?;
-    write_atomic(path, svg.as_bytes())
-}
-
-fn draw(
-    svg: &mut String,
-    title: &str,
-    t: &[f64],
-    panels: &[(&str, &str, &[Line])],
-) -> Result<(), String> {
-    let e = |e: &dyn std::fmt::Display| e.to_string();
     let height = 40 + 260 * panels.len() as u32;
-    let root = SVGBackend::with_string(svg, (1000, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let root = root.titled(title, ("sans-serif", 18)).map_err(|x| e(&x))?;
-    let every = t.len().div_ceil(MAX_POINTS).max(1);
-    for (area, (name, unit, lines)) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
-        panel(area, name, unit, t, lines, every).map_err(|x| e(&x))?;
-    }
-    root.present().map_err(|x| e(&x))
+    write_svg(path, (1000, height), |root| {
+        let root = root.titled(title, ("sans-serif", 18)).map_err(s)?;
+        let every = t.len().div_ceil(MAX_POINTS).max(1);
+        for (area, (name, unit, lines)) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
+            panel(area, name, unit, t, lines, every).map_err(s)?;
+        }
+        Ok(())
+    })
 }
 
 fn panel<'b>(
-    area: &DrawingArea<SVGBackend<'b>, Shift>,
+    area: &Area<'b>,
     name: &str,
     unit: &str,
     t: &[f64],

@@ -221,3 +221,13 @@ fn health(r: &StepReadout) -> Option<String> {
     }
     None
 }
+
+#[cfg(test)]
+mod size_tests {
+    /// The steps bound of `scenario::defaults::limits::STEPS` counts on a sample of at most 1152 bytes (1080 today).
+    #[test]
+    fn a_sample_is_at_most_1152_bytes() {
+        let size = std::mem::size_of::<super::Sample>();
+        assert!(size <= 1152, "{size} bytes");
+    }
+}

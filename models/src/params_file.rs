@@ -80,6 +80,13 @@ pub(crate) fn attach(path: &Path, model: &mut HelicopterModel) -> Result<(), Mod
             Err(bad(key, format!("must be ≥ 0 (got {v})")))
         }
     };
+    let finite = |key: &str, v: f64| {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(bad(key, format!("must be finite (got {v})")))
+        }
+    };
     let a_side = non_negative("drag.a_side_m2", raw.drag.a_side_m2)?;
     if a_side == 0.0 {
         return Err(bad("drag.a_side_m2", "must be > 0 (got 0)".into()));
@@ -96,11 +103,12 @@ pub(crate) fn attach(path: &Path, model: &mut HelicopterModel) -> Result<(), Mod
         drag.r_y = non_negative("drag.r_y", r)?;
     }
     let l = &raw.lift_mpog;
+    // Each constant checked at its own key (LiftMpog::new checks their relation, U_L > 0).
     let lift = LiftMpog::new(
-        l.l_u_n_per_m_s,
-        l.l_alpha_n_per_m_s_deg.to_degrees(),
-        l.r0_n,
-        l.r1_n,
+        finite("lift_mpog.l_u_n_per_m_s", l.l_u_n_per_m_s)?,
+        finite("lift_mpog.l_alpha_n_per_m_s_deg", l.l_alpha_n_per_m_s_deg)?.to_degrees(),
+        finite("lift_mpog.r0_n", l.r0_n)?,
+        finite("lift_mpog.r1_n", l.r1_n)?,
     )
     .map_err(|m| bad("lift_mpog", m))?;
     let f = &model.frames;
@@ -132,9 +140,9 @@ pub(crate) fn attach(path: &Path, model: &mut HelicopterModel) -> Result<(), Mod
         },
         p_tail_rotor_body,
         p_mast_body: p_hub_body,
-        k_x: raw.rotor.control_x_n,
-        k_y: raw.rotor.control_y_n,
-        k_pedal: raw.rotor.control_pedal_n,
+        k_x: finite("rotor.control_x_n", raw.rotor.control_x_n)?,
+        k_y: finite("rotor.control_y_n", raw.rotor.control_y_n)?,
+        k_pedal: finite("rotor.control_pedal_n", raw.rotor.control_pedal_n)?,
     };
     model.oleos = raw
         .oleo

@@ -40,6 +40,7 @@ fn g0() -> f64 {
 pub struct JackFile {
     pub name: String,
     /// Jacking point, body frame, m.
+    #[serde(deserialize_with = "crate::io::exact")]
     pub position_body_m: [f64; 3],
     /// Load with the helicopter level, N.
     pub level_n: f64,

@@ -36,6 +36,12 @@ pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
     let v = validate(&args.dir, &args.out, args.jobs)?;
     let table = markdown(&v);
     print!("{table}");
+    // Exit 2 always says why on stderr: the scenarios that could not be read.
+    for s in v.scenarios.iter().filter(|s| s.bad_input) {
+        for p in &s.problems {
+            eprintln!("error: {p}");
+        }
+    }
     if let Some(file) = args.update_table {
         update_marked_table(&file, &table)?;
     }
@@ -51,6 +57,8 @@ pub struct ScenarioResult {
     pub pass: bool,
     /// Why it did not pass: bad input, a run that stopped, or the failing modes.
     pub problems: Vec<String>,
+    /// The scenario could not be read (its problem is the error, also printed on stderr).
+    pub bad_input: bool,
     pub wall_s: f64,
     /// The first failure each side reports: "mode at t s" (rigid-body model / sim), or null.
     pub first_analytic: Option<String>,
@@ -178,6 +186,7 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                     scenario: name,
                     file: file.display().to_string(),
                     pass,
+                    bad_input: bad,
                     problems,
                     wall_s: started.elapsed().as_secs_f64(),
                     first_analytic,

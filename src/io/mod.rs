@@ -2,9 +2,11 @@
 //! output so that it is complete whenever it exists under its name.
 
 mod check;
+mod exact;
 mod read;
 mod write;
 
 pub(crate) use check::Check;
+pub(crate) use exact::{exact, exact_option};
 pub(crate) use read::read_toml;
 pub(crate) use write::{create_folder, write_atomic, write_atomic_with, AtomicFile};

@@ -85,6 +85,7 @@ pub struct TiltRampFile {
     pub rate_deg_s: f64,
     pub max_deg: f64,
     /// Point of the deck (deck frame) the axis passes through, m. Default: the nose-wheel contact N.
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
     pub pivot_deck_m: Option<[f64; 3]>,
 }
 
@@ -101,6 +102,7 @@ pub struct HarmonicMotionFile {
     pub axis: TiltAxisFile,
     pub amplitude_deg: f64,
     pub period_s: f64,
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
     pub pivot_deck_m: Option<[f64; 3]>,
 }
 
@@ -109,6 +111,7 @@ pub struct HarmonicMotionFile {
 #[serde(deny_unknown_fields)]
 pub struct VesselFile {
     /// The vessel's centre of motion, deck frame (x aft, y starboard, z up), m.
+    #[serde(deserialize_with = "crate::io::exact")]
     pub centre_deck_m: [f64; 3],
     #[serde(default)]
     pub surge: Vec<HarmonicFile>,
@@ -131,6 +134,7 @@ pub struct VesselFile {
 pub struct MruCsvFile {
     pub file: PathBuf,
     /// The MRU's position, deck frame, m (its translations are those of this point).
+    #[serde(deserialize_with = "crate::io::exact")]
     pub mru_deck_m: [f64; 3],
     pub yaw_drift: Option<DriftFile>,
 }
@@ -145,6 +149,7 @@ pub struct SeaStateFile {
     pub gamma: f64,
     pub response_table: PathBuf,
     /// The response table's reference point (the vessel's centre of motion), deck frame, m.
+    #[serde(deserialize_with = "crate::io::exact")]
     pub centre_deck_m: [f64; 3],
     #[serde(default = "default_components")]
     pub components: usize,
@@ -364,8 +369,14 @@ impl DeckMotionFile {
                 yaw_drift,
             }) => {
                 let table = ResponseTable::load(&c.relative(&response_table))?;
-                if components == 0 {
-                    return Err(c.bad("deck_motion.components", "must be ≥ 1 (got 0)".into()));
+                if !(1..=super::defaults::limits::COMPONENTS).contains(&components) {
+                    return Err(c.bad(
+                        "deck_motion.components",
+                        format!(
+                            "must be in [1, {}] (got {components})",
+                            super::defaults::limits::COMPONENTS
+                        ),
+                    ));
                 }
                 let sea = SeaState {
                     hs_m: c.positive("deck_motion.hs_m", hs_m)?,

@@ -15,3 +15,17 @@ pub(crate) fn gravity() -> f64 {
 pub(crate) fn seed() -> u64 {
     1
 }
+
+/// Bounds that keep a run within the machine (each a documented limit of `docs/scenario-format.md`): past them a
+/// file is refused, not run until memory or patience runs out.
+pub(crate) mod limits {
+    /// Wave or turbulence components of a random process (each is evaluated at every step).
+    pub const COMPONENTS: usize = 10_000;
+    /// Solver iterations (= substeps) per step.
+    pub const ITERATIONS: usize = 1_000;
+    /// Steps per second.
+    pub const STEP_HZ: f64 = 100_000.0;
+    /// Steps of one run, duration × rate: every step's sample is kept for the comparison (1080 bytes each), so
+    /// 10 million steps (11.6 h at 240 Hz, 2.9 h at 960 Hz) is 11 GB.
+    pub const STEPS: f64 = 1e7;
+}

@@ -86,6 +86,7 @@ pub struct LoadingFile {
     /// Total mass, kg (default: the URDF's). The inertia about the CoG scales with it.
     pub mass_kg: Option<f64>,
     /// The CoG's shift from the URDF's, body frame (x aft, y starboard, z up), m. Default [0, 0, 0].
+    #[serde(deserialize_with = "crate::io::exact")]
     pub cg_shift_body_m: [f64; 3],
 }
 
@@ -132,6 +133,7 @@ impl Default for OnsetFile {
 #[serde(default, deny_unknown_fields)]
 pub struct PlacementFile {
     /// Position of N on the deck (deck frame x aft, y starboard), m. Default [0, 0]: N at the deck reference point.
+    #[serde(deserialize_with = "crate::io::exact")]
     pub n_deck_m: [f64; 2],
     /// Nose relative to the vessel's bow, > 0 to starboard, degrees. Default 0.
     pub heading_deg: f64,
@@ -266,9 +268,37 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
             ));
         }
     }
-    let step_hz = positive("solver.step_hz", raw.solver.step_hz)?;
-    if raw.solver.iterations == 0 {
-        return Err(bad("solver.iterations", "must be ≥ 1 (got 0)".into()));
+    let step_hz = c.in_range(
+        "solver.step_hz",
+        raw.solver.step_hz,
+        1e-3,
+        defaults::limits::STEP_HZ,
+    )?;
+    if !(1..=defaults::limits::ITERATIONS).contains(&raw.solver.iterations) {
+        return Err(bad(
+            "solver.iterations",
+            format!(
+                "must be in [1, {}] (got {})",
+                defaults::limits::ITERATIONS,
+                raw.solver.iterations
+            ),
+        ));
+    }
+    let steps = (duration_s * step_hz).round();
+    if steps > defaults::limits::STEPS {
+        return Err(bad(
+            "duration_s",
+            format!(
+                "at solver.step_hz = {step_hz} makes {steps:.3e} steps, more than a run may have ({:.0e}; split the run or lower the rate)",
+                defaults::limits::STEPS
+            ),
+        ));
+    }
+    if steps < 1.0 {
+        return Err(bad(
+            "duration_s",
+            format!("at solver.step_hz = {step_hz} makes no step (got {duration_s} s)"),
+        ));
     }
     let solver = SolverSettings {
         dt: 1.0 / step_hz,
@@ -323,6 +353,12 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         return Err(bad(
             "helicopter_params",
             "is needed for `wind` or turning rotors (the force models' parameters)".into(),
+        ));
+    }
+    if raw.helicopter.as_os_str().is_empty() {
+        return Err(bad(
+            "helicopter",
+            "is empty: it names the type's URDF file".into(),
         ));
     }
     let name = file

@@ -142,8 +142,14 @@ impl WindFile {
                         Box::new(Sum(vec![Box::new(from), Box::new(d)]))
                     }
                 };
-                if components == 0 {
-                    return Err(c.bad("wind.components", "must be ≥ 1 (got 0)".into()));
+                if !(1..=super::defaults::limits::COMPONENTS).contains(&components) {
+                    return Err(c.bad(
+                        "wind.components",
+                        format!(
+                            "must be in [1, {}] (got {components})",
+                            super::defaults::limits::COMPONENTS
+                        ),
+                    ));
                 }
                 (
                     Box::new(TurbulentWind::froya(

@@ -82,6 +82,7 @@ struct RemoteChannelFile {
     file: PathBuf,
     #[serde(default)]
     time_offset_s: f64,
+    #[serde(deserialize_with = "crate::io::exact")]
     lever_arm_deck_m: [f64; 3],
 }
 
@@ -132,6 +133,13 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let base = file.parent().unwrap_or(Path::new("."));
     let check = crate::io::Check { file, text: &text };
     let bad = |key: &str, message: String| check.bad(key, message);
+    check.finite("mru.time_offset_s", raw.mru.time_offset_s)?;
+    check.finite("anemometer.time_offset_s", raw.anemometer.time_offset_s)?;
+    check.point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
+    check.point(
+        "anemometer.lever_arm_deck_m",
+        raw.anemometer.lever_arm_deck_m,
+    )?;
     for (k, m) in raw.mpog.iter().enumerate() {
         if !(m.end_s > m.start_s) {
             return Err(bad(
@@ -202,6 +210,15 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .filter(|&i| t_loads[i] >= start && t_loads[i] <= end)
         .collect();
     let t: Vec<f64> = idx.iter().map(|&i| t_loads[i]).collect();
+    if t.len() < 2 {
+        return Err(bad(
+            "loads",
+            format!(
+                "the channels' common span {start:.3}–{end:.3} s (on the loads' clock) holds {} wheel-load samples; the analysis needs at least 2",
+                t.len()
+            ),
+        ));
+    }
     let at = |tt: &[f64], col: &[f64]| linear_at(tt, col, &t);
     let f_mru: Vec<Vec<f64>> = (1..=3).map(|k| at(&t_mru, &mru.columns[k])).collect();
     let rates: Vec<Vec<f64>> = (4..=6)

@@ -179,6 +179,32 @@ fn trial_channels_bad_input_names_file_line_and_column() {
         code == 2 && e.contains("trial.toml") && e.contains("do not overlap"),
         "{e}"
     );
+    // A NaN clock offset: named, not a silent "no overlap" with NaN times.
+    let (code, e) = broken(|d| {
+        let t = std::fs::read_to_string(d.join("trial.toml"))
+            .unwrap()
+            .replace("time_offset_s = 0.35", "time_offset_s = nan");
+        std::fs::write(d.join("trial.toml"), t).unwrap();
+    });
+    assert!(
+        code == 2 && e.contains("mru.time_offset_s") && e.contains("finite"),
+        "{e}"
+    );
+    // Loads 1000 s apart: the channels overlap, but no load sample falls in the common span (this panicked).
+    let (code, e) = broken(|d| {
+        let text = std::fs::read_to_string(d.join("loads.csv")).unwrap();
+        let mut lines: Vec<String> = text.lines().take(5).map(String::from).collect();
+        for (k, line) in lines.iter_mut().enumerate().skip(1) {
+            let mut cells: Vec<String> = line.split(',').map(String::from).collect();
+            cells[0] = format!("{}", (k - 1) * 1000);
+            *line = cells.join(",");
+        }
+        std::fs::write(d.join("loads.csv"), lines.join("\n") + "\n").unwrap();
+    });
+    assert!(
+        code == 2 && e.contains("trial.toml") && e.contains("0 wheel-load samples"),
+        "{e}"
+    );
     // A negative load on line 3.
     let edit_line = |col: usize, value: &'static str| {
         move |d: &Path| {

@@ -81,8 +81,19 @@ fn a_missed_tolerance_exits_1_and_bad_input_exits_2() {
         .contains("tip_NS"));
 
     std::fs::write(dir.path().join("broken.toml"), "mu = ").unwrap();
-    let (code, v) = validate(dir.path(), out.path());
-    assert_eq!(code, 2, "{v:#}");
+    let o = crate::util::helistab(&[
+        OsString::from("validate"),
+        OsString::from(dir.path()),
+        OsString::from("--out"),
+        OsString::from(out.path()),
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stdout);
+    // Exit 2 says why on stderr, naming the file.
+    assert!(
+        o.stderr.contains("error:") && o.stderr.contains("broken.toml"),
+        "{}",
+        o.stderr
+    );
 }
 
 /// A small scenario library in `root/scenarios/`: two quick shipped scenarios, one that misses its tolerances, and

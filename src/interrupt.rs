@@ -1,4 +1,5 @@
-//! Ctrl-C (SIGINT) stops a run the way a failed step does: the run ends at the step it is on, and every output
+//! Ctrl-C (SIGINT) and SIGTERM (a scheduler's or `kill`'s stop; the `ctrlc` crate's `termination` feature) stop a
+//! run the way a failed step does: the run ends at the step it is on, and every output
 //! (summary, time series, recording) is written with what was computed, instead of the process dying with a
 //! temporary file and no summary.
 
@@ -6,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 static REQUESTED: AtomicBool = AtomicBool::new(false);
 
-/// Makes SIGINT request a stop (the first one; a second ends the process at once).
+/// Makes SIGINT or SIGTERM request a stop (the first one; a second ends the process at once).
 pub fn install() {
     // Setting the handler fails only when another was set before; that one then stays in charge.
     let _ = ctrlc::set_handler(|| {

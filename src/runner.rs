@@ -130,8 +130,9 @@ pub fn run_observed(
             torque_world = iso_world_body.rotation * a.moments_body[0];
         }
         let readout = scene.step(&deck_next, &forces_world, torque_world);
-        let stop = health(&readout)
-            .or_else(|| crate::interrupt::requested().then(|| "interrupted (Ctrl-C)".to_string()));
+        let stop = health(&readout).or_else(|| {
+            crate::interrupt::requested().then(|| "interrupted (Ctrl-C or SIGTERM)".to_string())
+        });
         if let Some(reason) = stop {
             run.failure = Some(HarnessError::RunFailed {
                 t: readout.t,

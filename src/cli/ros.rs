@@ -77,15 +77,16 @@ pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
 /// Reads the cases from `path` (`-` for stdin) and returns the results as a JSON array.
 pub fn evaluate_file(path: &Path) -> Result<Value, HarnessError> {
     let text = if path == Path::new("-") {
-        std::io::read_to_string(std::io::stdin()).map_err(|source| HarnessError::Read {
-            file: path.to_path_buf(),
-            source,
-        })?
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut std::io::stdin(), &mut bytes).map_err(|source| {
+            HarnessError::Read {
+                file: path.to_path_buf(),
+                source,
+            }
+        })?;
+        crate::io::text_of(path, bytes)?
     } else {
-        std::fs::read_to_string(path).map_err(|source| HarnessError::Read {
-            file: path.to_path_buf(),
-            source,
-        })?
+        crate::io::read_text(path)?
     };
     let cases: Vec<Value> = serde_json::from_str(&text).map_err(|e| HarnessError::Scenario {
         file: path.to_path_buf(),

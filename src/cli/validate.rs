@@ -142,7 +142,17 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                 let mut max_ros_diff = None;
                 let mut expected_disagreement = Vec::new();
                 let mut real_time_factor = None;
-                let (pass, problems, bad) = match run_scenario(&opts) {
+                // After Ctrl-C or SIGTERM no scenario starts; those under way stop where they are.
+                let outcome = if crate::interrupt::requested() {
+                    Err(HarnessError::RunFailed {
+                        t: 0.0,
+                        step: 0,
+                        reason: "not run: the validation was stopped (Ctrl-C or SIGTERM)".into(),
+                    })
+                } else {
+                    run_scenario(&opts)
+                };
+                let (pass, problems, bad) = match outcome {
                     Err(e) => (false, vec![e.to_string()], e.exit_code() == 2),
                     Ok(o) => {
                         let modes = &o.summary.agreement.modes;

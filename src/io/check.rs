@@ -64,4 +64,20 @@ impl Check<'_> {
     pub fn relative(&self, path: &Path) -> std::path::PathBuf {
         self.file.parent().unwrap_or(Path::new(".")).join(path)
     }
+
+    /// The input file `key` names, relative to this one: refused, naming the key, when the path is empty or a
+    /// folder (reading it would fail with an error that names the path but not the key).
+    pub fn input_file(&self, key: &str, path: &Path) -> Result<std::path::PathBuf, HarnessError> {
+        if path.as_os_str().is_empty() {
+            return Err(self.bad(key, "is empty: it names a file".into()));
+        }
+        let full = self.relative(path);
+        if full.is_dir() {
+            return Err(self.bad(
+                key,
+                format!("names a folder, not a file ({})", full.display()),
+            ));
+        }
+        Ok(full)
+    }
 }

@@ -205,10 +205,17 @@ pub fn load(file: &Path) -> Result<LimitsSpec, HarnessError> {
             "is needed for wind speeds > 0 or turning rotors (the force models' parameters)".into(),
         ));
     }
-    let params = raw.helicopter_params.as_ref().map(|p| c.relative(p));
-    let model = HelicopterModel::load(&c.relative(&raw.helicopter), params.as_deref())?
-        .with_fuselage_roll(fuselage_roll)
-        .map_err(|e| c.bad("placement.fuselage_roll_deg", e.to_string()))?;
+    let params = raw
+        .helicopter_params
+        .as_ref()
+        .map(|p| c.input_file("helicopter_params", p))
+        .transpose()?;
+    let model = HelicopterModel::load(
+        &c.input_file("helicopter", &raw.helicopter)?,
+        params.as_deref(),
+    )?
+    .with_fuselage_roll(fuselage_roll)
+    .map_err(|e| c.bad("placement.fuselage_roll_deg", e.to_string()))?;
     let name = file
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())

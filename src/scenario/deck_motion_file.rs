@@ -348,7 +348,7 @@ impl DeckMotionFile {
                 mru_deck_m,
                 yaw_drift,
             }) => {
-                let record = load_mru_csv(&c.relative(&file))?;
+                let record = load_mru_csv(&c.input_file("deck_motion.file", &file)?)?;
                 (
                     Box::new(VesselMotion {
                         p_centre_deck: c.point("deck_motion.mru_deck_m", mru_deck_m)?,
@@ -368,7 +368,9 @@ impl DeckMotionFile {
                 seed,
                 yaw_drift,
             }) => {
-                let table = ResponseTable::load(&c.relative(&response_table))?;
+                let table = ResponseTable::load(
+                    &c.input_file("deck_motion.response_table", &response_table)?,
+                )?;
                 if !(1..=super::defaults::limits::COMPONENTS).contains(&components) {
                     return Err(c.bad(
                         "deck_motion.components",

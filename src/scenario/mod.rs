@@ -234,10 +234,7 @@ pub struct Scenario {
 
 /// Reads, parses and validates a scenario file.
 pub fn load(file: &Path) -> Result<Scenario, HarnessError> {
-    let text = std::fs::read_to_string(file).map_err(|source| HarnessError::Read {
-        file: file.to_path_buf(),
-        source,
-    })?;
+    let text = crate::io::read_text(file)?;
     parse(file, text)
 }
 
@@ -355,12 +352,11 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
             "is needed for `wind` or turning rotors (the force models' parameters)".into(),
         ));
     }
-    if raw.helicopter.as_os_str().is_empty() {
-        return Err(bad(
-            "helicopter",
-            "is empty: it names the type's URDF file".into(),
-        ));
-    }
+    let helicopter_urdf = c.input_file("helicopter", &raw.helicopter)?;
+    let helicopter_params = raw
+        .helicopter_params
+        .map(|p| c.input_file("helicopter_params", &p))
+        .transpose()?;
     let name = file
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -369,7 +365,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         name,
         file: file.to_path_buf(),
         text: text.clone(),
-        helicopter_urdf: c.relative(&raw.helicopter),
+        helicopter_urdf,
         mu,
         duration_s,
         g_world: Vector3::new(0.0, 0.0, -g),
@@ -383,7 +379,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         mass,
         dp_cog_body,
         helideck_m,
-        helicopter_params: raw.helicopter_params.map(|p| c.relative(&p)),
+        helicopter_params,
         environment: crate::environment::Environment {
             air_density,
             rotors,

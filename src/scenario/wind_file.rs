@@ -167,7 +167,7 @@ impl WindFile {
                 )
             }
             WindFile::Csv(CsvWindFile { file }) => {
-                let w = load_wind_csv(&c.relative(&file))?;
+                let w = load_wind_csv(&c.input_file("wind.file", &file)?)?;
                 let span = w.duration_s;
                 (Box::new(w), Some(span))
             }

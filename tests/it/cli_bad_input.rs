@@ -221,3 +221,52 @@ fn an_output_that_cannot_be_written_exits_1_naming_the_path() {
     );
     assert!(out.join("summary.json").exists() && out.join("timeseries.csv").exists());
 }
+
+#[test]
+fn bytes_that_are_not_utf8_are_named_by_line_and_a_bom_is_accepted() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = reference_scenario().replacen("mu = 0.65", "mu = 0.65 # \u{00e9}", 1);
+    let line = text.lines().position(|l| l.starts_with("mu = ")).unwrap() + 1;
+    // Latin-1 for é: one byte 0xe9, not UTF-8.
+    let bytes = text.replacen('\u{00e9}', "\u{0001}", 1).into_bytes();
+    let bytes: Vec<u8> = bytes
+        .into_iter()
+        .map(|b| if b == 1 { 0xe9 } else { b })
+        .collect();
+    let path = scenario_with(dir.path(), "");
+    std::fs::write(&path, &bytes).unwrap();
+    let (code, e, _) = run(&path);
+    assert!(
+        code == 2
+            && e.contains("case.toml")
+            && e.contains(&format!("line {line}"))
+            && e.contains("not UTF-8"),
+        "{e}"
+    );
+    // A byte-order mark: accepted in a scenario and in a ros cases file alike.
+    let mut with_bom = b"\xEF\xBB\xBF".to_vec();
+    with_bom.extend_from_slice(
+        reference_scenario()
+            .replace("duration_s = 70.0", "duration_s = 0.1")
+            .as_bytes(),
+    );
+    std::fs::write(&path, with_bom).unwrap();
+    let (code, e, _) = run(&path);
+    assert_eq!(code, 0, "{e}");
+    let cases = dir.path().join("cases.json");
+    std::fs::write(&cases, b"\xEF\xBB\xBF[]").unwrap();
+    let (code, e) = helistab(&[Path::new("ros"), Path::new("--cases"), &cases]);
+    assert_eq!(code, 0, "{e}");
+}
+
+#[test]
+fn a_folder_where_a_file_is_named_is_refused_at_its_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = reference_scenario().replace("\"helicopters/reference.urdf\"", "\"helicopters\"");
+    let path = scenario_with(dir.path(), &text);
+    let (code, e, _) = run(&path);
+    assert!(
+        code == 2 && e.contains("key `helicopter`") && e.contains("names a folder"),
+        "{e}"
+    );
+}

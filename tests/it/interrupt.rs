@@ -111,3 +111,30 @@ fn sigint_stops_a_sweep_and_resume_finishes_it() {
     );
     assert_eq!(read_json(&out.path().join("sweep.json"))["finished"], 20);
 }
+
+/// SIGTERM (a scheduler's stop, `kill`) ends a run as Ctrl-C does: its outputs written, exit 1.
+#[test]
+fn sigterm_stops_the_run_as_ctrl_c_does() {
+    let out = tempfile::tempdir().unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .arg("run")
+        .arg(repo("scenarios/as332l2/west_navion_like.toml"))
+        .arg("--out")
+        .arg(out.path())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(2));
+    let killed = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    let summary = read_json(&out.path().join("summary.json"));
+    assert_eq!(summary["completed"], false, "{summary}");
+    verify_rrd(&out.path().join("recording.rrd"));
+}

@@ -11,5 +11,8 @@ pub struct Args {
 }
 
 pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
-    super::print_json(&crate::calibration::cgz::from_file(&args.weighing)?)
+    super::print_finite_json(
+        &crate::calibration::cgz::from_file(&args.weighing)?,
+        &args.weighing,
+    )
 }

@@ -57,6 +57,46 @@ pub fn execute(cli: Cli) -> Result<ExitCode, HarnessError> {
     }
 }
 
+/// The dotted path of the first null in `v` (where serde_json put a NaN or an infinity), if any.
+fn first_null(v: &serde_json::Value, path: &str) -> Option<String> {
+    match v {
+        serde_json::Value::Null => Some(path.to_string()),
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| first_null(x, &format!("{path}[{i}]"))),
+        serde_json::Value::Object(o) => o.iter().find_map(|(k, x)| {
+            first_null(
+                x,
+                &if path.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{path}.{k}")
+                },
+            )
+        }),
+        _ => None,
+    }
+}
+
+/// Prints `value` as pretty JSON on stdout, when every number of it is finite: a result that overflowed is the
+/// input's fault (a value beyond any physical range), an error naming `input`, not a `null` in the output.
+fn print_finite_json<T: serde::Serialize>(
+    value: &T,
+    input: &std::path::Path,
+) -> Result<ExitCode, HarnessError> {
+    let v = serde_json::to_value(value).expect("results serialise");
+    if let Some(field) = first_null(&v, "") {
+        return Err(HarnessError::Scenario {
+            file: input.to_path_buf(),
+            message: format!(
+                "these inputs give a non-finite `{field}`: some value is beyond any physical range"
+            ),
+        });
+    }
+    print_json(&v)
+}
+
 /// Prints `value` as pretty JSON on stdout.
 fn print_json<T: serde::Serialize>(value: &T) -> Result<ExitCode, HarnessError> {
     println!(

@@ -11,5 +11,8 @@ pub struct Args {
 }
 
 pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
-    super::print_json(&crate::calibration::mpog_lift::from_file(&args.hover)?)
+    super::print_finite_json(
+        &crate::calibration::mpog_lift::from_file(&args.hover)?,
+        &args.hover,
+    )
 }

@@ -10,6 +10,7 @@ mod foundation;
 mod interrupt;
 mod limits;
 mod loading;
+mod mutations;
 mod pivot_slide;
 mod recording_readback;
 mod ros_command;

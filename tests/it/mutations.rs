@@ -1,0 +1,239 @@
+//! A deterministic mutation test over shipped inputs: every number of a file set in turn to 0, −1, ±1e308, NaN and
+//! ±inf, every line deleted and every line doubled, and the command run on the result. The contract, whatever the
+//! input: exit 0, 1 or 2 — never a panic (101), an abort or a signal, never a hang; an exit 2 says why in one line
+//! naming the file; nothing is left under a temporary name.
+
+use crate::util::repo;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A run that takes longer than this has hung (the slowest mutant takes well under a second).
+const HANG: Duration = Duration::from_secs(60);
+
+/// The values every number is set to.
+const VALUES: [&str; 7] = ["0", "-1", "1e308", "-1e308", "nan", "inf", "-inf"];
+
+/// The mutants of `text`: each number replaced by each of VALUES, each line deleted, each line doubled.
+fn mutants(text: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let lines: Vec<&str> = text.lines().collect();
+    for (i, line) in lines.iter().enumerate() {
+        if line.trim_start().starts_with('#') || line.trim().is_empty() {
+            continue;
+        }
+        let others = |f: &dyn Fn(&mut Vec<String>)| {
+            let mut l: Vec<String> = lines.iter().map(|s| s.to_string()).collect();
+            f(&mut l);
+            l.join("\n") + "\n"
+        };
+        out.push((
+            format!("line {} deleted", i + 1),
+            others(&|l| {
+                l.remove(i);
+            }),
+        ));
+        out.push((
+            format!("line {} doubled", i + 1),
+            others(&|l| l.insert(i, lines[i].to_string())),
+        ));
+        // The value part only (after `=`), so that keys and table names stay.
+        let Some(eq) = line.find('=') else { continue };
+        for (start, len) in numbers(&line[eq + 1..]) {
+            for v in VALUES {
+                let mut changed = line.to_string();
+                changed.replace_range(eq + 1 + start..eq + 1 + start + len, v);
+                out.push((
+                    format!(
+                        "line {}: {} → {v}",
+                        i + 1,
+                        &line[eq + 1 + start..eq + 1 + start + len]
+                    ),
+                    others(&|l| l[i] = changed.clone()),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// (start, length) of each number in `s` outside quotes.
+fn numbers(s: &str) -> Vec<(usize, usize)> {
+    let b = s.as_bytes();
+    let (mut out, mut i, mut quoted) = (Vec::new(), 0, false);
+    while i < b.len() {
+        let c = b[i];
+        if c == b'"' {
+            quoted = !quoted;
+        }
+        if !quoted
+            && (c.is_ascii_digit() || (c == b'-' && b.get(i + 1).is_some_and(u8::is_ascii_digit)))
+        {
+            let start = i;
+            i += 1;
+            while i < b.len() && (b[i].is_ascii_alphanumeric() || b"._+-".contains(&b[i])) {
+                i += 1;
+            }
+            out.push((start, i - start));
+            continue;
+        }
+        if c == b'#' && !quoted {
+            break;
+        }
+        i += 1;
+    }
+    out
+}
+
+/// `text` with its quoted relative file names made absolute against `dir`, so the mutant can live elsewhere.
+fn absolute_paths(text: &str, dir: &Path) -> String {
+    let mut out = String::new();
+    for (k, part) in text.split('"').enumerate() {
+        if k > 0 {
+            out.push('"');
+        }
+        let is_file = k % 2 == 1
+            && [".urdf", ".toml", ".csv"].iter().any(|e| part.ends_with(e))
+            && !part.starts_with('/');
+        if is_file {
+            out.push_str(&dir.join(part).display().to_string());
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
+/// Runs `helistab COMMAND FILE [--out DIR]`, killing it after HANG; returns (exit code or None if killed by a
+/// signal, stdout, stderr).
+fn run(command: &str, file: &Path, out: Option<&Path>) -> (Option<i32>, String, String) {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_helistab"));
+    c.arg(command).arg(file);
+    if let Some(o) = out {
+        c.arg("--out").arg(o);
+    }
+    if command == "run" {
+        c.arg("--no-rrd");
+    }
+    let mut child = c
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let (mut stdout, mut stderr) = (String::new(), String::new());
+            std::io::Read::read_to_string(child.stdout.as_mut().unwrap(), &mut stdout).unwrap();
+            std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut stderr).unwrap();
+            return (status.code(), stdout, stderr);
+        }
+        if started.elapsed() > HANG {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            return (
+                Some(-999),
+                String::new(),
+                format!("hung for more than {HANG:?}"),
+            );
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
+/// The failures of `command` on every mutant of `input`, and how many mutants exited 0, 1 and 2.
+fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3]) {
+    let original = repo(input);
+    let dir = original.parent().unwrap().to_path_buf();
+    let text = absolute_paths(&std::fs::read_to_string(&original).unwrap(), &dir);
+    let tmp = tempfile::tempdir().unwrap();
+    let name = original.file_name().unwrap().to_string_lossy().into_owned();
+    let mut failures = Vec::new();
+    let mut exits = [0usize; 3];
+    let all = mutants(&text);
+    assert!(all.len() > 20, "{input}: {} mutants", all.len());
+    for (k, (what, mutant)) in all.iter().enumerate() {
+        let file: PathBuf = tmp.path().join(format!("m{k}-{name}"));
+        std::fs::write(&file, mutant).unwrap();
+        let out = tmp.path().join(format!("out{k}"));
+        let (code, stdout, stderr) = run(command, &file, has_out.then_some(out.as_path()));
+        if let Some(c @ 0..=2) = code {
+            exits[c as usize] += 1;
+        }
+        let problem = match code {
+            // The calibrations print numbers only: a `null` is a number that went non-finite.
+            Some(0) if !has_out && (stdout.contains("null") || stdout.contains("NaN")) => {
+                Some(format!(
+                    "a non-finite number in the output: {}",
+                    stdout.replace('\n', " ")
+                ))
+            }
+            Some(0) | Some(1) => None,
+            Some(2) if stderr.lines().count() == 1 && stderr.starts_with("error: ") => None,
+            Some(2) => Some(format!("exit 2 without one `error:` line: {stderr:?}")),
+            other => Some(format!(
+                "exit {other:?}: {}",
+                stderr.lines().take(3).collect::<Vec<_>>().join(" / ")
+            )),
+        };
+        let leftovers: Vec<String> = walkdir_tmp(&out);
+        if let Some(p) = problem {
+            failures.push(format!("{command} {input}, {what}: {p}"));
+        } else if !leftovers.is_empty() {
+            failures.push(format!("{command} {input}, {what}: left {leftovers:?}"));
+        }
+        let _ = std::fs::remove_file(&file);
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    (failures, exits)
+}
+
+/// Files under `dir` with a temporary name.
+fn walkdir_tmp(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.to_string_lossy().ends_with(".tmp") {
+                out.push(p.display().to_string());
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn mutated_inputs_exit_0_1_or_2_with_one_line_and_never_panic() {
+    let mut failures = Vec::new();
+    for (command, input, has_out) in [
+        (
+            "run",
+            "scenarios/reference/dynamic_roll_deck_frame.toml",
+            true,
+        ),
+        ("cgz", "scenarios/trials/s76_weighing.toml", false),
+        ("mpog-lift", "scenarios/trials/s76_hover.toml", false),
+        ("limits", "scenarios/limits/reference_still.toml", true),
+    ] {
+        let (f, exits) = check(command, input, has_out);
+        // Not vacuous: some mutants are accepted and some refused.
+        assert!(
+            exits[0] > 0 && exits[2] > 0,
+            "{command} {input}: exits 0/1/2 {exits:?}"
+        );
+        println!("{command} {input}: exits 0/1/2 {exits:?}");
+        failures.extend(f);
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}

@@ -121,7 +121,48 @@ fn v3(a: [f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
+/// The heaviest case evaluated, kg (a hundred times the heaviest helicopter): beyond it m·g overflows long before
+/// anything physical is meant. The other inputs are only required finite: the statics are homogeneous, and
+/// `limits` re-evaluates its roots at very large MMS.
+const MAX_MASS_KG: f64 = 1e6;
+
+fn finite(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{name} must be finite (got {v})"))
+    }
+}
+
+fn check_inputs(c: &CaseJson) -> Result<(), String> {
+    if !(c.mass.is_finite() && c.mass > 0.0 && c.mass <= MAX_MASS_KG) {
+        return Err(format!(
+            "mass must be in (0, {MAX_MASS_KG:e}] kg (got {})",
+            c.mass
+        ));
+    }
+    if !(c.mu.is_finite() && c.mu >= 0.0) {
+        return Err(format!("mu must be finite and ≥ 0 (got {})", c.mu));
+    }
+    for (k, v) in c.specific_force.iter().enumerate() {
+        finite(&format!("specific_force[{k}]"), *v)?;
+    }
+    for (i, f) in c.forces.iter().enumerate() {
+        for k in 0..3 {
+            finite(&format!("forces[{i}].force[{k}]"), f.force[k])?;
+            finite(&format!("forces[{i}].point[{k}]"), f.point[k])?;
+        }
+    }
+    for (i, m) in c.moments.iter().enumerate() {
+        for (k, v) in m.iter().enumerate() {
+            finite(&format!("moments[{i}][{k}]"), *v)?;
+        }
+    }
+    Ok(())
+}
+
 fn evaluate(c: &CaseJson) -> Result<Value, String> {
+    check_inputs(c)?;
     let g = &c.geometry;
     let geometry = Geometry::tricycle(g.FR, g.LY, g.CGX, g.CGY, g.CGZ)
         .map_err(|e| format!("geometry: {e}"))?;
@@ -141,6 +182,12 @@ fn evaluate(c: &CaseJson) -> Result<Value, String> {
         moments_body: &moments,
     };
     let reactions = normal_reactions(&geometry, &load).map_err(|e| e.to_string())?;
+    for w in Wheel::ALL {
+        finite(
+            &format!("the reaction at {} (inputs too large)", w.name()),
+            reactions.get(w),
+        )?;
+    }
     let sev = MotionSeverity::from_specific_force(&load.f_specific_body);
 
     let mut ros_tip = Map::new();

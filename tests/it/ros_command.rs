@@ -62,3 +62,33 @@ fn an_unreadable_cases_file_is_bad_input() {
     let (code, _) = run_stdin("{\"not\": \"an array\"}");
     assert_eq!(code, 2);
 }
+
+/// Inputs beyond a physical range are a case's error, not `null` numbers in its result.
+#[test]
+fn a_case_beyond_physical_ranges_is_an_error_not_nulls() {
+    let case = |mass: &str, f: &str| {
+        format!(
+            r#"[{{"id": 1, "geometry": {{"FR": 5, "LY": 1.22, "CGX": 4, "CGY": 0, "CGZ": 1.6}}, "mass": {mass}, "mu": 0.6, "specific_force": [0, 0, {f}]}}]"#
+        )
+    };
+    let (code, out) = run_stdin(&case("1e308", "-9.81"));
+    assert_eq!(code, 0);
+    assert!(
+        out[0]["error"].as_str().unwrap().contains("mass must be"),
+        "{out}"
+    );
+    // 1e300 m/s² on 5 t overflows the reactions: named, not null.
+    let (_, out) = run_stdin(&case("5000", "-1e307"));
+    assert!(
+        out[0]["error"]
+            .as_str()
+            .unwrap()
+            .contains("inputs too large"),
+        "{out}"
+    );
+    let (_, out) = run_stdin(&case("5000", "-9.81"));
+    assert!(
+        out[0]["error"].is_null() && out[0]["reactions"]["N"].is_number(),
+        "{out}"
+    );
+}

@@ -57,6 +57,34 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
     if robot.links.is_empty() {
         return Err(err("<robot>".into(), "no <link> elements".into()));
     }
+    // Every pose in the file finite, named at its element (a NaN would otherwise surface far away, as a non-finite
+    // wheel position or an inertia that is not positive definite).
+    let pose_ok = |element: String, pose: &urdf_rs::Pose| {
+        for (what, v) in [("xyz", pose.xyz.0), ("rpy", pose.rpy.0)] {
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(err(
+                    element,
+                    format!("<origin {what}> must be finite (got {v:?})"),
+                ));
+            }
+        }
+        Ok(())
+    };
+    for joint in &robot.joints {
+        pose_ok(format!("joint \"{}\"", joint.name), &joint.origin)?;
+    }
+    for link in &robot.links {
+        pose_ok(
+            format!("link \"{}\" <inertial>", link.name),
+            &link.inertial.origin,
+        )?;
+        for v in &link.visual {
+            pose_ok(format!("link \"{}\" <visual>", link.name), &v.origin)?;
+        }
+        for c in &link.collision {
+            pose_ok(format!("link \"{}\" <collision>", link.name), &c.origin)?;
+        }
+    }
     let mut index: HashMap<&str, usize> = HashMap::new();
     for (i, link) in robot.links.iter().enumerate() {
         if index.insert(link.name.as_str(), i).is_some() {
@@ -145,10 +173,11 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
     for link in &robot.links {
         let m = link.inertial.mass.value;
         let element = format!("link \"{}\" <inertial>", link.name);
-        if !m.is_finite() || m < 0.0 {
+        // 1e6 kg: a hundred times the heaviest helicopter; beyond it the scene's impulses overflow.
+        if !m.is_finite() || !(0.0..=1e6).contains(&m) {
             return Err(err(
                 format!("{element}<mass value>"),
-                format!("mass must be ≥ 0 and finite (got {m})"),
+                format!("mass must be in [0, 1e6] kg (got {m})"),
             ));
         }
         let i = &link.inertial.inertia;
@@ -244,17 +273,26 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
             ),
         ));
     }
-    let z0 = candidates[0].p_contact_urdf.z;
-    for c in &candidates {
-        if (c.p_contact_urdf.z - z0).abs() > COPLANAR_TOLERANCE_M {
-            return Err(err(
-                format!("link \"{}\" <collision>", c.link),
-                format!(
-                    "wheel contact points must lie in one horizontal plane (z = {} m vs {} m)",
-                    c.p_contact_urdf.z, z0
-                ),
-            ));
-        }
+    // The wheel blamed is the one farthest from the median height: the odd one out, whichever link comes first.
+    let mut zs: Vec<f64> = candidates.iter().map(|c| c.p_contact_urdf.z).collect();
+    zs.sort_by(f64::total_cmp);
+    let median = zs[1];
+    let odd = candidates
+        .iter()
+        .max_by(|a, b| {
+            (a.p_contact_urdf.z - median)
+                .abs()
+                .total_cmp(&(b.p_contact_urdf.z - median).abs())
+        })
+        .expect("three wheels");
+    if (odd.p_contact_urdf.z - median).abs() > COPLANAR_TOLERANCE_M {
+        return Err(err(
+            format!("link \"{}\" <collision>", odd.link),
+            format!(
+                "wheel contact points must lie in one horizontal plane (z = {} m, the other wheels' {median} m)",
+                odd.p_contact_urdf.z
+            ),
+        ));
     }
     candidates.sort_by(|a, b| b.p_contact_urdf.x.total_cmp(&a.p_contact_urdf.x));
     let nose = candidates.remove(0);

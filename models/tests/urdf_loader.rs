@@ -180,6 +180,37 @@ fn wheels_not_in_one_plane_are_rejected() {
     );
     let (msg, _, _d) = load_err(&text);
     assert!(msg.contains("one horizontal plane"), "{msg}");
+    // The odd wheel is the one blamed, whichever comes first in the file (the nose wheel 1 cm high, here).
+    let nose_link = reference_text()
+        .lines()
+        .skip_while(|l| !l.contains("joint name=\"nose_gear\""))
+        .find_map(|l| {
+            l.split("child link=\"")
+                .nth(1)
+                .map(|r| r.split('"').next().unwrap().to_string())
+        })
+        .unwrap();
+    assert!(msg.contains(&format!("link \"{nose_link}\"")), "{msg}");
+}
+
+#[test]
+fn a_non_finite_origin_is_named_at_its_element() {
+    let text = reference_text().replace(
+        "<origin xyz=\"-1.0 1.22 0.05\" rpy=\"0 0 0\"/>",
+        "<origin xyz=\"-1.0 1.22 0.05\" rpy=\"0 NaN 0\"/>",
+    );
+    let (msg, _, _d) = load_err(&text);
+    assert!(
+        msg.contains("joint \"port_gear\"") && msg.contains("rpy"),
+        "{msg}"
+    );
+    let text = reference_text().replacen(
+        "<origin xyz=\"0 0 1.6\" rpy=\"0 0 0\"/>",
+        "<origin xyz=\"0 NaN 1.6\" rpy=\"0 0 0\"/>",
+        1,
+    );
+    let (msg, _, _d) = load_err(&text);
+    assert!(msg.contains("<inertial>") && msg.contains("xyz"), "{msg}");
 }
 
 fn params_err(text: &str) -> String {

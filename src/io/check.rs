@@ -52,6 +52,19 @@ impl Check<'_> {
         }
     }
 
+    /// A point of the deck or the vessel: finite and within 10 km of the deck's reference point (farther, the
+    /// deck's accelerations ω²·r overflow the scene).
+    pub fn deck_point(&self, key: &str, p: [f64; 3]) -> Result<Vector3<f64>, HarnessError> {
+        let v = self.point(key, p)?;
+        if v.norm() > 1e4 {
+            return Err(self.bad(
+                key,
+                format!("must be within 10 km of the deck (got {p:?} m)"),
+            ));
+        }
+        Ok(v)
+    }
+
     pub fn point(&self, key: &str, p: [f64; 3]) -> Result<Vector3<f64>, HarnessError> {
         Ok(Vector3::new(
             self.finite(key, p[0])?,

@@ -253,7 +253,7 @@ impl DeckMotionFile {
     ) -> Result<(Box<dyn DeckMotion>, Option<f64>), HarnessError> {
         let pivot = |p: Option<[f64; 3]>| match p {
             None => Ok(p_n_deck),
-            Some(p) => c.point("deck_motion.pivot_deck_m", p),
+            Some(p) => c.deck_point("deck_motion.pivot_deck_m", p),
         };
         let rad = 1f64.to_radians();
         Ok(match self {
@@ -336,7 +336,7 @@ impl DeckMotionFile {
                 };
                 (
                     Box::new(VesselMotion {
-                        p_centre_deck: c.point("deck_motion.centre_deck_m", centre_deck_m)?,
+                        p_centre_deck: c.deck_point("deck_motion.centre_deck_m", centre_deck_m)?,
                         dof: with_drift(c, Box::new(dof), &yaw_drift)?,
                         jumps: Vec::new(),
                     }),
@@ -351,7 +351,7 @@ impl DeckMotionFile {
                 let record = load_mru_csv(&c.input_file("deck_motion.file", &file)?)?;
                 (
                     Box::new(VesselMotion {
-                        p_centre_deck: c.point("deck_motion.mru_deck_m", mru_deck_m)?,
+                        p_centre_deck: c.deck_point("deck_motion.mru_deck_m", mru_deck_m)?,
                         dof: with_drift(c, Box::new(record.dof), &yaw_drift)?,
                         jumps: Vec::new(),
                     }),
@@ -389,7 +389,7 @@ impl DeckMotionFile {
                 };
                 (
                     Box::new(VesselMotion {
-                        p_centre_deck: c.point("deck_motion.centre_deck_m", centre_deck_m)?,
+                        p_centre_deck: c.deck_point("deck_motion.centre_deck_m", centre_deck_m)?,
                         dof: with_drift(c, Box::new(sea.vessel_motion(&table)), &yaw_drift)?,
                         jumps: Vec::new(),
                     }),

@@ -160,6 +160,15 @@ pub fn run_observed(
             a.severity.a_z,
             scenario.mu,
         );
+        // A model value that went non-finite ends the run here, named, rather than leaving as data.
+        if let Some(reason) = non_finite_model_value(&a, &ros_sim) {
+            run.failure = Some(HarnessError::RunFailed {
+                t: readout.t,
+                step: readout.step,
+                reason,
+            });
+            break;
+        }
         detector.update(&readout, &mut run.onsets);
         if run.capsized_at.is_none() {
             run.capsized_at = run
@@ -191,20 +200,50 @@ pub fn run_observed(
     run
 }
 
+/// The first non-finite value of the analytic models' ROS, their MMS, or the ROS from the measured forces, named.
+fn non_finite_model_value(a: &QuasiStaticSample, ros_sim: &ModeRos) -> Option<String> {
+    if !a.severity.mms.is_finite() {
+        return Some(format!("non-finite MMS ({})", a.severity.mms));
+    }
+    for mode in crate::modes::Mode::ALL {
+        let rigid = &a.ros[helistab_analytic::Fidelity::RigidBody as usize];
+        let point = &a.ros[helistab_analytic::Fidelity::PointMass as usize];
+        for (model, ros) in [
+            ("rigid-body", rigid),
+            ("point-mass", point),
+            ("measured", ros_sim),
+        ] {
+            if let Some(v) = ros.get(mode).filter(|v| !v.is_finite()) {
+                return Some(format!("non-finite {model} ROS {} ({v})", mode.name()));
+            }
+        }
+    }
+    None
+}
+
 /// Why the step cannot be trusted, if it cannot.
 fn health(r: &StepReadout) -> Option<String> {
-    let finite = r
-        .iso_world_body
-        .translation
-        .vector
-        .iter()
-        .all(|v| v.is_finite())
-        && r.v_cog_world.iter().all(|v| v.is_finite())
-        && r.wheels
-            .iter()
-            .all(|w| w.normal.is_finite() && w.gap.is_finite());
-    if !finite {
-        return Some("non-finite state".into());
+    // The first quantity that went non-finite, named.
+    let all_finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    if !all_finite(r.iso_world_body.translation.vector.as_slice()) {
+        return Some(format!(
+            "non-finite state: the helicopter's position {:?}",
+            r.iso_world_body.translation.vector.as_slice()
+        ));
+    }
+    if !all_finite(r.v_cog_world.as_slice()) {
+        return Some(format!(
+            "non-finite state: the CoG velocity {:?}",
+            r.v_cog_world.as_slice()
+        ));
+    }
+    for (w, name) in r.wheels.iter().zip(["N", "P", "S"]) {
+        if !(w.normal.is_finite() && w.gap.is_finite()) {
+            return Some(format!(
+                "non-finite state: wheel {name}'s normal force {} N, gap {} m",
+                w.normal, w.gap
+            ));
+        }
     }
     let speed = r.v_cog_world.norm();
     if speed > MAX_SPEED_M_S {

@@ -135,8 +135,8 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let bad = |key: &str, message: String| check.bad(key, message);
     check.finite("mru.time_offset_s", raw.mru.time_offset_s)?;
     check.finite("anemometer.time_offset_s", raw.anemometer.time_offset_s)?;
-    check.point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
-    check.point(
+    check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
+    check.deck_point(
         "anemometer.lever_arm_deck_m",
         raw.anemometer.lever_arm_deck_m,
     )?;

@@ -1,4 +1,4 @@
-//! A deterministic mutation test over shipped inputs: every number of a file set in turn to 0, −1, ±1e308, NaN and
+//! A deterministic mutation test over shipped inputs (a scenario, the weighing, the hover, a limits file, a trial): every number of a file set in turn to 0, −1, ±1e308, NaN and
 //! ±inf, every line deleted and every line doubled, and the command run on the result. The contract, whatever the
 //! input: exit 0, 1 or 2 — never a panic (101), an abort or a signal, never a hang; an exit 2 says why in one line
 //! naming the file; nothing is left under a temporary name.
@@ -168,6 +168,14 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
                     stdout.replace('\n', " ")
                 ))
             }
+            // The trial's table is numbers only.
+            Some(0)
+                if command == "trial"
+                    && std::fs::read_to_string(out.join("trial.csv"))
+                        .is_ok_and(|t| t.contains("NaN")) =>
+            {
+                Some("NaN in trial.csv".into())
+            }
             Some(0) | Some(1) => None,
             Some(2) if stderr.lines().count() == 1 && stderr.starts_with("error: ") => None,
             Some(2) => Some(format!("exit 2 without one `error:` line: {stderr:?}")),
@@ -220,6 +228,7 @@ fn mutated_inputs_exit_0_1_or_2_with_one_line_and_never_panic() {
         ("cgz", "scenarios/trials/s76_weighing.toml", false),
         ("mpog-lift", "scenarios/trials/s76_hover.toml", false),
         ("limits", "scenarios/limits/reference_still.toml", true),
+        ("trial", "scenarios/trials/s76_synthetic/trial.toml", true),
     ] {
         let (f, exits) = check(command, input, has_out);
         // Not vacuous: some mutants are accepted and some refused.

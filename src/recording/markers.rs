@@ -2,6 +2,7 @@
 //! crossing of that mode (the simulation's, the rigid-body and the point-mass model's), on entities under the
 //! mode's plot (`plots/ros_<mode>/zero`, `…/onset_<side>`).
 
+use super::run::ROS_SERIES;
 use super::stream::{nanos, RecResult, Recording};
 use crate::comparison::{Comparison, ZeroCrossing};
 use crate::modes::Mode;
@@ -11,19 +12,19 @@ use rerun::archetypes::{Scalars, SeriesLines, SeriesPoints};
 use rerun::components::MarkerShape;
 use rerun::TimeColumn;
 
-/// The sides marked: entity suffix, legend, colour (as the ROS lines'), marker.
+/// The sides marked: entity suffix, legend, the colour of the side's ROS line (`ROS_SERIES`), marker.
 const SIDES: [(&str, &str, [u8; 3], MarkerShape); 3] = [
-    ("sim", "sim onset", [230, 60, 40], MarkerShape::Diamond),
+    ("sim", "sim onset", ROS_SERIES[2].1, MarkerShape::Diamond),
     (
         "rigid_body",
         "rigid-body zero crossing",
-        [40, 120, 230],
+        ROS_SERIES[0].1,
         MarkerShape::Circle,
     ),
     (
         "point_mass",
         "point-mass zero crossing",
-        [150, 150, 150],
+        ROS_SERIES[1].1,
         MarkerShape::Cross,
     ),
 ];

@@ -153,7 +153,7 @@ fn log_statics(
 }
 
 /// The three series of each mode's ROS plot (the instances of its rows, in this order): name and colour.
-const ROS_SERIES: [(&str, [u8; 3]); 3] = [
+pub(super) const ROS_SERIES: [(&str, [u8; 3]); 3] = [
     ("analytic_rigid_body", [40, 120, 230]),
     ("analytic_point_mass", [150, 150, 150]),
     ("sim", [230, 60, 40]),

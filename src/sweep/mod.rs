@@ -260,7 +260,6 @@ fn run_point(sweep: &Sweep, point: &Point, dir: &Path) -> Result<PointRecord, Ha
     let mut scenario = point.scenario(sweep)?;
     scenario.name = format!("{}_point_{}", sweep.name, point.index);
     let model = scenario.helicopter().map_err(|e| point.error(sweep, e))?;
-    let onset_of = |s: &summary::Summary| s.sim.zero_crossings.iter().map(|z| z.t).reduce(f64::min);
     let summary = if sweep.record.contains(&point.index) {
         let out = dir.join("points").join(point.index.to_string());
         let rrd = out.join("recording.rrd");
@@ -269,11 +268,10 @@ fn run_point(sweep: &Sweep, point: &Point, dir: &Path) -> Result<PointRecord, Ha
         let (run, comparison) = pipeline::simulate(&scenario, &model);
         summary::build(&scenario, &model, &run, &comparison)
     };
-    let envelope = sweep
-        .envelope
-        .then(|| envelope::at(&scenario, &model, onset_of(&summary)));
     let mut record = PointRecord::new(point.index, &point.parameters, summary, 0.0);
-    record.envelope = envelope;
+    if sweep.envelope {
+        record.envelope = Some(envelope::at(&scenario, &model, record.onset_t(None)));
+    }
     record.wall_s = started.elapsed().as_secs_f64();
     Ok(record)
 }

@@ -96,6 +96,16 @@ pub fn build(sweep: &Sweep, design: &Design, index: usize) -> Result<Point, Harn
         parameters,
         text: String::new(),
     };
+    // A key the base document cannot take (a value where a table is needed), placed in the sweep file.
+    let unsettable = |point: &Point, message: String| {
+        point.error(
+            sweep,
+            HarnessError::Scenario {
+                file: sweep.base_file.clone(),
+                message,
+            },
+        )
+    };
     if sweep.design.is_sampled() {
         for (k, key) in seed_keys(&doc).into_iter().enumerate() {
             if !sweep
@@ -106,29 +116,14 @@ pub fn build(sweep: &Sweep, design: &Design, index: usize) -> Result<Point, Harn
             {
                 // TOML integers are signed 64-bit.
                 let seed = (seed_of(sweep.seed, index, Stream::ScenarioSeed, k) >> 1) as i64;
-                set(&mut doc, key, toml_edit::Value::from(seed)).map_err(|m| {
-                    point.error(
-                        sweep,
-                        HarnessError::Scenario {
-                            file: sweep.base_file.clone(),
-                            message: m,
-                        },
-                    )
-                })?;
+                set(&mut doc, key, toml_edit::Value::from(seed))
+                    .map_err(|m| unsettable(&point, m))?;
             }
         }
     }
     for (key, v) in &point.parameters {
         let value: toml_edit::Value = v.to_string().parse().expect("a TOML value reads back");
-        set(&mut doc, key, value).map_err(|m| {
-            point.error(
-                sweep,
-                HarnessError::Scenario {
-                    file: sweep.base_file.clone(),
-                    message: m,
-                },
-            )
-        })?;
+        set(&mut doc, key, value).map_err(|m| unsettable(&point, m))?;
     }
     point.text = doc.to_string();
     Ok(point)

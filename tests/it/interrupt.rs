@@ -7,28 +7,53 @@ use crate::util::{read_json, repo, verify_rrd};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
-#[test]
-fn sigint_stops_the_run_and_writes_every_output() {
-    let out = tempfile::tempdir().unwrap();
-    // 780 s simulated at 240 Hz: far longer than the second before the signal.
+/// Runs `helistab ARGS…`, sends it `signal` (`INT`, `TERM`) once `ready()` holds, and returns its exit code and
+/// stderr.
+fn signalled(
+    args: &[&std::ffi::OsStr],
+    signal: &str,
+    ready: impl Fn() -> bool,
+) -> (Option<i32>, String) {
     let child = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("run")
-        .arg(repo("scenarios/as332l2/west_navion_like.toml"))
-        .arg("--out")
-        .arg(out.path())
+        .args(args)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_secs(2));
+    let started = std::time::Instant::now();
+    while !ready() && started.elapsed() < Duration::from_secs(120) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
     let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
+        .args([&format!("-{signal}"), &child.id().to_string()])
         .status()
         .unwrap();
     assert!(killed.success());
     let o = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// Two seconds after the start: far into a 780 s run at 240 Hz.
+fn after_two_seconds() -> impl Fn() -> bool {
+    let started = std::time::Instant::now();
+    move || started.elapsed() >= Duration::from_secs(2)
+}
+
+#[test]
+fn sigint_stops_the_run_and_writes_every_output() {
+    let out = tempfile::tempdir().unwrap();
+    let scenario = repo("scenarios/as332l2/west_navion_like.toml");
+    let args = [
+        "run".as_ref(),
+        scenario.as_os_str(),
+        "--out".as_ref(),
+        out.path().as_os_str(),
+    ];
+    let (code, stderr) = signalled(&args, "INT", after_two_seconds());
+    assert_eq!(code, Some(1), "{stderr}");
     assert!(
         stderr.contains("interrupted") && stderr.contains("outputs hold what was computed"),
         "{stderr}"
@@ -61,30 +86,20 @@ fn sigint_stops_the_run_and_writes_every_output() {
 fn sigint_stops_a_sweep_and_resume_finishes_it() {
     let out = tempfile::tempdir().unwrap();
     let sweep = repo("scenarios/sweeps/ci/parallel_efficiency.toml");
-    let child = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("sweep")
-        .arg(&sweep)
-        .args(["--jobs", "1", "--out"])
-        .arg(out.path())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
     let jsonl = out.path().join("points.jsonl");
-    let started = std::time::Instant::now();
-    while std::fs::read_to_string(&jsonl).map_or(0, |t| t.lines().count()) < 2
-        && started.elapsed() < Duration::from_secs(120)
-    {
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    let killed = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
-    let o = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    let args = [
+        "sweep".as_ref(),
+        sweep.as_os_str(),
+        "--jobs".as_ref(),
+        "1".as_ref(),
+        "--out".as_ref(),
+        out.path().as_os_str(),
+    ];
+    // Stopped once two points are done.
+    let (code, stderr) = signalled(&args, "INT", || {
+        std::fs::read_to_string(&jsonl).map_or(0, |t| t.lines().count()) >= 2
+    });
+    assert_eq!(code, Some(1), "{stderr}");
     assert!(stderr.contains("--resume"), "{stderr}");
     let report = read_json(&out.path().join("sweep.json"));
     let finished = report["finished"].as_u64().unwrap();
@@ -116,24 +131,15 @@ fn sigint_stops_a_sweep_and_resume_finishes_it() {
 #[test]
 fn sigterm_stops_the_run_as_ctrl_c_does() {
     let out = tempfile::tempdir().unwrap();
-    let child = Command::new(env!("CARGO_BIN_EXE_helistab"))
-        .arg("run")
-        .arg(repo("scenarios/as332l2/west_navion_like.toml"))
-        .arg("--out")
-        .arg(out.path())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(Duration::from_secs(2));
-    let killed = Command::new("kill")
-        .args(["-TERM", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
-    let o = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    let scenario = repo("scenarios/as332l2/west_navion_like.toml");
+    let args = [
+        "run".as_ref(),
+        scenario.as_os_str(),
+        "--out".as_ref(),
+        out.path().as_os_str(),
+    ];
+    let (code, stderr) = signalled(&args, "TERM", after_two_seconds());
+    assert_eq!(code, Some(1), "{stderr}");
     let summary = read_json(&out.path().join("summary.json"));
     assert_eq!(summary["completed"], false, "{summary}");
     verify_rrd(&out.path().join("recording.rrd"));

@@ -2,6 +2,20 @@
 
 use crate::util::{helistab, repo};
 
+/// Runs the reduced study `file` (it must succeed) into a temporary folder; returns the folder and the output.
+fn study(file: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let o = helistab(&[
+        "sweep",
+        repo(file).to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    (tmp, out)
+}
+
 /// The points of a finished sweep, by index (points.jsonl holds them in the order they finished).
 fn records(dir: &std::path::Path) -> Vec<serde_json::Value> {
     let mut points: Vec<serde_json::Value> = std::fs::read_to_string(dir.join("points.jsonl"))
@@ -19,17 +33,7 @@ fn records(dir: &std::path::Path) -> Vec<serde_json::Value> {
 /// at full rate, where the simulation is not converged).
 #[test]
 fn quasi_static_validity_point_mass_late_everywhere_rigid_body_within_its_tolerances() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("qsv");
-    let o = helistab(&[
-        "sweep",
-        repo("scenarios/sweeps/ci/quasi_static_validity.toml")
-            .to_str()
-            .unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(o.code, 0, "{}", o.stderr);
+    let (_tmp, out) = study("scenarios/sweeps/ci/quasi_static_validity.toml");
     let points = records(&out);
     assert_eq!(points.len(), 8);
     let (mut point_mass, mut rigid) = (0, 0);
@@ -82,17 +86,7 @@ fn quasi_static_validity_point_mass_late_everywhere_rigid_body_within_its_tolera
 /// earlier by more than a step (its sliding onsets are 1 mm slip events, which lag).
 #[test]
 fn sea_state_monte_carlo_verdicts_agree_and_the_simulated_onset_never_leads() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("mc");
-    let o = helistab(&[
-        "sweep",
-        repo("scenarios/sweeps/ci/sea_state_monte_carlo.toml")
-            .to_str()
-            .unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(o.code, 0, "{}", o.stderr);
+    let (_tmp, out) = study("scenarios/sweeps/ci/sea_state_monte_carlo.toml");
     let first = |list: &serde_json::Value, model: &str| {
         list.as_array()
             .unwrap()
@@ -136,17 +130,7 @@ fn sea_state_monte_carlo_verdicts_agree_and_the_simulated_onset_never_leads() {
 #[test]
 fn envelope_check_the_envelope_overstates_the_tilt_by_its_fixed_a_z_and_its_level_deck_aerodynamics(
 ) {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("env");
-    let o = helistab(&[
-        "sweep",
-        repo("scenarios/sweeps/ci/envelope_check.toml")
-            .to_str()
-            .unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(o.code, 0, "{}", o.stderr);
+    let (_tmp, out) = study("scenarios/sweeps/ci/envelope_check.toml");
     let points = records(&out);
     let tilt = |p: &serde_json::Value, k: &str| p["envelope"][k].as_f64().unwrap();
     for p in &points {

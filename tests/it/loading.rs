@@ -45,6 +45,7 @@ fn a_shifted_cog_tips_where_the_closed_form_says_and_the_mass_does_not_move_it()
         .atan()
         .to_degrees();
     assert!((expected - 23.653).abs() < 0.001, "{expected}");
+    // 0.02°: tilt_ramp_tip's own onset_angle_deg (0.04 s of its ramp); the simulation leans 0.005° early.
     for model in ["rigid_body", "point_mass", "sim"] {
         let got = tip_ns_roll_deg(&s, model);
         assert!(

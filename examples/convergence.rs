@@ -4,8 +4,12 @@
 //!   cargo run --release --example convergence > docs/convergence.md
 //!
 //! Also the dynamic roll (a deck that accelerates continuously), where the step itself matters, and both again in
-//! the deck's own frame (`[solver] deck_frame`). The reading of the tables is `examples/convergence_reading.md`,
-//! appended as it is.
+//! the deck's own frame (`[solver] deck_frame`); then the dynamic roll over the quasi-static validity study's fast
+//! decks (`convergence/fast_decks.rs`). The reading of the tables is `examples/convergence_reading.md`, appended as
+//! it is: the part before its fast-deck heading after the first four tables, the rest after the fast-deck tables.
+
+#[path = "convergence/fast_decks.rs"]
+mod fast_decks;
 
 use helistab::{runner, scenario};
 use std::path::Path;
@@ -89,5 +93,11 @@ fn main() {
         }
         println!();
     }
-    print!("{}", include_str!("convergence_reading.md"));
+    let reading = include_str!("convergence_reading.md");
+    let split = reading
+        .find(fast_decks::READING_HEADING)
+        .expect("the reading has a fast-deck part");
+    print!("{}", &reading[..split]);
+    fast_decks::section(root);
+    print!("{}", &reading[split..]);
 }

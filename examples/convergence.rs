@@ -68,10 +68,15 @@ fn main() {
                 sc.solver.num_solver_iterations = it;
                 sc.solver.deck_frame = deck_frame;
                 let model = sc.helicopter().expect("model loads");
-                let run = runner::run(&sc, &model);
+                let (run, samples) = runner::run(&sc, &model);
                 let analytic = helistab::QuasiStatic::new(&model, &sc);
-                let cmp =
-                    helistab::compare(&run, &analytic, sc.deck_motion.as_ref(), &sc.agreement);
+                let cmp = helistab::compare(
+                    &run,
+                    &samples,
+                    &analytic,
+                    sc.deck_motion.as_ref(),
+                    &sc.agreement,
+                );
                 let m = cmp
                     .modes
                     .iter()

@@ -68,9 +68,9 @@ fn main() {
         side_force_equivalent =
             aero.rotor.k_y * LATERAL_CYCLIC * aero.p_hub_body.z / model.geometry().cgz();
         let mast_z = model.aero.as_ref().unwrap().n_mast_body.z;
-        let run = runner::run(&sc, &model);
+        let (_, samples) = runner::run(&sc, &model);
         let t0 = 120.0 * k as f64;
-        for s in &run.samples {
+        for s in &samples {
             let step = s.sim.step;
             let t = t0 + s.sim.t_mid;
             if k == 1 {

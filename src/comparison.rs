@@ -60,6 +60,10 @@ pub struct ModeAgreement {
     pub model: Fidelity,
     /// max |ROS_sim − ROS_analytic(model)| between the settling windows and the first onset.
     pub ros_max_abs_diff: f64,
+    /// Step-to-step alternation of ROS_sim − ROS_analytic(model) over the same samples, while ROS_sim > 0: the RMS
+    /// of ¼(e[k+1] − 2e[k] + e[k−1]), which reads a for an alternation of ±a and removes a smooth departure; none
+    /// without three consecutive samples.
+    pub chatter: Option<f64>,
     /// The compared analytic crossing, s.
     pub analytic_t: Option<f64>,
     /// The compared sim crossing (ROS from measured forces), s.
@@ -76,6 +80,10 @@ pub struct ModeAgreement {
 
 #[derive(Debug, Clone)]
 pub struct Comparison {
+    /// Half the largest change of the rigid-body model's tipping ROS from one step to the next over the compared
+    /// samples: on the kinematic deck the step's contact forces belong to its start, half a step before the model
+    /// they are compared with, and this is what that costs.
+    pub half_step_change: f64,
     pub zero_crossings: Vec<ZeroCrossing>,
     /// Zero crossings of the sim-derived ROS, per mode (first only).
     pub sim_crossings: Vec<ZeroCrossing>,
@@ -101,136 +109,347 @@ pub fn inclination(attitude: &DeckAttitude) -> f64 {
 /// threshold of 0 was never crossed. 1e-5 of ROS is 0.3 ms on that ramp.
 pub const SLIDE_SATURATION: f64 = 1e-5;
 
-pub fn compare(
+/// The comparison of a whole run whose samples are all at hand.
+pub fn compare<'a>(
     run: &Run,
+    samples: impl IntoIterator<Item = &'a Sample>,
     analytic: &QuasiStatic,
     motion: &dyn DeckMotion,
     tol: &Agreement,
 ) -> Comparison {
-    // Settling windows: after the start and after every jump of the deck velocity.
-    let mut transients = motion.velocity_jumps();
-    transients.push(0.0);
-    let settled = |t: f64| {
-        transients
+    let mut comparator = Comparator::new(analytic, motion, tol);
+    for s in samples {
+        // The onsets detected up to this sample's step, as the run hands them on.
+        let known = run.onsets.partition_point(|e| e.step <= s.sim.step);
+        comparator.push(s, &run.onsets[..known]);
+    }
+    comparator.finish(run)
+}
+
+/// The comparison built while the run goes on: fed every sample in order with the onsets detected so far, it keeps
+/// only each mode's crossing bracket and the running maxima of |ROS_sim − ROS_analytic|, so that a run of any
+/// length is compared in constant memory, with the same result as a pass over all its samples.
+///
+/// The maxima count the samples that end before the first onset on either side (`s.sim.t < t_first_onset`), which
+/// is known only once it has happened. Every onset and crossing found at a sample is dated no earlier than the
+/// sample before's midpoint (an unload and a sim crossing are extrapolated from the last two samples above 0 and
+/// clamped to them, an analytic crossing is bisected between the last positive sample and this one), so a sample
+/// that ended before the latest midpoint is decided for good: it is held back until then, no longer.
+pub struct Comparator<'a> {
+    analytic: &'a QuasiStatic<'a>,
+    motion: &'a dyn DeckMotion,
+    tol: &'a Agreement,
+    /// Start times of the settling windows: the run's start and every jump of the deck velocity.
+    transients: Vec<f64>,
+    /// Per fidelity and mode: the last positive sample's midpoint, then the refined first crossing.
+    analytic_brackets: [[Bracket<f64>; 5]; 2],
+    /// Per mode: the last two positive (t_mid, ROS_sim), then the first crossing.
+    sim_brackets: [Bracket<[Option<(f64, f64)>; 2]>; 5],
+    /// Onsets seen so far (a prefix of the run's list).
+    onsets_seen: usize,
+    /// The earliest settled onset so far, s.
+    t_first_settled_onset: f64,
+    /// Samples not yet decided.
+    pending: std::collections::VecDeque<Pending>,
+    /// Per fidelity and mode: max |ROS_sim − ROS_analytic| over the decided samples before the first onset.
+    ros_max_abs_diff: [[f64; 5]; 2],
+    /// Per fidelity and mode: the chatter's sum of squares and count, and the last two compared e.
+    chatter: [[Chatter; 5]; 2],
+    /// The rigid-body ROS of the last compared sample, and the largest change from one to the next.
+    last_rigid: Option<[Option<f64>; 5]>,
+    max_step_change: f64,
+}
+
+/// What a sample leaves for the decision whether it is compared (it ended before the first onset).
+#[derive(Debug, Clone, Copy)]
+struct Pending {
+    t_end: f64,
+    /// Outside every settling window.
+    settled: bool,
+    /// ROS_sim − ROS_analytic per fidelity and mode.
+    diff: [[Option<f64>; 5]; 2],
+    ros_sim: [Option<f64>; 5],
+    ros_rigid: [Option<f64>; 5],
+}
+
+/// The step-to-step alternation of one mode's e = ROS_sim − ROS_analytic.
+#[derive(Debug, Clone, Copy, Default)]
+struct Chatter {
+    sum_sq: f64,
+    n: usize,
+    last: [Option<f64>; 2],
+}
+
+impl Chatter {
+    /// The next compared e (`None`: undefined, or the mode's ROS_sim at 0, which breaks the run of samples).
+    fn push(&mut self, e: Option<f64>) {
+        match (self.last, e) {
+            ([Some(a), Some(b)], Some(c)) => {
+                let d2 = 0.25 * (c - 2.0 * b + a);
+                self.sum_sq += d2 * d2;
+                self.n += 1;
+            }
+            _ => {}
+        }
+        self.last = [self.last[1], e];
+    }
+
+    fn rms(&self) -> Option<f64> {
+        (self.n > 0).then(|| (self.sum_sq / self.n as f64).sqrt())
+    }
+}
+
+/// A first crossing being looked for: what it needs of the samples so far, until it is found.
+#[derive(Debug, Clone, Copy)]
+enum Bracket<T> {
+    Open(T),
+    Found(f64),
+}
+
+impl<T> Bracket<T> {
+    fn found(&self) -> Option<f64> {
+        match self {
+            Bracket::Found(t) => Some(*t),
+            Bracket::Open(_) => None,
+        }
+    }
+}
+
+impl<'a> Comparator<'a> {
+    pub fn new(
+        analytic: &'a QuasiStatic<'a>,
+        motion: &'a dyn DeckMotion,
+        tol: &'a Agreement,
+    ) -> Self {
+        let mut transients = motion.velocity_jumps();
+        transients.push(0.0);
+        Comparator {
+            analytic,
+            motion,
+            tol,
+            transients,
+            analytic_brackets: [[Bracket::Open(f64::NAN); 5]; 2],
+            sim_brackets: [Bracket::Open([None, None]); 5],
+            onsets_seen: 0,
+            t_first_settled_onset: f64::INFINITY,
+            pending: std::collections::VecDeque::new(),
+            ros_max_abs_diff: [[0.0; 5]; 2],
+            chatter: [[Chatter::default(); 5]; 2],
+            last_rigid: None,
+            max_step_change: 0.0,
+        }
+    }
+
+    /// Outside every settling window.
+    fn settled(&self, t: f64) -> bool {
+        let settle_s = self.tol.settle_s;
+        self.transients
             .iter()
-            .all(|&tj| !(t >= tj && t < tj + tol.settle_s))
-    };
-    let mut zero_crossings = Vec::new();
-    let mut sim_crossings = Vec::new();
-    let is_tip = |m: Mode| matches!(m, Mode::Tip(_));
-    for fidelity in Fidelity::ALL {
-        for mode in Mode::ALL {
-            if let Some(t) = first_analytic_crossing(run, analytic, mode, fidelity, &settled) {
-                zero_crossings.push(ZeroCrossing {
-                    mode,
-                    fidelity,
-                    t,
-                    attitude: motion.state(t).attitude(),
-                });
+            .all(|&tj| !(t >= tj && t < tj + settle_s))
+    }
+
+    /// Takes the next sample, and `onsets`, every onset detected up to its step.
+    pub fn push(&mut self, s: &Sample, onsets: &[OnsetEvent]) {
+        let t = s.sim.t_mid;
+        let settled = self.settled(t);
+        for e in &onsets[self.onsets_seen.min(onsets.len())..] {
+            if self.settled(e.t) {
+                self.t_first_settled_onset = self.t_first_settled_onset.min(e.t);
             }
         }
-    }
-    for mode in Mode::ALL {
-        // Friction on its cone reads a sliding ROS of 0 only to within the solver's projection, from either side.
-        let floor = if is_tip(mode) { 0.0 } else { SLIDE_SATURATION };
-        if let Some(t) = first_crossing_of(&run.samples, |s| {
-            s.ros_sim
-                .get(mode)
-                .filter(|_| settled(s.sim.t_mid))
-                .map(|r| r - floor)
-        }) {
-            sim_crossings.push(ZeroCrossing {
-                mode,
-                fidelity: Fidelity::RigidBody,
-                t,
-                attitude: motion.state(t).attitude(),
-            });
-        }
-    }
-    // Sliding modes: the first settled slip event, when it comes before the friction-derived crossing — and before
-    // any tipping onset on either side: a helicopter already tipping slides as a consequence, not a failure mode.
-    let t_first_tip = zero_crossings
-        .iter()
-        .filter(|z| z.fidelity == Fidelity::RigidBody)
-        .chain(sim_crossings.iter())
-        .filter(|z| is_tip(z.mode))
-        .map(|z| z.t)
-        .fold(f64::INFINITY, f64::min);
-    if let Some(slip) = run
-        .onsets
-        .iter()
-        .find(|e| e.kind == helistab_sim::OnsetKind::Slip && settled(e.t) && e.t < t_first_tip)
-    {
-        for mode in [Mode::SlidePivot, Mode::SlideExact] {
-            match sim_crossings.iter_mut().find(|z| z.mode == mode) {
-                Some(z) if z.t <= slip.t => {}
-                Some(z) => {
-                    z.t = slip.t;
-                    z.attitude = motion.state(slip.t).attitude();
+        self.onsets_seen = onsets.len();
+        for fidelity in Fidelity::ALL {
+            for mode in Mode::ALL {
+                let ros = s.analytic.ros[fidelity as usize]
+                    .get(mode)
+                    .filter(|_| settled);
+                let bracket = &mut self.analytic_brackets[fidelity as usize][mode.index()];
+                if let Bracket::Open(prev) = *bracket {
+                    *bracket = match ros {
+                        // No positive sample before it: not a crossing (see `step_crossing`).
+                        Some(v) if v <= 0.0 && prev.is_nan() => Bracket::Open(prev),
+                        Some(v) if v <= 0.0 => {
+                            Bracket::Found(bisect_crossing(self.analytic, mode, fidelity, prev, t))
+                        }
+                        Some(_) => Bracket::Open(t),
+                        None => Bracket::Open(f64::NAN),
+                    };
                 }
-                None => sim_crossings.push(ZeroCrossing {
-                    mode,
-                    fidelity: Fidelity::RigidBody,
-                    t: slip.t,
-                    attitude: motion.state(slip.t).attitude(),
-                }),
             }
         }
+        for mode in Mode::ALL {
+            // Friction on its cone reads a sliding ROS of 0 only to within the solver's projection, from either side.
+            let floor = if matches!(mode, Mode::Tip(_)) {
+                0.0
+            } else {
+                SLIDE_SATURATION
+            };
+            let ros = s.ros_sim.get(mode).filter(|_| settled).map(|r| r - floor);
+            let bracket = &mut self.sim_brackets[mode.index()];
+            if let Bracket::Open(last) = *bracket {
+                *bracket = match step_crossing(last, t, ros) {
+                    Ok(last) => Bracket::Open(last),
+                    Err(t_cross) => Bracket::Found(t_cross),
+                };
+            }
+        }
+        let diff = Fidelity::ALL.map(|fidelity| {
+            Mode::ALL.map(|mode| {
+                Some(s.ros_sim.get(mode)? - s.analytic.ros[fidelity as usize].get(mode)?)
+            })
+        });
+        self.pending.push_back(Pending {
+            t_end: s.sim.t,
+            settled,
+            diff,
+            ros_sim: s.ros_sim.values,
+            ros_rigid: s.analytic.ros[Fidelity::RigidBody as usize].values,
+        });
+        // Nothing found later is dated before this midpoint.
+        self.decide_pending(t);
     }
-    let onsets: Vec<Onset> = run
-        .onsets
-        .iter()
-        .map(|e| Onset {
-            event: *e,
-            attitude: motion.state(e.t).attitude(),
-        })
-        .collect();
 
-    let windows = Windows {
-        settled: &settled,
-        settle_s: tol.settle_s,
-    };
-    let modes = tol
-        .compared
-        .iter()
-        .flat_map(|t| {
-            agreement(
-                run,
-                motion,
-                &zero_crossings,
-                &sim_crossings,
-                t.model,
-                t,
-                &windows,
-            )
-        })
-        .collect();
-    Comparison {
-        zero_crossings,
-        sim_crossings,
-        onsets,
-        modes,
+    /// The first onset on either side known so far for analytic model `fidelity`: a settled simulated onset, a sim
+    /// crossing, or the model's own first crossing.
+    fn t_first_onset(&self, fidelity: Fidelity) -> f64 {
+        let sim = self.sim_brackets.iter().filter_map(Bracket::found);
+        let model = self.analytic_brackets[fidelity as usize]
+            .iter()
+            .filter_map(Bracket::found);
+        sim.chain(model).fold(self.t_first_settled_onset, f64::min)
+    }
+
+    /// Folds into the maxima the held samples that ended before `horizon`, or all of them at the end.
+    fn decide_pending(&mut self, horizon: f64) {
+        let t_first = Fidelity::ALL.map(|f| self.t_first_onset(f));
+        while let Some(&p) = self.pending.front() {
+            if p.t_end >= horizon {
+                break;
+            }
+            self.pending.pop_front();
+            for fidelity in Fidelity::ALL {
+                let f = fidelity as usize;
+                let compared = p.settled && p.t_end < t_first[f];
+                for mode in Mode::ALL {
+                    let m = mode.index();
+                    let e = p.diff[f][m].filter(|_| compared);
+                    if let Some(e) = e {
+                        self.ros_max_abs_diff[f][m] = self.ros_max_abs_diff[f][m].max(e.abs());
+                    }
+                    let positive = p.ros_sim[m].is_some_and(|r| r > 0.0);
+                    self.chatter[f][m].push(e.filter(|_| positive));
+                }
+            }
+            // The model's step-to-step change, tipping modes, over the samples compared with the rigid body.
+            let compared = p.settled && p.t_end < t_first[Fidelity::RigidBody as usize];
+            if let (true, Some(last)) = (compared, self.last_rigid) {
+                for mode in Mode::ALL.into_iter().filter(|m| matches!(m, Mode::Tip(_))) {
+                    if let (Some(a), Some(b)) = (last[mode.index()], p.ros_rigid[mode.index()]) {
+                        self.max_step_change = self.max_step_change.max((b - a).abs());
+                    }
+                }
+            }
+            self.last_rigid = compared.then_some(p.ros_rigid);
+        }
+    }
+
+    /// The comparison, once every sample of `run` has been pushed.
+    pub fn finish(mut self, run: &Run) -> Comparison {
+        self.decide_pending(f64::INFINITY);
+        let motion = self.motion;
+        let crossing = |mode, fidelity, t| ZeroCrossing {
+            mode,
+            fidelity,
+            t,
+            attitude: motion.state(t).attitude(),
+        };
+        let mut zero_crossings = Vec::new();
+        for fidelity in Fidelity::ALL {
+            for mode in Mode::ALL {
+                if let Some(t) = self.analytic_brackets[fidelity as usize][mode.index()].found() {
+                    zero_crossings.push(crossing(mode, fidelity, t));
+                }
+            }
+        }
+        let mut sim_crossings: Vec<ZeroCrossing> = Mode::ALL
+            .into_iter()
+            .filter_map(|mode| {
+                let t = self.sim_brackets[mode.index()].found()?;
+                Some(crossing(mode, Fidelity::RigidBody, t))
+            })
+            .collect();
+        let is_tip = |m: Mode| matches!(m, Mode::Tip(_));
+        // Sliding modes: the first settled slip event, when it comes before the friction-derived crossing — and
+        // before any tipping onset on either side: a helicopter already tipping slides as a consequence, not a
+        // failure mode.
+        let t_first_tip = zero_crossings
+            .iter()
+            .filter(|z| z.fidelity == Fidelity::RigidBody)
+            .chain(sim_crossings.iter())
+            .filter(|z| is_tip(z.mode))
+            .map(|z| z.t)
+            .fold(f64::INFINITY, f64::min);
+        if let Some(slip) = run.onsets.iter().find(|e| {
+            e.kind == helistab_sim::OnsetKind::Slip && self.settled(e.t) && e.t < t_first_tip
+        }) {
+            for mode in [Mode::SlidePivot, Mode::SlideExact] {
+                match sim_crossings.iter_mut().find(|z| z.mode == mode) {
+                    Some(z) if z.t <= slip.t => {}
+                    Some(z) => *z = crossing(mode, Fidelity::RigidBody, slip.t),
+                    None => sim_crossings.push(crossing(mode, Fidelity::RigidBody, slip.t)),
+                }
+            }
+        }
+        let onsets: Vec<Onset> = run
+            .onsets
+            .iter()
+            .map(|e| Onset {
+                event: *e,
+                attitude: motion.state(e.t).attitude(),
+            })
+            .collect();
+        let modes = self
+            .tol
+            .compared
+            .iter()
+            .flat_map(|t| {
+                let f = t.model as usize;
+                agreement(
+                    run,
+                    motion,
+                    &zero_crossings,
+                    &sim_crossings,
+                    &self.ros_max_abs_diff[f],
+                    &self.chatter[f].map(|c| c.rms()),
+                    t,
+                    self.tol.settle_s,
+                )
+            })
+            .collect();
+        Comparison {
+            half_step_change: 0.5 * self.max_step_change,
+            zero_crossings,
+            sim_crossings,
+            onsets,
+            modes,
+        }
     }
 }
 
-/// The settling windows of a comparison: `settled(t)` is false inside one.
-struct Windows<'a> {
-    settled: &'a dyn Fn(f64) -> bool,
-    settle_s: f64,
-}
-
-/// Every mode's agreement of the simulation with analytic model `model` under tolerances `tol`: ROS is compared up
-/// to the first onset on either side (a simulated onset or that model's first zero crossing), crossings up to
-/// `settle_s` after the first failure on either side.
+/// Every mode's agreement of the simulation with analytic model `model` under tolerances `tol`, given the maxima
+/// of |ROS_sim − ROS_analytic| before the first onset on either side: crossings are compared up to `settle_s` after
+/// the first failure on either side.
 fn agreement(
     run: &Run,
     motion: &dyn DeckMotion,
     zero_crossings: &[ZeroCrossing],
     sim_crossings: &[ZeroCrossing],
-    model: Fidelity,
+    ros_max_abs_diff: &[f64; 5],
+    chatter: &[Option<f64>; 5],
     tol: &Tolerances,
-    windows: &Windows,
+    settle_s: f64,
 ) -> Vec<ModeAgreement> {
+    let model = tol.model;
     // The first failure on either side; what comes later than settle_s after it is not compared.
     let t_first = zero_crossings
         .iter()
@@ -238,33 +457,10 @@ fn agreement(
         .chain(sim_crossings.iter())
         .map(|z| z.t)
         .fold(f64::INFINITY, f64::min);
-    let t_cut = t_first + windows.settle_s;
-    // Onsets inside a settling window are the contacts ringing, not failures (they are still reported).
-    let t_first_onset = run
-        .onsets
-        .iter()
-        .map(|e| e.t)
-        .filter(|&t| (windows.settled)(t))
-        .chain(sim_crossings.iter().map(|z| z.t))
-        // Past the analytic model's own first failure quasi-static statics no longer describes the helicopter.
-        .chain(
-            zero_crossings
-                .iter()
-                .filter(|z| z.fidelity == model)
-                .map(|z| z.t),
-        )
-        .fold(f64::INFINITY, f64::min);
-
+    let t_cut = t_first + settle_s;
     let mut modes = Vec::new();
     for mode in Mode::ALL {
-        let ros_max_abs_diff = run
-            .samples
-            .iter()
-            .filter(|s| (windows.settled)(s.sim.t_mid) && s.sim.t < t_first_onset)
-            .filter_map(|s| {
-                Some((s.ros_sim.get(mode)? - s.analytic.ros[model as usize].get(mode)?).abs())
-            })
-            .fold(0.0, f64::max);
+        let ros_max_abs_diff = ros_max_abs_diff[mode.index()];
         let analytic_t = zero_crossings
             .iter()
             .find(|z| z.mode == mode && z.fidelity == model && z.t <= t_cut)
@@ -316,6 +512,7 @@ fn agreement(
             mode,
             model,
             ros_max_abs_diff,
+            chatter: chatter[mode.index()],
             analytic_t,
             sim_t,
             onset_dt,
@@ -328,64 +525,46 @@ fn agreement(
     modes
 }
 
-/// First crossing from > 0 to ≤ 0 of a sampled ROS (at the step midpoints), extrapolated from the last two
-/// positive samples as the unload detector does (the measured ROS is clipped at 0 with its wheel force).
-/// Undefined samples break the bracket: going from defined to undefined is not a crossing.
-fn first_crossing_of<'a>(
-    samples: impl IntoIterator<Item = &'a Sample>,
-    ros: impl Fn(&Sample) -> Option<f64>,
-) -> Option<f64> {
-    // A crossing needs a positive sample before it: a ROS already ≤ 0 when it becomes defined (after a settling
-    // window, say) is not dated to that instant.
-    let mut last: [Option<(f64, f64)>; 2] = [None, None];
-    for s in samples {
-        let t = s.sim.t_mid;
-        match ros(s) {
-            Some(v) if v <= 0.0 => match last {
-                [Some(a), Some(b)] => return Some(extrapolated_crossing(a, b, t)),
-                [None, Some((t1, _))] => return Some(0.5 * (t1 + t)),
-                _ => {}
-            },
-            Some(v) => last = [last[1], Some((t, v))],
-            None => last = [None, None],
-        }
+/// One sample of a sampled ROS (at the step midpoints) looked at for its first crossing from > 0 to ≤ 0, given the
+/// last two positive samples: `Err(t)` when it crosses (extrapolated from those two, as the unload detector does:
+/// the measured ROS is clipped at 0 with its wheel force), else the last two positive samples now. An undefined
+/// sample breaks the bracket: going from defined to undefined is not a crossing.
+fn step_crossing(
+    last: [Option<(f64, f64)>; 2],
+    t: f64,
+    ros: Option<f64>,
+) -> Result<[Option<(f64, f64)>; 2], f64> {
+    match ros {
+        // A crossing needs a positive sample before it: a ROS already ≤ 0 when it becomes defined (after a settling
+        // window, say) is not dated to that instant.
+        Some(v) if v <= 0.0 => match last {
+            [Some(a), Some(b)] => Err(extrapolated_crossing(a, b, t)),
+            [None, Some((t1, _))] => Err(0.5 * (t1 + t)),
+            _ => Ok(last),
+        },
+        Some(v) => Ok([last[1], Some((t, v))]),
+        None => Ok([None, None]),
     }
-    None
 }
 
-/// First zero crossing of the analytic ROS: bracketed on the samples, refined by bisection to 1e-9 s.
-fn first_analytic_crossing(
-    run: &Run,
+/// The analytic ROS's zero crossing between a positive sample at `lo` and one ≤ 0 at `hi`, by bisection on the
+/// model itself (a smooth function of time) to 1e-9 s.
+fn bisect_crossing(
     analytic: &QuasiStatic,
     mode: Mode,
     fidelity: Fidelity,
-    settled: &dyn Fn(f64) -> bool,
-) -> Option<f64> {
+    lo: f64,
+    hi: f64,
+) -> f64 {
     let ros = |t: f64| analytic.at(t).ros[fidelity as usize].get(mode);
-    let mut prev: Option<f64> = None;
-    for s in &run.samples {
-        let t = s.sim.t_mid;
-        match s.analytic.ros[fidelity as usize]
-            .get(mode)
-            .filter(|_| settled(t))
-        {
-            Some(v) if v <= 0.0 => {
-                // No positive sample before it: not a crossing (see `first_crossing_of`).
-                let Some(mut lo) = prev else { continue };
-                let mut hi = t;
-                while hi - lo > 1e-9 {
-                    let mid = 0.5 * (lo + hi);
-                    if ros(mid).is_some_and(|v| v > 0.0) {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                return Some(0.5 * (lo + hi));
-            }
-            Some(_) => prev = Some(t),
-            None => prev = None,
+    let (mut lo, mut hi) = (lo, hi);
+    while hi - lo > 1e-9 {
+        let mid = 0.5 * (lo + hi);
+        if ros(mid).is_some_and(|v| v > 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
         }
     }
-    None
+    0.5 * (lo + hi)
 }

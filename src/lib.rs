@@ -20,6 +20,7 @@ pub mod sweep;
 pub mod trial;
 
 mod comparison;
+mod convergence;
 mod environment;
 mod error;
 mod interrupt;
@@ -27,11 +28,13 @@ mod io;
 mod modes;
 mod quasi_static;
 mod recording;
+mod ros_case;
 mod ros_plot;
 mod svg;
 mod timeseries;
 
-pub use comparison::{compare, Comparison, ModeAgreement, Onset, ZeroCrossing};
+pub use comparison::{compare, Comparator, Comparison, ModeAgreement, Onset, ZeroCrossing};
+pub use convergence::{CHATTER_MAX, HALF_STEP_CHANGE_MAX};
 pub use environment::{AeroAt, Environment, Rotors};
 pub use error::HarnessError;
 pub use interrupt::install as stop_on_ctrl_c;

@@ -5,7 +5,7 @@
 use crate::comparison::Comparison;
 use crate::error::HarnessError;
 use crate::modes::Mode;
-use crate::runner::Run;
+use crate::runner::Sample;
 use crate::svg::{s, write_svg};
 use helistab_analytic::Fidelity;
 use plotters::prelude::*;
@@ -20,11 +20,48 @@ const SIDES: [(&str, RGBColor); 3] = [
     ("point mass", RGBColor(150, 150, 150)),
 ];
 
-pub fn write(path: &Path, name: &str, run: &Run, c: &Comparison) -> Result<(), HarnessError> {
-    let samples: Vec<_> = run.samples.iter().collect();
-    let every = samples.len().div_ceil(MAX_POINTS).max(1);
-    let picked: Vec<_> = samples.iter().step_by(every).collect();
-    let t_end = samples.last().map_or(1.0, |s| s.sim.t).max(1e-9);
+/// The plotted points of a run, taken as it goes: every n-th step's ROS of each side, for at most [`MAX_POINTS`]
+/// per line over the planned steps.
+#[derive(Debug)]
+pub struct RosTrace {
+    every: u64,
+    /// Per picked step: its end time, and the ROS of each side (sim, rigid body, point mass).
+    points: Vec<(f64, [crate::modes::ModeRos; 3])>,
+    t_end: f64,
+}
+
+impl RosTrace {
+    pub fn new(planned_steps: u64) -> Self {
+        let every = planned_steps.div_ceil(MAX_POINTS as u64).max(1);
+        RosTrace {
+            every,
+            points: Vec::with_capacity(MAX_POINTS.min(planned_steps as usize) + 1),
+            t_end: 0.0,
+        }
+    }
+
+    pub fn push(&mut self, s: &Sample) {
+        // Steps count from 1: the first, then every n-th.
+        if (s.sim.step - 1) % self.every == 0 {
+            let ros = &s.analytic.ros;
+            let sides = [
+                s.ros_sim,
+                ros[Fidelity::RigidBody as usize],
+                ros[Fidelity::PointMass as usize],
+            ];
+            self.points.push((s.sim.t, sides));
+        }
+        self.t_end = s.sim.t;
+    }
+}
+
+pub fn write(
+    path: &Path,
+    name: &str,
+    trace: &RosTrace,
+    c: &Comparison,
+) -> Result<(), HarnessError> {
+    let t_end = trace.t_end.max(1e-9);
     write_svg(path, (1000, 40 + 220 * Mode::ALL.len() as u32), |root| {
         let root = root
             .titled(
@@ -37,19 +74,13 @@ pub fn write(path: &Path, name: &str, run: &Run, c: &Comparison) -> Result<(), H
             .iter()
             .zip(Mode::ALL)
         {
-            let lines: [Vec<(f64, f64)>; 3] =
-                [None, Some(Fidelity::RigidBody), Some(Fidelity::PointMass)].map(|f| {
-                    picked
-                        .iter()
-                        .filter_map(|x| {
-                            let v = match f {
-                                None => x.ros_sim.get(mode),
-                                Some(f) => x.analytic.ros[f as usize].get(mode),
-                            }?;
-                            v.is_finite().then_some((x.sim.t, v))
-                        })
-                        .collect()
-                });
+            let lines: [Vec<(f64, f64)>; 3] = [0, 1, 2].map(|side| {
+                trace
+                    .points
+                    .iter()
+                    .filter_map(|(t, sides)| Some((*t, sides[side].get(mode)?)))
+                    .collect()
+            });
             let (lo, hi) = lines
                 .iter()
                 .flatten()

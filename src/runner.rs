@@ -10,9 +10,6 @@ use helistab_models::HelicopterModel;
 use helistab_sim::{OnsetDetector, OnsetEvent, PointForceWorld, Scene, StepReadout};
 use nalgebra::{Vector2, Vector3};
 
-mod samples;
-pub use samples::{Samples, Segment};
-
 /// Penetration beyond which the contact model is no longer trusted, m.
 const MAX_PENETRATION_M: f64 = 0.05;
 /// Speed of the CoG beyond which the run has blown up, m/s.
@@ -43,33 +40,40 @@ pub struct AirSample {
     pub lift: f64,
 }
 
-/// Everything a run computed, complete or not.
+/// How a run went, complete or not. Its samples went to the run's observer as they were computed
+/// ([`run_with`]), or are returned beside it ([`run`]).
+#[derive(Debug)]
 pub struct Run {
-    pub samples: Samples,
     pub onsets: Vec<OnsetEvent>,
-    /// Set when the run stopped early; what was computed before is still in `samples`.
+    /// Set when the run stopped early; the steps before it were all handed on.
     pub failure: Option<HarnessError>,
     /// Time the simulated helicopter capsized (rolled or pitched past its static tipping angle relative to the
     /// deck), s. The run ends there, [`CAPSIZE_MARGIN_S`] later: the scene collides only the wheels, so what follows
     /// a roll-over is not physics, and there is nothing quasi-static left to compare.
     pub capsized_at: Option<f64>,
+    /// Steps computed.
+    pub steps: u64,
+    /// Steps the scenario asks for (`duration_s` / dt).
+    pub planned_steps: u64,
 }
 
 /// How long a run goes on after the capsize event, s (enough to show the roll-over in a recording).
 pub const CAPSIZE_MARGIN_S: f64 = 0.5;
 
-/// Runs the scenario to its end, to the first failure, or to just after a capsize.
-pub fn run(scenario: &Scenario, model: &HelicopterModel) -> Run {
-    run_observed(scenario, model, usize::MAX, &mut |_| ())
+/// Runs the scenario to its end, to the first failure, or to just after a capsize, keeping every sample: for
+/// studies and tests. Outputs are written from [`run_with`], which keeps none.
+pub fn run(scenario: &Scenario, model: &HelicopterModel) -> (Run, Vec<Sample>) {
+    let mut samples = Vec::new();
+    let run = run_with(scenario, model, &mut |s, _| samples.push(*s));
+    (run, samples)
 }
 
-/// As [`run`], keeping the samples in segments of `segment_steps` and handing each to `on_segment` as soon as it is
-/// full (a recorder on another thread), the last, shorter one when the run ends: every sample, once, in order.
-pub fn run_observed(
+/// As [`run`], handing each sample to `on_step` as soon as it is computed, with the onsets detected so far (in
+/// step order, the step's own included), and keeping none: a run of any length in constant memory.
+pub fn run_with(
     scenario: &Scenario,
     model: &HelicopterModel,
-    segment_steps: usize,
-    on_segment: &mut dyn FnMut(&Segment),
+    on_step: &mut dyn FnMut(&Sample, &[OnsetEvent]),
 ) -> Run {
     let motion = scenario.deck_motion.as_ref();
     let analytic = QuasiStatic::new(model, scenario);
@@ -94,10 +98,11 @@ pub fn run_observed(
     .with_unload_average(o.unload_average_steps)
     .with_capsize(model.geometry(), scenario.g_world);
     let mut run = Run {
-        samples: Samples::new(segment_steps, n_steps as usize),
         onsets: Vec::new(),
         failure: None,
         capsized_at: None,
+        steps: 0,
+        planned_steps: n_steps,
     };
     for k in 1..=n_steps {
         let deck_next = motion.state(k as f64 * dt);
@@ -184,18 +189,22 @@ pub fn run_observed(
             aero_world: forces_world,
             air,
         };
-        if let Some(full) = run.samples.push(sample) {
-            on_segment(&full);
+        if let Some(reason) = non_finite_output(&sample) {
+            run.failure = Some(HarnessError::RunFailed {
+                t: readout.t,
+                step: readout.step,
+                reason,
+            });
+            break;
         }
+        run.steps += 1;
+        on_step(&sample, &run.onsets);
         if run
             .capsized_at
             .is_some_and(|t| readout.t >= t + CAPSIZE_MARGIN_S)
         {
             break;
         }
-    }
-    if let Some(last) = run.samples.seal() {
-        on_segment(&last);
     }
     run
 }
@@ -219,6 +228,57 @@ fn non_finite_model_value(a: &QuasiStaticSample, ros_sim: &ModeRos) -> Option<St
         }
     }
     None
+}
+
+/// The first non-finite number of what a sample hands on to the outputs (timeseries.csv, the recording) that
+/// [`health`] and [`non_finite_model_value`] have not already checked, named: no output holds a NaN or an empty cell
+/// for a number.
+fn non_finite_output(s: &Sample) -> Option<String> {
+    let a = &s.analytic;
+    let att = &a.attitude;
+    // (what, which) with static names: this runs at every step, and allocates only to report.
+    let mut numbers: Vec<(&str, &str, f64)> = vec![
+        ("the deck", "roll", att.roll),
+        ("the deck", "pitch", att.pitch),
+        ("the deck", "yaw", att.yaw),
+        ("the deck's", "a_z", a.severity.a_z),
+    ];
+    numbers.extend(a.p_o_world.iter().map(|&x| ("the deck's", "position", x)));
+    if let Some(air) = &s.air {
+        numbers.extend([
+            ("the relative wind", "speed", air.speed),
+            ("the relative wind", "direction", air.beta),
+            ("the main rotor's", "lift", air.lift),
+        ]);
+    }
+    for (w, name) in s
+        .sim
+        .wheels
+        .iter()
+        .zip(["wheel N's", "wheel P's", "wheel S's"])
+    {
+        for (what, v) in [
+            ("friction", &w.friction_deck),
+            ("contact point", &w.p_contact_deck),
+            ("slip", &w.slip_deck),
+        ] {
+            numbers.extend(v.iter().map(|&x| (name, what, x)));
+        }
+    }
+    let forces = [
+        "the drag force",
+        "the lift force",
+        "the tail-rotor force",
+        "the control force",
+    ];
+    for (f, name) in s.aero_world.iter().zip(forces) {
+        numbers.extend(f.force_world.iter().map(|&x| (name, "vector", x)));
+        numbers.extend(f.p_world.iter().map(|&x| (name, "point", x)));
+    }
+    numbers
+        .into_iter()
+        .find(|(_, _, v)| !v.is_finite())
+        .map(|(what, which, v)| format!("non-finite state: {what} {which} ({v})"))
 }
 
 /// Why the step cannot be trusted, if it cannot.
@@ -260,14 +320,4 @@ fn health(r: &StepReadout) -> Option<String> {
         }
     }
     None
-}
-
-#[cfg(test)]
-mod size_tests {
-    /// The steps bound of `scenario::defaults::limits::STEPS` counts on a sample of at most 1152 bytes (1080 today).
-    #[test]
-    fn a_sample_is_at_most_1152_bytes() {
-        let size = std::mem::size_of::<super::Sample>();
-        assert!(size <= 1152, "{size} bytes");
-    }
 }

@@ -45,7 +45,11 @@ pub struct SimSummary {
     pub onsets: Vec<OnsetJson>,
     /// First zero crossing of each mode's ROS computed from the measured wheel forces.
     pub zero_crossings: Vec<ZeroCrossingJson>,
-    /// Solver settings that depart from the validated defaults, and why that matters.
+    /// Half the largest step-to-step change of the rigid-body tipping ROS over the compared samples (the kinematic
+    /// deck's lag costs this much; see `convergence`).
+    pub ros_half_step_change: f64,
+    /// Solver settings that depart from the validated defaults, and where the run is not converged, with why
+    /// that matters and what would be.
     pub warnings: Vec<String>,
 }
 
@@ -72,6 +76,10 @@ pub struct ModeJson {
     pub model: &'static str,
     /// max |ROS_sim − ROS_analytic(model)| before the first onset.
     pub ros_max_abs_diff: f64,
+    /// Step-to-step alternation of ROS_sim − ROS_analytic(model) over the same samples (RMS of a quarter of the
+    /// second difference); absent without three consecutive samples.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ros_chatter: Option<f64>,
     /// The compared zero crossing of `model` and the simulated onset, s; null when that side did not fail first in
     /// this mode.
     pub analytic_onset_t: Option<f64>,
@@ -142,6 +150,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
             mode: m.mode.name().to_string(),
             model: m.model.name(),
             ros_max_abs_diff: m.ros_max_abs_diff,
+            ros_chatter: m.chatter,
             analytic_onset_t: m.analytic_t,
             sim_onset_t: m.sim_t,
             onset_dt_s: m.onset_dt,
@@ -156,7 +165,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         scenario_file: scenario.file.display().to_string(),
         helicopter: model.name.clone(),
         duration_s: scenario.duration_s,
-        steps: run.samples.len() as u64,
+        steps: run.steps,
         dt_s: scenario.solver.dt,
         completed: run.failure.is_none(),
         failure: run.failure.as_ref().map(|e| e.to_string()),
@@ -165,7 +174,12 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         sim: SimSummary {
             onsets,
             zero_crossings: sim_crossings,
-            warnings: scenario.solver.departures_from_default(),
+            ros_half_step_change: cmp.half_step_change,
+            warnings: [
+                scenario.solver.departures_from_default(),
+                crate::convergence::warnings(&scenario.solver, scenario.deck_accelerates, cmp),
+            ]
+            .concat(),
         },
         agreement: AgreementSummary {
             pass: cmp.pass(),

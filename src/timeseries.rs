@@ -2,11 +2,12 @@
 //! form that reads back to the same f64 (ryu): exact, and fast enough that writing costs little next to the run.
 
 use crate::error::HarnessError;
-use crate::io::write_atomic_with;
+use crate::io::AtomicFile;
 use crate::modes::Mode;
-use crate::runner::Run;
+use crate::runner::Sample;
 use helistab_analytic::Fidelity;
-use std::fmt::Write;
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::Path;
 
 /// The header, in column order.
@@ -27,74 +28,101 @@ pub fn header() -> String {
     s
 }
 
-struct Row<'a> {
-    out: &'a mut String,
+/// timeseries.csv being written while the run goes on, a row per step, under a temporary name until
+/// [`TimeseriesWriter::finish`] renames it into place.
+pub struct TimeseriesWriter {
+    file: AtomicFile,
+    out: std::io::BufWriter<std::fs::File>,
+    line: String,
     buf: ryu::Buffer,
 }
 
-impl Row<'_> {
-    fn num(&mut self, v: f64) {
-        self.out.push(',');
-        if v.is_finite() {
-            self.out.push_str(self.buf.format_finite(v));
-        }
+impl TimeseriesWriter {
+    /// The file with its header written.
+    pub fn create(path: &Path) -> Result<Self, HarnessError> {
+        let file = AtomicFile::new(path)?;
+        let tmp = std::fs::File::create(file.tmp_path()).map_err(|e| error(&file, e))?;
+        let mut w = TimeseriesWriter {
+            out: std::io::BufWriter::new(tmp),
+            file,
+            line: header(),
+            buf: ryu::Buffer::new(),
+        };
+        w.line.push('\n');
+        w.out
+            .write_all(w.line.as_bytes())
+            .map_err(|e| error(&w.file, e))?;
+        Ok(w)
     }
+
+    /// Appends the row of step `smp`.
+    pub fn row(&mut self, smp: &Sample) -> Result<(), HarnessError> {
+        self.line.clear();
+        let a = &smp.analytic;
+        let _ = write!(self.line, "{}", smp.sim.step);
+        self.num(smp.sim.t);
+        self.num(smp.sim.t_mid);
+        self.num(a.attitude.roll.to_degrees());
+        self.num(a.attitude.pitch.to_degrees());
+        self.num(a.attitude.yaw.to_degrees());
+        for x in a.p_o_world.iter() {
+            self.num(*x);
+        }
+        self.num(a.severity.mms);
+        self.num(a.severity.a_z);
+        // Empty without force models: there is no air at the helicopter to speak of.
+        self.opt(smp.air.map(|w| w.speed));
+        self.opt(smp.air.map(|w| w.beta.to_degrees()));
+        self.opt(smp.air.map(|w| w.lift));
+        for ros in [
+            &a.ros[Fidelity::PointMass as usize],
+            &a.ros[Fidelity::RigidBody as usize],
+            &smp.ros_sim,
+        ] {
+            for mode in Mode::ALL {
+                // An undefined ROS (sliding after a wheel unloaded) is an empty field.
+                self.opt(ros.get(mode));
+            }
+        }
+        for w in &smp.sim.wheels {
+            self.num(w.normal);
+            self.num(w.friction_deck.x);
+            self.num(w.friction_deck.y);
+            self.num(w.gap);
+            self.num(w.slip_deck.norm());
+        }
+        self.line.push('\n');
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| error(&self.file, e))
+    }
+
+    /// Flushes the rows and renames the file into place.
+    pub fn finish(mut self) -> Result<(), HarnessError> {
+        self.out.flush().map_err(|e| error(&self.file, e))?;
+        drop(self.out);
+        self.file.commit()
+    }
+
+    fn num(&mut self, v: f64) {
+        self.line.push(',');
+        // The runner stops at a non-finite number (runner::non_finite_output): every number written is finite.
+        self.line.push_str(self.buf.format(v));
+    }
+
     fn opt(&mut self, v: Option<f64>) {
         match v {
             Some(v) => self.num(v),
-            None => self.out.push(','),
+            None => self.line.push(','),
         }
     }
 }
 
-pub fn write_csv(run: &Run, path: &Path) -> Result<(), HarnessError> {
-    write_atomic_with(path, |out| {
-        let mut line = header();
-        line.push('\n');
-        out.write_all(line.as_bytes())?;
-        let mut row = Row {
-            out: &mut line,
-            buf: ryu::Buffer::new(),
-        };
-        for smp in &run.samples {
-            row.out.clear();
-            let a = &smp.analytic;
-            let _ = write!(row.out, "{}", smp.sim.step);
-            row.num(smp.sim.t);
-            row.num(smp.sim.t_mid);
-            row.num(a.attitude.roll.to_degrees());
-            row.num(a.attitude.pitch.to_degrees());
-            row.num(a.attitude.yaw.to_degrees());
-            for x in a.p_o_world.iter() {
-                row.num(*x);
-            }
-            row.num(a.severity.mms);
-            row.num(a.severity.a_z);
-            row.opt(smp.air.map(|w| w.speed));
-            row.opt(smp.air.map(|w| w.beta.to_degrees()));
-            row.opt(smp.air.map(|w| w.lift));
-            for ros in [
-                &a.ros[Fidelity::PointMass as usize],
-                &a.ros[Fidelity::RigidBody as usize],
-                &smp.ros_sim,
-            ] {
-                for mode in Mode::ALL {
-                    // An undefined ROS (sliding after a wheel unloaded) is an empty field.
-                    row.opt(ros.get(mode));
-                }
-            }
-            for w in &smp.sim.wheels {
-                row.num(w.normal);
-                row.num(w.friction_deck.x);
-                row.num(w.friction_deck.y);
-                row.num(w.gap);
-                row.num(w.slip_deck.norm());
-            }
-            row.out.push('\n');
-            out.write_all(row.out.as_bytes())?;
-        }
-        Ok(())
-    })
+fn error(file: &AtomicFile, e: std::io::Error) -> HarnessError {
+    HarnessError::Write {
+        file: file.target().to_path_buf(),
+        message: e.to_string(),
+    }
 }
 
 #[cfg(test)]
@@ -123,10 +151,12 @@ mod tests {
         .unwrap();
         let scenario = crate::scenario::load(&file).unwrap();
         let model = scenario.helicopter().unwrap();
-        let run = crate::runner::run(&scenario, &model);
+        let (run, samples) = crate::runner::run(&scenario, &model);
         assert!(run.failure.is_none());
         let csv_path = dir.path().join("timeseries.csv");
-        write_csv(&run, &csv_path).unwrap();
+        let mut csv = TimeseriesWriter::create(&csv_path).unwrap();
+        samples.iter().for_each(|s| csv.row(s).unwrap());
+        csv.finish().unwrap();
         let text = std::fs::read_to_string(&csv_path).unwrap();
         let mut lines = text.lines();
         let names: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -161,7 +191,7 @@ mod tests {
             }
             rows += 1;
         }
-        assert_eq!(rows, run.samples.len());
+        assert_eq!(rows, samples.len());
         assert!(rows >= 20, "{rows} rows");
     }
 }

@@ -299,9 +299,9 @@ fn grid_point(root: &Path, model: &HelicopterModel, period_s: f64, depth_m: f64)
 /// Runs `point` in formulation `f` and measures it.
 fn measure(root: &Path, model: &HelicopterModel, point: &Point, f: Formulation) -> Measured {
     let sc = scenario_at(root, point, f);
-    let run = runner::run(&sc, model);
+    let (run, samples) = runner::run(&sc, model);
     let q = QuasiStatic::new(model, &sc);
-    let cmp = helistab::compare(&run, &q, sc.deck_motion.as_ref(), &sc.agreement);
+    let cmp = helistab::compare(&run, &samples, &q, sc.deck_motion.as_ref(), &sc.agreement);
     let tips = TipAxis::ALL.map(Mode::Tip);
     let worst = cmp
         .modes
@@ -329,7 +329,7 @@ fn measure(root: &Path, model: &HelicopterModel, point: &Point, f: Formulation) 
                 .map(|z| z.t),
         )
         .fold(f64::INFINITY, f64::min);
-    let all: Vec<&runner::Sample> = run.samples.iter().collect();
+    let all: Vec<&runner::Sample> = samples.iter().collect();
     let in_window = |s: &runner::Sample| s.sim.t_mid >= SETTLE_S && s.sim.t < t_end;
     let window: Vec<&runner::Sample> = all.iter().copied().filter(|s| in_window(s)).collect();
     let rb = |s: &runner::Sample, m: Mode| s.analytic.ros[Fidelity::RigidBody as usize].get(m);
@@ -474,15 +474,15 @@ fn study_point(
     sc.solver.dt = 1.0 / f.hz;
     sc.solver.num_solver_iterations = f.iterations;
     sc.solver.deck_frame = f.deck_frame;
-    let run = runner::run(&sc, model);
+    let (run, samples) = runner::run(&sc, model);
     let q = QuasiStatic::new(model, &sc);
-    let cmp = helistab::compare(&run, &q, sc.deck_motion.as_ref(), &sc.agreement);
+    let cmp = helistab::compare(&run, &samples, &q, sc.deck_motion.as_ref(), &sc.agreement);
     let tips: Vec<_> = cmp
         .modes
         .iter()
         .filter(|m| m.model == Fidelity::RigidBody && matches!(m.mode, Mode::Tip(_)))
         .collect();
-    let steps = run.samples.len();
+    let steps = samples.len();
     let Some(onset) = tips
         .iter()
         .filter_map(|m| m.onset_dt)
@@ -507,7 +507,7 @@ fn study_point(
                 .map(|z| z.t),
         )
         .fold(f64::INFINITY, f64::min);
-    let all: Vec<&runner::Sample> = run.samples.iter().collect();
+    let all: Vec<&runner::Sample> = samples.iter().collect();
     let mut chatter: f64 = 0.0;
     for m in TipAxis::ALL.map(Mode::Tip) {
         let r = |s: &runner::Sample| {

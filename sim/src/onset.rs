@@ -49,6 +49,8 @@ pub struct OnsetEvent {
     pub t: f64,
     /// The step that detected it.
     pub step: u64,
+    /// Where on the deck: the wheel's contact point at the end of that step, deck frame, m.
+    pub p_contact_deck: Vector3<f64>,
 }
 
 /// Thresholds, and the state of the detectors.
@@ -151,6 +153,7 @@ impl OnsetDetector {
                         wheel,
                         t,
                         step: r.step,
+                        p_contact_deck: w.p_contact_deck,
                     });
                 }
             }
@@ -172,6 +175,7 @@ impl OnsetDetector {
                         wheel: *wheel,
                         t: r.t,
                         step: r.step,
+                        p_contact_deck: r.wheels[wheel.index()].p_contact_deck,
                     });
                     break;
                 }

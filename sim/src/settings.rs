@@ -35,8 +35,9 @@ pub struct SolverSettings {
     /// fuselage's mass they let the fuselage rock). On here.
     pub oleo_multibody: bool,
     /// Simulate in the deck's own frame (a fixed deck, gravity and the fictitious loads of the moving frame on
-    /// each body, [`crate::deck_frame`]) rather than on a kinematically driven deck in the world. Off here: the
-    /// kinematic deck is the reference; see `docs/convergence.md` for what the deck frame buys on accelerating decks.
+    /// each body, [`crate::deck_frame`]) rather than on a kinematically driven deck in the world. Off here, for a
+    /// still or tilting deck; a scenario on a moving deck takes it on by default, where the kinematic deck is not
+    /// converged at any affordable step (`docs/convergence.md`, fast decks).
     pub deck_frame: bool,
 }
 
@@ -81,9 +82,6 @@ impl SolverSettings {
         }
         if self.can_sleep != d.can_sleep {
             out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());
-        }
-        if self.deck_frame {
-            out.push("deck_frame = true: the deck is fixed and the moving frame's loads act on the bodies (validated for tipping at 120 Hz × 1 and 240 Hz × any, sliding at 240 Hz × 4, see docs/convergence.md)".into());
         }
         // Validated (docs/convergence.md): on the kinematic deck a substep of 1/960 s (its velocity jumps at every
         // step); in the deck frame (a smooth field) steps of 1/240 s, or 1/120 s with one iteration (with more, the

@@ -1,292 +1,280 @@
-//! `helistab ros --cases FILE.json`: evaluate many load states with the analytic model, print JSON.
+//! `helistab ros --cases FILE`: evaluate many load states with the analytic model ([`crate::ros_case`]).
 //!
-//! Input: a JSON array of cases; output: a JSON array of results in the same order. A bad case gives a result
-//! with an `"error"` string and the others still evaluate; only an unreadable file (or one that is not a JSON
-//! array) is an error of the command. Frame: the helicopter body frame (origin N, x aft, y starboard, z up). The
-//! schema is in `docs/commands.md`.
+//! Cases are read one at a time and each result is written as soon as it is evaluated, so memory does not depend
+//! on the number of cases: a JSON array in, a JSON array out (one result a line), or with `--jsonl` one case a
+//! line in and one result a line out. A bad case gives a result with an `"error"` string and the others still
+//! evaluate; input that is not JSON (or, without `--jsonl`, not an array) stops the command with exit 2, naming
+//! the line and column, and the array written so far is left unclosed so that no reader takes it for whole.
 
 use crate::error::HarnessError;
-use helistab_analytic::normal_reactions;
-use helistab_analytic::ros_slide_translation;
-use helistab_analytic::TipAxis;
-use helistab_analytic::{f_grav, orientation_factor};
-use helistab_analytic::{ros_direct, ros_terms};
-use helistab_analytic::{ros_slide_exact, Centre};
-use helistab_analytic::{ros_slide_pivot, YawSense};
-use helistab_analytic::{Geometry, LoadState, MotionSeverity, PointForce, Wheel};
-use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
-use serde_json::{json, Map, Value};
+use crate::ros_case::evaluate_case;
+use serde::de::{DeserializeSeed, Deserializer, SeqAccess, Visitor};
+use serde_json::value::RawValue;
+use std::io::{BufRead, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(non_snake_case)]
-struct GeometryJson {
-    FR: f64,
-    LY: f64,
-    CGX: f64,
-    CGY: f64,
-    CGZ: f64,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ForceJson {
-    #[serde(default)]
-    #[allow(dead_code)]
-    label: Option<String>,
-    force: [f64; 3],
-    point: [f64; 3],
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct CaseJson {
-    #[serde(default)]
-    id: Value,
-    geometry: GeometryJson,
-    mass: f64,
-    mu: f64,
-    specific_force: [f64; 3],
-    #[serde(default)]
-    forces: Vec<ForceJson>,
-    #[serde(default)]
-    moments: Vec<[f64; 3]>,
-}
-
-#[derive(Debug, Serialize)]
-struct Centred {
-    kind: &'static str,
-    wheel: Option<&'static str>,
-    point: Option<[f64; 2]>,
-}
-
 #[derive(clap::Args)]
 pub struct Args {
-    /// Cases file (JSON); `-` reads stdin.
+    /// Cases file (JSON array; JSON Lines with --jsonl); `-` reads stdin.
     #[arg(long)]
     cases: PathBuf,
+    /// The cases are JSON Lines (one case a line), and so are the results.
+    #[arg(long)]
+    jsonl: bool,
 }
 
 pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
-    super::print_json(&evaluate_file(&args.cases)?)
+    let input: Box<dyn Read + Send> = if args.cases == Path::new("-") {
+        Box::new(std::io::stdin())
+    } else {
+        let file = std::fs::File::open(&args.cases).map_err(|source| HarnessError::Read {
+            file: args.cases.clone(),
+            source,
+        })?;
+        Box::new(file)
+    };
+    let out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    evaluate_stream(&args.cases, input, out, args.jsonl)?;
+    Ok(ExitCode::SUCCESS)
 }
 
-/// Reads the cases from `path` (`-` for stdin) and returns the results as a JSON array.
-pub fn evaluate_file(path: &Path) -> Result<Value, HarnessError> {
-    let text = if path == Path::new("-") {
-        let mut bytes = Vec::new();
-        std::io::Read::read_to_end(&mut std::io::stdin(), &mut bytes).map_err(|source| {
-            HarnessError::Read {
-                file: path.to_path_buf(),
-                source,
-            }
-        })?;
-        crate::io::text_of(path, bytes)?
-    } else {
-        crate::io::read_text(path)?
+/// Evaluates the cases read from `input` (named `path` in errors) and writes the results to `out` as they come.
+///
+/// A thread reads and splits the cases into batches while the batch before is evaluated on every core and
+/// written: the reading, which cannot be shared out, overlaps the evaluation.
+pub fn evaluate_stream(
+    path: &Path,
+    input: impl Read + Send,
+    mut out: impl Write,
+    jsonl: bool,
+) -> Result<(), HarnessError> {
+    let separator = if jsonl { "" } else { ",\n" };
+    let mut written = Written {
+        out: &mut out,
+        count: 0,
+        failed: None,
     };
-    let cases: Vec<Value> = serde_json::from_str(&text).map_err(|e| HarnessError::Scenario {
+    if !jsonl {
+        written.write(b"[\n");
+    }
+    let parsed: Result<(), HarnessError> = std::thread::scope(|scope| {
+        // Two batches in flight at most: memory stays a few batches' worth whatever the number of cases.
+        let (send, batches) = std::sync::mpsc::sync_channel::<Batch>(2);
+        let reader = scope.spawn(move || {
+            let mut input = BufReader::with_capacity(1 << 16, input);
+            skip_bom(&mut input).map_err(|e| read_error(path, e))?;
+            let mut cases = Cases {
+                batch: Vec::with_capacity(BATCH),
+                send,
+                closed: false,
+            };
+            let parsed = if jsonl {
+                lines(path, &mut input, &mut cases)
+            } else {
+                array(path, &mut input, &mut cases)
+            };
+            // What was read before an error is still evaluated.
+            cases.send_batch();
+            parsed
+        });
+        for batch in batches {
+            written.evaluate(&batch, separator);
+            if written.failed.is_some() {
+                // Dropping the receiver stops the reader at its next batch.
+                break;
+            }
+        }
+        reader.join().expect("the reading thread does not panic")
+    });
+    if let Some(e) = written.failed.take() {
+        return Err(write_error(e));
+    }
+    // Cases read before a syntax error are evaluated and written; the array is then left unclosed.
+    parsed?;
+    if !jsonl {
+        written.write(b"\n]\n");
+    }
+    if let Some(e) = written.failed.take() {
+        return Err(write_error(e));
+    }
+    out.flush().map_err(write_error)
+}
+
+/// Cases read and not yet evaluated: their JSON text, and their line in a JSON Lines file.
+type Batch = Vec<(String, Option<usize>)>;
+
+/// Cases per batch: enough to keep every core busy, few enough that memory stays small (≈ 2 kB a case).
+const BATCH: usize = 4096;
+
+/// The reading side: cases gathered into batches and sent to be evaluated.
+struct Cases {
+    batch: Batch,
+    send: std::sync::mpsc::SyncSender<Batch>,
+    /// The writing side has stopped (its output failed).
+    closed: bool,
+}
+
+impl Cases {
+    /// Takes the next case, given as its JSON text (from line `line` of a JSON Lines file); false once the
+    /// results can no longer be written (nothing more need be read).
+    fn case(&mut self, text: String, line: Option<usize>) -> bool {
+        self.batch.push((text, line));
+        self.batch.len() < BATCH || self.send_batch()
+    }
+
+    fn send_batch(&mut self) -> bool {
+        let batch = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH));
+        self.closed = self.closed || (!batch.is_empty() && self.send.send(batch).is_err());
+        !self.closed
+    }
+
+    fn send_failed(&self) -> bool {
+        self.closed
+    }
+}
+
+/// The writing side: results written in order.
+struct Written<'w> {
+    out: &'w mut dyn Write,
+    /// Cases evaluated so far.
+    count: usize,
+    /// The first write error: nothing is written after it.
+    failed: Option<std::io::Error>,
+}
+
+impl Written<'_> {
+    fn write(&mut self, bytes: &[u8]) {
+        if self.failed.is_none() {
+            self.failed = self.out.write_all(bytes).err();
+        }
+    }
+
+    /// Evaluates `batch` in parallel and writes its results, each after `separator` but the first of all.
+    fn evaluate(&mut self, batch: &Batch, separator: &str) {
+        use rayon::prelude::*;
+        let first = self.count;
+        let texts: Vec<Vec<u8>> = batch
+            .par_iter()
+            .enumerate()
+            .map(|(k, (case, line))| {
+                let index = first + k;
+                let mut result = evaluate_case(index, case);
+                // A JSON Lines case is a line: where it failed is that line, and the column in it.
+                if let (Some(line), Some(e)) = (line, result.error.as_mut()) {
+                    *e = match result.position {
+                        Some((1, column)) => format!("line {line}, column {column}: {e}"),
+                        _ => format!("line {line}: {e}"),
+                    };
+                }
+                let mut text = Vec::with_capacity(1280);
+                if index > 0 {
+                    text.extend_from_slice(separator.as_bytes());
+                }
+                serde_json::to_writer(&mut text, &result).expect("a result serialises");
+                if separator.is_empty() {
+                    text.push(b'\n');
+                }
+                text
+            })
+            .collect();
+        self.count += batch.len();
+        for text in texts {
+            self.write(&text);
+        }
+    }
+}
+
+/// A JSON array of cases, read element by element.
+fn array(path: &Path, input: &mut impl BufRead, cases: &mut Cases) -> Result<(), HarnessError> {
+    let not_an_array = |e: serde_json::Error| HarnessError::Scenario {
         file: path.to_path_buf(),
         message: format!(
             "line {}, column {}: not a JSON array of cases: {e}",
             e.line(),
             e.column()
         ),
-    })?;
-    Ok(Value::Array(
-        cases
-            .iter()
-            .enumerate()
-            .map(|(i, c)| evaluate_case(i, c))
-            .collect(),
-    ))
+    };
+    let mut de = serde_json::Deserializer::from_reader(input);
+    match (&mut de).deserialize_seq(CaseSeq(cases)) {
+        Err(_) if cases.send_failed() => return Ok(()),
+        parsed => parsed.map_err(not_an_array)?,
+    }
+    de.end().map_err(not_an_array)
 }
 
-/// One case: its result, or `{"id", "error"}`.
-pub fn evaluate_case(index: usize, case: &Value) -> Value {
-    let id = case.get("id").cloned().unwrap_or(Value::Null);
-    match serde_json::from_value::<CaseJson>(case.clone())
-        .map_err(|e| e.to_string())
-        .and_then(|c| evaluate(&c))
-    {
-        Ok(v) => v,
-        Err(e) => json!({"id": id, "error": format!("case {index}: {e}")}),
-    }
-}
+/// Visits the array's elements, each handed on before the next is read.
+struct CaseSeq<'c>(&'c mut Cases);
 
-fn v3(a: [f64; 3]) -> Vector3<f64> {
-    Vector3::new(a[0], a[1], a[2])
-}
+impl<'de> Visitor<'de> for CaseSeq<'_> {
+    type Value = ();
 
-/// The heaviest case evaluated, kg (a hundred times the heaviest helicopter): beyond it m·g overflows long before
-/// anything physical is meant. The other inputs are only required finite: the statics are homogeneous, and
-/// `limits` re-evaluates its roots at very large MMS.
-const MAX_MASS_KG: f64 = 1e6;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a JSON array of cases")
+    }
 
-fn finite(name: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{name} must be finite (got {v})"))
-    }
-}
-
-fn check_inputs(c: &CaseJson) -> Result<(), String> {
-    if !(c.mass.is_finite() && c.mass > 0.0 && c.mass <= MAX_MASS_KG) {
-        return Err(format!(
-            "mass must be in (0, {MAX_MASS_KG:e}] kg (got {})",
-            c.mass
-        ));
-    }
-    if !(c.mu.is_finite() && c.mu >= 0.0) {
-        return Err(format!("mu must be finite and ≥ 0 (got {})", c.mu));
-    }
-    for (k, v) in c.specific_force.iter().enumerate() {
-        finite(&format!("specific_force[{k}]"), *v)?;
-    }
-    for (i, f) in c.forces.iter().enumerate() {
-        for k in 0..3 {
-            finite(&format!("forces[{i}].force[{k}]"), f.force[k])?;
-            finite(&format!("forces[{i}].point[{k}]"), f.point[k])?;
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        while let Some(case) = seq.next_element::<Box<RawValue>>()? {
+            if !self.0.case(String::from(Box::<str>::from(case)), None) {
+                // The output is gone (a closed pipe): nothing more is read.
+                return Err(serde::de::Error::custom("the results could not be written"));
+            }
         }
+        Ok(())
     }
-    for (i, m) in c.moments.iter().enumerate() {
-        for (k, v) in m.iter().enumerate() {
-            finite(&format!("moments[{i}][{k}]"), *v)?;
+}
+
+impl<'de> DeserializeSeed<'de> for CaseSeq<'_> {
+    type Value = ();
+
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+/// JSON Lines: a case a line (blank lines skipped). A line that is not JSON is that case's error.
+fn lines(path: &Path, input: &mut impl BufRead, cases: &mut Cases) -> Result<(), HarnessError> {
+    let mut line = String::new();
+    for number in 1.. {
+        line.clear();
+        let read = input.read_line(&mut line).map_err(|e| match e.kind() {
+            std::io::ErrorKind::InvalidData => HarnessError::Scenario {
+                file: path.to_path_buf(),
+                message: format!("line {number}: not UTF-8 text"),
+            },
+            _ => read_error(path, e),
+        })?;
+        if read == 0 {
+            break;
+        }
+        // A line that is not JSON is that case's error (evaluate_case says where in the line).
+        let end = line.trim_end_matches(['\n', '\r']).len();
+        line.truncate(end);
+        if !line.trim().is_empty() && !cases.case(std::mem::take(&mut line), Some(number)) {
+            break;
         }
     }
     Ok(())
 }
 
-fn evaluate(c: &CaseJson) -> Result<Value, String> {
-    check_inputs(c)?;
-    let g = &c.geometry;
-    let geometry = Geometry::tricycle(g.FR, g.LY, g.CGX, g.CGY, g.CGZ)
-        .map_err(|e| format!("geometry: {e}"))?;
-    let forces: Vec<PointForce> = c
-        .forces
-        .iter()
-        .map(|f| PointForce {
-            force_body: v3(f.force),
-            p_body: v3(f.point),
-        })
-        .collect();
-    let moments: Vec<Vector3<f64>> = c.moments.iter().map(|m| v3(*m)).collect();
-    let load = LoadState {
-        mass: c.mass,
-        f_specific_body: v3(c.specific_force),
-        forces: &forces,
-        moments_body: &moments,
-    };
-    let reactions = normal_reactions(&geometry, &load).map_err(|e| e.to_string())?;
-    for w in Wheel::ALL {
-        finite(
-            &format!("the reaction at {} (inputs too large)", w.name()),
-            reactions.get(w),
-        )?;
+/// Drops a UTF-8 byte-order mark (as every other input reader does, `crate::io::text_of`).
+fn skip_bom(input: &mut impl BufRead) -> std::io::Result<()> {
+    if input.fill_buf()?.starts_with(b"\xEF\xBB\xBF") {
+        input.consume(3);
     }
-    let sev = MotionSeverity::from_specific_force(&load.f_specific_body);
+    Ok(())
+}
 
-    let mut ros_tip = Map::new();
-    let mut terms = Map::new();
-    let mut o_f = Map::new();
-    let mut fg = Map::new();
-    for axis in TipAxis::ALL {
-        ros_tip.insert(
-            axis.name().into(),
-            json!(ros_direct(&geometry, &load, axis).map_err(|e| e.to_string())?),
-        );
-        let mut f_terms = vec![0.0; forces.len()];
-        let mut m_terms = vec![0.0; moments.len()];
-        let t = ros_terms(&geometry, &load, axis, &mut f_terms, &mut m_terms)
-            .map_err(|e| e.to_string())?;
-        terms.insert(
-            axis.name().into(),
-            json!({"motion": t.motion, "forces": f_terms, "moments": m_terms}),
-        );
-        o_f.insert(
-            axis.name().into(),
-            json!(orientation_factor(&geometry, axis, sev.theta_h)),
-        );
-        fg.insert(axis.name().into(), json!(f_grav(&geometry, axis)));
+fn read_error(path: &Path, source: std::io::Error) -> HarnessError {
+    HarnessError::Read {
+        file: path.to_path_buf(),
+        source,
     }
-    let mut out = json!({
-        "id": c.id,
-        "error": null,
-        "reactions": {"N": reactions.get(Wheel::N), "P": reactions.get(Wheel::P), "S": reactions.get(Wheel::S)},
-        "mms": sev.mms, "a_h": sev.a_h, "a_z": sev.a_z, "theta_h": sev.theta_h,
-        "orientation_factor": o_f, "f_grav": fg,
-        "ros_tip": ros_tip,
-        "ros_tip_terms": terms,
-        "slide_error": null,
-    });
-    // Sliding is undefined once a wheel is unloaded: reported as a value, the tipping results still stand.
-    let sliding = (|| -> Result<Value, String> {
-        let pivots = ros_slide_pivot(&geometry, &load, c.mu).map_err(|e| e.to_string())?;
-        let mut pivot_map = Map::new();
-        for w in Wheel::ALL {
-            for s in YawSense::ALL {
-                pivot_map.insert(
-                    format!("{}{}", w.name(), s.symbol()),
-                    json!(pivots.get(w, s)),
-                );
-            }
-        }
-        let trans = ros_slide_translation(&geometry, &load, c.mu).map_err(|e| e.to_string())?;
-        let exact = ros_slide_exact(&geometry, &load, c.mu).map_err(|e| e.to_string())?;
-        let centre = match exact.centre {
-            Centre::Wheel(w) => {
-                let p = geometry.p_wheel_body(w);
-                Centred {
-                    kind: "wheel",
-                    wheel: Some(w.name()),
-                    point: Some([p.x, p.y]),
-                }
-            }
-            Centre::Interior(p) => Centred {
-                kind: "interior",
-                wheel: None,
-                point: Some([p.x, p.y]),
-            },
-            Centre::Translation => Centred {
-                kind: "translation",
-                wheel: None,
-                point: None,
-            },
-        };
-        let fr = |w: Wheel| {
-            [
-                exact.friction_body[w.index()].x,
-                exact.friction_body[w.index()].y,
-            ]
-        };
-        Ok(json!({
-            "ros_slide_pivot": pivot_map,
-            "ros_slide_translation": trans,
-            "ros_slide_exact": {
-                "ros": exact.ros, "u_star": exact.u_star, "centre": centre,
-                "friction": {"N": fr(Wheel::N), "P": fr(Wheel::P), "S": fr(Wheel::S)},
-                "equilibrium_residual": exact.equilibrium_residual, "duality_gap": exact.duality_gap,
-            },
-        }))
-    })();
-    let obj = out.as_object_mut().expect("an object");
-    match sliding {
-        Ok(Value::Object(s)) => obj.extend(s),
-        Ok(_) => unreachable!(),
-        Err(e) => {
-            obj.insert("slide_error".into(), json!(e));
-            for k in [
-                "ros_slide_pivot",
-                "ros_slide_translation",
-                "ros_slide_exact",
-            ] {
-                obj.insert(k.into(), Value::Null);
-            }
-        }
+}
+
+fn write_error(e: std::io::Error) -> HarnessError {
+    HarnessError::Write {
+        file: PathBuf::from("<stdout>"),
+        message: e.to_string(),
     }
-    Ok(out)
 }

@@ -8,5 +8,5 @@ mod write;
 
 pub(crate) use check::Check;
 pub(crate) use exact::{exact, exact_option};
-pub(crate) use read::{read_text, read_toml, text_of};
+pub(crate) use read::{read_text, read_toml};
 pub(crate) use write::{create_folder, write_atomic, write_atomic_with, AtomicFile};

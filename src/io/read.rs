@@ -26,7 +26,7 @@ pub(crate) fn read_text(file: &Path) -> Result<String, HarnessError> {
 }
 
 /// [`read_text`] of bytes read from elsewhere (standard input), reported as `file`.
-pub(crate) fn text_of(file: &Path, mut bytes: Vec<u8>) -> Result<String, HarnessError> {
+fn text_of(file: &Path, mut bytes: Vec<u8>) -> Result<String, HarnessError> {
     if bytes.starts_with(b"\xEF\xBB\xBF") {
         bytes.drain(..3);
     }

@@ -4,7 +4,6 @@
 use super::steps::timelines;
 use super::stream::{f32x3, nanos, RecResult, Recording};
 use crate::comparison::Comparison;
-use crate::runner::Segment;
 use crate::scenario::Scenario;
 use rerun::archetypes::{Points3D, TextLog};
 use rerun::components::TextLogLevel;
@@ -67,23 +66,21 @@ pub(super) struct Events {
 }
 
 impl Events {
-    /// The events of the run whose steps are `segments` (all of them, in order).
-    pub(super) fn of(scenario: &Scenario, segments: &[Segment], end: RunEnd) -> Self {
-        let samples = segments.iter().flat_map(|s| s.iter());
+    /// The events of the run whose last step logged ended at `last` (time s, step).
+    pub(super) fn of(scenario: &Scenario, last: Option<(f64, u64)>, end: RunEnd) -> Self {
         let cmp = end.comparison;
         let mut events = Events::default();
         let mut onsets: Vec<_> = cmp.onsets.iter().collect();
         onsets.sort_by_key(|o| o.event.step);
         for o in onsets {
             let (kind, wheel) = (o.event.kind.name(), o.event.wheel.name());
-            if let Some(s) = samples.clone().find(|s| s.sim.step == o.event.step) {
-                let p = s.sim.wheels[o.event.wheel.index()].p_contact_deck;
-                events.markers.push(
-                    s.sim.t,
-                    o.event.step as i64,
-                    (f32x3(&p), format!("{kind} {wheel}")),
-                );
-            }
+            // At the end of the detecting step (see `markers`).
+            let t_step = o.event.step as f64 * scenario.solver.dt;
+            events.markers.push(
+                t_step,
+                o.event.step as i64,
+                (f32x3(&o.event.p_contact_deck), format!("{kind} {wheel}")),
+            );
             events.log.push(
                 o.event.t,
                 o.event.step as i64,
@@ -98,11 +95,10 @@ impl Events {
                 ),
             );
         }
-        let last = segments.last().and_then(|s| s.last());
-        if let (Some(f), Some(last)) = (end.failure, last) {
+        if let (Some(f), Some((t, step))) = (end.failure, last) {
             events.log.push(
-                last.sim.t,
-                last.sim.step as i64,
+                t,
+                step as i64,
                 (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
             );
         }

@@ -7,7 +7,7 @@ use super::steps::{step_timelines, StepBatch};
 use super::stream::{write_error, RecResult, Recording};
 use crate::error::HarnessError;
 use crate::modes::Mode;
-use crate::runner::{Sample, Segment};
+use crate::runner::Sample;
 use crate::scenario::Scenario;
 use helistab_analytic::Fidelity;
 use helistab_models::HelicopterModel;
@@ -22,8 +22,8 @@ pub struct RunRecorder<'a> {
     scenario: &'a Scenario,
     /// Whether the steps carry aerodynamic loads (and the air at the helicopter).
     aero: bool,
-    /// The steps logged so far (shared with the run), for the events.
-    logged: Vec<Segment>,
+    /// The last step logged: its end time, s, and its number (where a run that stopped early is marked).
+    last: Option<(f64, u64)>,
 }
 
 impl<'a> RunRecorder<'a> {
@@ -48,7 +48,7 @@ impl<'a> RunRecorder<'a> {
             rec,
             scenario,
             aero,
-            logged: Vec::new(),
+            last: None,
         })
     }
 
@@ -56,7 +56,7 @@ impl<'a> RunRecorder<'a> {
     pub fn log_batch(&mut self, batch: StepBatch) -> Result<(), HarnessError> {
         log_steps(&self.rec, self.scenario, &batch, self.aero)
             .map_err(|e| write_error(self.rec.path(), &e))?;
-        self.logged.push(batch.into_samples());
+        self.last = batch.last().or(self.last);
         Ok(())
     }
 
@@ -65,7 +65,7 @@ impl<'a> RunRecorder<'a> {
     pub fn finish(self, end: RunEnd) -> Result<(), HarnessError> {
         let result = result_properties(&end);
         let comparison = end.comparison;
-        let events = Events::of(self.scenario, &self.logged, end);
+        let events = Events::of(self.scenario, self.last, end);
         let logged = log_events(&self.rec, &events)
             .and_then(|()| super::markers::log(&self.rec, self.scenario, comparison))
             .and_then(|()| self.rec.properties("result", &result));

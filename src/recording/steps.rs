@@ -1,24 +1,23 @@
-//! A batch of steps handed to the recording thread: a sealed segment of the run's own samples (shared, not copied:
-//! see [`crate::runner::Samples`]), and which of them the recording logs: every step up to [`PLOT_HZ`] in the plots,
+//! A batch of steps handed to the recording: consecutive samples of the run, and which of them the recording logs: every step up to [`PLOT_HZ`] in the plots,
 //! up to [`SCENE_HZ`] in the 3D scene.
 
 use super::stream::nanos;
 use super::{PLOT_HZ, SCENE_HZ};
-use crate::runner::{Sample, Segment};
+use crate::runner::Sample;
 use crate::scenario::Scenario;
 use rerun::TimeColumn;
 
 /// Consecutive steps of a run, after those of the batch before, and the steps of them the recording logs.
 #[derive(Debug)]
-pub struct StepBatch {
-    samples: Segment,
+pub struct StepBatch<'a> {
+    samples: &'a [Sample],
     plot_every: u64,
     scene_every: u64,
 }
 
-impl StepBatch {
+impl<'a> StepBatch<'a> {
     /// The steps `samples` of `scenario`'s run.
-    pub fn new(scenario: &Scenario, samples: Segment) -> Self {
+    pub fn new(scenario: &Scenario, samples: &'a [Sample]) -> Self {
         let every = |hz: f64| ((1.0 / scenario.solver.dt) / hz).round().max(1.0) as u64;
         StepBatch {
             samples,
@@ -27,19 +26,19 @@ impl StepBatch {
         }
     }
 
-    /// The steps of the batch, all of them.
-    pub(super) fn into_samples(self) -> Segment {
-        self.samples
+    /// The last step of the batch: its end time, s, and its number.
+    pub(super) fn last(&self) -> Option<(f64, u64)> {
+        self.samples.last().map(|s| (s.sim.t, s.sim.step))
     }
 
     /// The steps in the plots: steps 1, 1 + every, … of the run.
     pub(super) fn plotted(&self) -> Vec<&Sample> {
-        every_nth(&self.samples, self.plot_every)
+        every_nth(self.samples, self.plot_every)
     }
 
     /// The steps in the 3D scene (as [`Self::plotted`], at the scene's rate).
     pub(super) fn scene(&self) -> Vec<&Sample> {
-        every_nth(&self.samples, self.scene_every)
+        every_nth(self.samples, self.scene_every)
     }
 }
 

@@ -228,6 +228,11 @@ fn with_drift(
 }
 
 impl DeckMotionFile {
+    /// Whether the deck accelerates between its velocity jumps: every kind but a still or tilting deck.
+    pub fn accelerates(&self) -> bool {
+        !matches!(self, DeckMotionFile::TiltRamp(_) | DeckMotionFile::Still(_))
+    }
+
     /// Reads a `[deck_motion]` table without its `kind` as the struct of that kind (see `super::kind_tables`);
     /// `None` for an unknown kind. The names are the variants' (`rename_all = "snake_case"`).
     pub(crate) fn read_kind(

@@ -25,7 +25,7 @@ pub(crate) mod limits {
     pub const ITERATIONS: usize = 1_000;
     /// Steps per second.
     pub const STEP_HZ: f64 = 100_000.0;
-    /// Steps of one run, duration × rate: every step's sample is kept for the comparison (1080 bytes each), so
-    /// 10 million steps (11.6 h at 240 Hz, 2.9 h at 960 Hz) is 11 GB.
+    /// Steps of one run, duration × rate: memory does not grow with the run, its outputs do — 10 million steps
+    /// (11.6 h at 240 Hz, 2.9 h at 960 Hz) write 8 GB of timeseries.csv (0.8 kB a row) and 3.6 GB of recording.
     pub const STEPS: f64 = 1e7;
 }

@@ -181,7 +181,9 @@ pub struct SolverFile {
     pub can_sleep: bool,
     pub frictionless_settle_steps: u32,
     pub oleo_multibody: bool,
-    pub deck_frame: bool,
+    /// Default: true on a deck that accelerates (harmonic, vessel, MRU record, sea state), false on a still or
+    /// tilting one (see [`DeckMotionFile::accelerates`]).
+    pub deck_frame: Option<bool>,
 }
 
 impl Default for SolverFile {
@@ -196,7 +198,7 @@ impl Default for SolverFile {
             can_sleep: d.can_sleep,
             frictionless_settle_steps: d.frictionless_settle_steps,
             oleo_multibody: d.oleo_multibody,
-            deck_frame: d.deck_frame,
+            deck_frame: None,
         }
     }
 }
@@ -217,6 +219,8 @@ pub struct Scenario {
     /// Fuselage roll relative to the deck, rad (> 0 starboard down).
     pub fuselage_roll: f64,
     pub deck_motion: Box<dyn DeckMotion>,
+    /// The deck accelerates between its velocity jumps (every kind but a still or tilting deck).
+    pub deck_accelerates: bool,
     pub solver: SolverSettings,
     pub agreement: Agreement,
     pub onset: OnsetFile,
@@ -256,6 +260,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     let g = positive("gravity_m_s2", raw.gravity_m_s2)?;
     let (placement, fuselage_roll) = raw.placement.build(&c)?;
     let p_n_deck = placement.p_n_deck;
+    let deck_accelerates = raw.deck_motion.accelerates();
     let (deck_motion, deck_span) = raw.deck_motion.build(&c, p_n_deck)?;
     if let Some(span) = deck_span {
         if duration_s > span {
@@ -306,7 +311,9 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         can_sleep: raw.solver.can_sleep,
         frictionless_settle_steps: raw.solver.frictionless_settle_steps,
         oleo_multibody: raw.solver.oleo_multibody,
-        deck_frame: raw.solver.deck_frame,
+        // The kinematic deck's readings are not converged on an accelerating deck at any affordable step
+        // (docs/convergence.md, fast decks); the deck frame at the default 240 Hz × 4 is.
+        deck_frame: raw.solver.deck_frame.unwrap_or(deck_accelerates),
     };
     let agreement = raw.agreement.build(&c)?;
 
@@ -372,6 +379,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         placement,
         fuselage_roll,
         deck_motion,
+        deck_accelerates,
         solver,
         agreement,
         onset,

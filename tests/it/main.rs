@@ -6,6 +6,7 @@ mod bad_input;
 mod calibration;
 mod cli_bad_input;
 mod cli_options;
+mod convergence;
 mod foundation;
 mod interrupt;
 mod limits;

@@ -1,5 +1,5 @@
 //! Reading a recording back: the .rrd holds, for every ROS plot entity, one row per logged step on the `step`
-//! timeline — every 4th step of this 960 Hz scenario (plots at ≤ 240 Hz) — with the same values as
+//! timeline — every 8th step of this 1920 Hz scenario (plots at ≤ 240 Hz) — with the same values as
 //! timeseries.csv (decoded with rerun's own decoder, so the check is about what a viewer will load, not about what
 //! we meant to send).
 
@@ -138,11 +138,11 @@ fn ros_plots_hold_one_row_per_step_with_the_csv_values() {
             (instance, 3),
         );
         let (i_step, i_val) = (col("step"), col(column));
-        // Steps 1, 5, 9, …: every 4th (960 Hz plotted at 240 Hz).
+        // Steps 1, 9, 17, …: every 8th (1920 Hz plotted at 240 Hz).
         let expected: Vec<i64> = rows
             .iter()
             .map(|r| r[i_step].parse::<i64>().unwrap())
-            .filter(|k| (k - 1) % 4 == 0)
+            .filter(|k| (k - 1) % 8 == 0)
             .collect();
         assert_eq!(
             series.keys().copied().collect::<Vec<_>>(),
@@ -289,7 +289,7 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
 
 /// Beyond the ROS plots: the static `scenario` document holds the scenario file's text; `plots/mms` one row per
 /// logged step with timeseries.csv's MMS; the wheel-reaction arrows (`world/reactions`) one row per 3D-scene step
-/// (every 16th step of this 960 Hz run: the scene is at 60 Hz), N, P and S, of lengths in proportion to the
+/// (every 32nd step of this 1920 Hz run: the scene is at 60 Hz), N, P and S, of lengths in proportion to the
 /// reactions of the CSV; the critical instantaneous centre (`world/deck/critical_centre`) one row per scene step
 /// with at most one point.
 #[test]
@@ -331,9 +331,9 @@ fn the_recording_holds_the_scenario_text_the_mms_and_the_3d_scene() {
     let num = |r: &[&str], name: &str| r[col(name)].parse::<f64>().unwrap();
     let step_of = |r: &[&str]| r[col("step")].parse::<i64>().unwrap();
 
-    // MMS: every 4th step (960 Hz plotted at 240 Hz), the CSV's values.
+    // MMS: every 8th step (1920 Hz plotted at 240 Hz), the CSV's values.
     let mms = scalar_series(&rrd, "plots/mms", "step", (0, 1));
-    let plotted: Vec<&Vec<&str>> = rows.iter().filter(|r| (step_of(r) - 1) % 4 == 0).collect();
+    let plotted: Vec<&Vec<&str>> = rows.iter().filter(|r| (step_of(r) - 1) % 8 == 0).collect();
     assert_eq!(
         mms.keys().copied().collect::<Vec<_>>(),
         plotted.iter().map(|r| step_of(r)).collect::<Vec<_>>(),
@@ -348,9 +348,9 @@ fn the_recording_holds_the_scenario_text_the_mms_and_the_3d_scene() {
         );
     }
 
-    // The 3D scene: steps 1, 17, 33, … (960 Hz / 60 Hz).
-    let every = (960.0 / helistab::SCENE_HZ).round() as i64;
-    assert_eq!(every, 16);
+    // The 3D scene: steps 1, 33, 65, … (1920 Hz / 60 Hz).
+    let every = (1920.0 / helistab::SCENE_HZ).round() as i64;
+    assert_eq!(every, 32);
     let scene: Vec<&Vec<&str>> = rows
         .iter()
         .filter(|r| (step_of(r) - 1) % every == 0)

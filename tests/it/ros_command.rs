@@ -92,3 +92,77 @@ fn a_case_beyond_physical_ranges_is_an_error_not_nulls() {
         "{out}"
     );
 }
+
+/// JSON Lines in, JSON Lines out, the same results as the array; a line that is not JSON is that case's error
+/// naming the line, and the cases after it still evaluate; blank lines are skipped.
+#[test]
+fn json_lines_give_the_arrays_results_a_line_each() {
+    let (_, array) = run_stdin(CASES);
+    let array = array.as_array().unwrap().clone();
+    let cases: Vec<serde_json::Value> = serde_json::from_str(CASES).unwrap();
+    let mut lines: Vec<String> = cases.iter().map(|c| c.to_string()).collect();
+    lines.insert(2, "{\"id\": \"cut\", \"geometry\":".to_string());
+    lines.insert(1, String::new());
+    let input = lines.join("\n");
+    let out = crate::util::helistab_with_stdin(&["ros", "--jsonl", "--cases", "-"], &input);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let results: Vec<serde_json::Value> = out
+        .stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(results.len(), 5, "{}", out.stdout);
+    // The same results; an error names its line, and its case number counts the bad line.
+    let message = |e: &str| {
+        e.split_once("case ")
+            .unwrap()
+            .1
+            .split_once(": ")
+            .unwrap()
+            .1
+            .to_string()
+    };
+    for (k, (r, a)) in [&results[..2], &results[3..]]
+        .concat()
+        .iter()
+        .zip(&array)
+        .enumerate()
+    {
+        match (r["error"].as_str(), a["error"].as_str()) {
+            (Some(r), Some(a)) => {
+                assert!(
+                    r.starts_with("line ") && message(r) == message(a),
+                    "{r} | {a}"
+                )
+            }
+            _ => assert_eq!(r, a, "case {k}"),
+        }
+    }
+    // The bad line is case 2, on line 4 of the input (after a blank line).
+    let e = results[2]["error"].as_str().unwrap();
+    assert!(e.starts_with("line 4, column 25: case 2: "), "{e}");
+    assert!(results[2].get("reactions").is_none(), "{}", results[2]);
+}
+
+/// An array cut short or broken part way is exit 2 naming the line and column; the cases before it are
+/// evaluated and written, and the array is left unclosed, so that no reader takes the results for whole.
+#[test]
+fn a_broken_array_names_where_and_keeps_the_results_before_it() {
+    let cases: Vec<serde_json::Value> = serde_json::from_str(CASES).unwrap();
+    let input = format!("[\n{},\n{},\n{{\"id\": oops}}\n]", cases[0], cases[3]);
+    let out = crate::util::helistab_with_stdin(&["ros", "--cases", "-"], &input);
+    assert_eq!(out.code, 2);
+    assert!(
+        out.stderr.contains("line 4, column") && out.stderr.lines().count() == 1,
+        "{}",
+        out.stderr
+    );
+    assert!(serde_json::from_str::<serde_json::Value>(&out.stdout).is_err());
+    let written: Vec<serde_json::Value> =
+        serde_json::from_str(&format!("{}]", out.stdout.trim_end())).unwrap();
+    assert_eq!(written.len(), 2);
+    assert_eq!(written[1]["id"], "tipped");
+    // A byte-order mark is dropped, as in every other input.
+    let (code, out) = run_stdin(&format!("\u{feff}{CASES}"));
+    assert_eq!((code, out.as_array().map(Vec::len)), (0, Some(4)));
+}

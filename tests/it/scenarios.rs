@@ -457,51 +457,56 @@ fn beam_wind_ramp_tips_to_port_at_the_hand_derived_wind_speed() {
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }
 
-/// A run hands every step to its observer once and in order, in segments of the length asked for and a shorter
-/// last one, also when it stops before its planned end: this one stops 0.5 s after its capsize.
+/// A run hands every step to its observer once and in order, with the onsets detected so far (each a prefix of
+/// the run's own list, the last the whole of it), also when it stops before its planned end: this one stops 0.5 s
+/// after its capsize.
 #[test]
 fn a_run_that_stops_early_hands_out_every_step_once_in_order() {
     let scenario =
         helistab::scenario::load(&repo("scenarios/reference/dynamic_roll_deck_frame.toml"))
             .unwrap();
     let model = scenario.helicopter().unwrap();
-    let (mut lengths, mut steps) = (Vec::new(), Vec::new());
-    let run = helistab::runner::run_observed(&scenario, &model, 100, &mut |segment| {
-        lengths.push(segment.len());
-        steps.extend(segment.iter().map(|s| s.sim.step));
+    let (mut steps, mut known) = (Vec::new(), Vec::new());
+    let run = helistab::runner::run_with(&scenario, &model, &mut |s, onsets| {
+        steps.push(s.sim.step);
+        known.push(onsets.to_vec());
     });
     let planned = (scenario.duration_s / scenario.solver.dt).round() as u64;
-    let n = run.samples.len() as u64;
+    let n = run.steps;
     assert!(
-        run.capsized_at.is_some() && n < planned,
+        run.capsized_at.is_some() && n < planned && run.planned_steps == planned,
         "{n} of {planned} steps"
     );
     assert_eq!(steps, (1..=n).collect::<Vec<_>>());
-    let kept: Vec<u64> = run.samples.iter().map(|s| s.sim.step).collect();
-    assert_eq!(kept, steps);
-    let (last, full) = lengths.split_last().unwrap();
-    assert!(
-        full.iter().all(|&l| l == 100) && (1..=100).contains(last),
-        "{lengths:?}"
-    );
+    assert_eq!(known.last().unwrap(), &run.onsets);
+    for (k, so_far) in known.iter().enumerate() {
+        assert_eq!(so_far[..], run.onsets[..so_far.len()], "step {}", k + 1);
+        assert!(
+            so_far.iter().all(|e| e.step <= k as u64 + 1),
+            "step {}",
+            k + 1
+        );
+    }
+    assert!(known.windows(2).all(|w| w[0].len() <= w[1].len()));
 }
 
 /// A run of a shipped scenario in process, kept whole: its scenario, helicopter, samples and summary (no files).
 struct Kept {
     scenario: helistab::scenario::Scenario,
     model: helistab_models::HelicopterModel,
-    run: helistab::runner::Run,
+    samples: Vec<helistab::runner::Sample>,
     summary: Summary,
 }
 
 fn run_kept(path: &str) -> Kept {
     let scenario = helistab::scenario::load(&repo(&format!("scenarios/{path}.toml"))).unwrap();
     let model = scenario.helicopter().unwrap();
-    let run = helistab::runner::run(&scenario, &model);
+    let (run, samples) = helistab::runner::run(&scenario, &model);
     assert!(run.failure.is_none(), "{:?}", run.failure);
     let analytic = helistab::QuasiStatic::new(&model, &scenario);
     let cmp = helistab::compare(
         &run,
+        &samples,
         &analytic,
         scenario.deck_motion.as_ref(),
         &scenario.agreement,
@@ -510,15 +515,15 @@ fn run_kept(path: &str) -> Kept {
     Kept {
         scenario,
         model,
-        run,
+        samples,
         summary,
     }
 }
 
 /// The rigid-body ROS of `mode` at every sample: (t, ROS), at the time the analytic model is evaluated for the
 /// step (its midpoint, as timeseries.csv's `t_mid_s`).
-fn rigid_body_ros(run: &helistab::runner::Run, mode: helistab::Mode) -> Vec<(f64, f64)> {
-    run.samples
+fn rigid_body_ros(samples: &[helistab::runner::Sample], mode: helistab::Mode) -> Vec<(f64, f64)> {
+    samples
         .iter()
         .filter_map(|s| {
             s.analytic.ros[helistab_analytic::Fidelity::RigidBody as usize]
@@ -561,12 +566,14 @@ fn gusts_dip_below_zero_without_a_roll_over() {
         z.t
     );
     // The dip: the samples from the crossing on while the ROS stays below zero.
-    let dip: Vec<(f64, f64)> =
-        rigid_body_ros(&k.run, helistab::Mode::Tip(helistab_analytic::TipAxis::NP))
-            .into_iter()
-            .skip_while(|(t, _)| *t < z.t)
-            .take_while(|(_, r)| *r < 0.0)
-            .collect();
+    let dip: Vec<(f64, f64)> = rigid_body_ros(
+        &k.samples,
+        helistab::Mode::Tip(helistab_analytic::TipAxis::NP),
+    )
+    .into_iter()
+    .skip_while(|(t, _)| *t < z.t)
+    .take_while(|(_, r)| *r < 0.0)
+    .collect();
     let duration = dip.last().unwrap().0 - z.t;
     let lowest = dip.iter().map(|d| d.1).fold(f64::INFINITY, f64::min);
     assert!(
@@ -656,7 +663,7 @@ fn west_navion_like_never_tips() {
         s.sim.onsets
     );
     for mode in helistab::Mode::ALL {
-        let ros = rigid_body_ros(&k.run, mode);
+        let ros = rigid_body_ros(&k.samples, mode);
         assert_eq!(ros.len() as u64, s.steps, "{mode:?} defined throughout");
         let min = ros.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
         assert!(min > 0.0, "{mode:?}: min {min}");
@@ -699,4 +706,66 @@ fn heave_sway_point_mass_tips_later_than_the_rigid_body_at_the_hand_mms() {
     let sim = crossing(&s.sim.zero_crossings, "tip_NS", "sim");
     assert!((sim.t - rb.t).abs() <= tol, "sim {} vs {}", sim.t, rb.t);
     assert!(s.agreement.pass, "{:?}", s.agreement);
+}
+
+/// The comparison is made while the run goes on, keeping no sample (`Comparator`): its maxima of
+/// |ROS_sim − ROS_analytic| must be those of a pass over all the samples once the run is over — every sample
+/// outside the settling windows that ended before the first onset on either side (a settled simulated onset, a sim
+/// crossing, or the compared model's own crossing), recomputed here from the whole run. Scenarios with unloads,
+/// slips and a settling window after a deck-velocity jump.
+#[test]
+fn the_streamed_comparison_is_that_of_all_the_samples() {
+    for path in [
+        "reference/dynamic_roll",
+        "reference/tilt_ramp_slide",
+        "reference/gusts",
+        "reference/heave_sway",
+    ] {
+        let scenario = helistab::scenario::load(&repo(&format!("scenarios/{path}.toml"))).unwrap();
+        let model = scenario.helicopter().unwrap();
+        let (run, samples) = helistab::runner::run(&scenario, &model);
+        let analytic = helistab::QuasiStatic::new(&model, &scenario);
+        let motion = scenario.deck_motion.as_ref();
+        let cmp = helistab::compare(&run, &samples, &analytic, motion, &scenario.agreement);
+        let settle = scenario.agreement.settle_s;
+        let mut starts = motion.velocity_jumps();
+        starts.push(0.0);
+        let settled = |t: f64| starts.iter().all(|&s| !(t >= s && t < s + settle));
+        let mut compared = 0;
+        for m in &cmp.modes {
+            let t_first = run
+                .onsets
+                .iter()
+                .map(|e| e.t)
+                .filter(|&t| settled(t))
+                .chain(cmp.sim_crossings.iter().map(|z| z.t))
+                .chain(
+                    cmp.zero_crossings
+                        .iter()
+                        .filter(|z| z.fidelity == m.model)
+                        .map(|z| z.t),
+                )
+                .fold(f64::INFINITY, f64::min);
+            let window: Vec<_> = samples
+                .iter()
+                .filter(|s| settled(s.sim.t_mid) && s.sim.t < t_first)
+                .collect();
+            let max = window
+                .iter()
+                .filter_map(|s| {
+                    let analytic = s.analytic.ros[m.model as usize].get(m.mode)?;
+                    Some((s.ros_sim.get(m.mode)? - analytic).abs())
+                })
+                .fold(0.0, f64::max);
+            assert_eq!(
+                m.ros_max_abs_diff,
+                max,
+                "{path} {} {}",
+                m.mode.name(),
+                m.model.name()
+            );
+            compared += usize::from(window.len() < samples.len());
+        }
+        assert!(compared > 0, "{path}: the window ends before the run");
+    }
 }

@@ -276,6 +276,17 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         });
     }
     let mass_fit = fit_mass(&samples);
+    // Loads that carry no weight (all zero, say) fit no mass, and every ROS_exp would divide by it.
+    if let Some(fit) = mass_fit.filter(|f| !(f.mass_kg.is_finite() && f.mass_kg > 0.0)) {
+        return Err(HarnessError::Scenario {
+            file: loads_path.clone(),
+            message: format!(
+                "the wheel loads of the {} rotors-stationary samples fit a mass of {} kg: they carry no weight \
+                 (check the load columns and their unit, N)",
+                fit.samples, fit.mass_kg
+            ),
+        });
+    }
     let mass = mass_fit.map_or(model.mass, |m| m.mass_kg);
     let lift = lift_stats(&inferred_lift(&samples, mass));
     // Mean relative wind at the CoG over the MPOG samples (vector mean of the horizontal air velocity), body frame.

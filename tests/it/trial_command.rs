@@ -242,3 +242,28 @@ fn trial_channels_bad_input_names_file_line_and_column() {
         "{e}"
     );
 }
+
+/// Loads that carry no weight (every cell 0) fit a mass of 0 kg, by which every ROS_exp would divide: an error
+/// naming the loads file, not a summary of nulls and a trial.csv of NaN.
+#[test]
+fn loads_that_carry_no_weight_are_an_error_not_nan() {
+    let (code, e) = broken(|d| {
+        let text = std::fs::read_to_string(d.join("loads.csv")).unwrap();
+        let zeroed: Vec<String> = text
+            .lines()
+            .enumerate()
+            .map(|(k, line)| match (k, line.split_once(',')) {
+                (0, _) | (_, None) => line.to_string(),
+                (_, Some((t, _))) => format!("{t},0,0,0"),
+            })
+            .collect();
+        std::fs::write(d.join("loads.csv"), zeroed.join("\n")).unwrap();
+    });
+    assert!(
+        code == 2
+            && e.contains("loads.csv")
+            && e.contains("carry no weight")
+            && e.lines().count() == 1,
+        "{e}"
+    );
+}

@@ -103,14 +103,25 @@ pub(crate) fn attach(path: &Path, model: &mut HelicopterModel) -> Result<(), Mod
         drag.r_y = non_negative("drag.r_y", r)?;
     }
     let l = &raw.lift_mpog;
-    // Each constant checked at its own key (LiftMpog::new checks their relation, U_L > 0).
-    let lift = LiftMpog::new(
-        finite("lift_mpog.l_u_n_per_m_s", l.l_u_n_per_m_s)?,
-        finite("lift_mpog.l_alpha_n_per_m_s_deg", l.l_alpha_n_per_m_s_deg)?.to_degrees(),
-        finite("lift_mpog.r0_n", l.r0_n)?,
-        finite("lift_mpog.r1_n", l.r1_n)?,
-    )
-    .map_err(|m| bad("lift_mpog", m))?;
+    // Each constant checked at its own key, then their relation U_L = (R_1 − R_0)/L_U > 0 (Eq. 15) at R_1's: lift
+    // grows with the wind below U_L (L_U > 0), so R_1 must exceed R_0.
+    let l_u = finite("lift_mpog.l_u_n_per_m_s", l.l_u_n_per_m_s)?;
+    let l_alpha = finite("lift_mpog.l_alpha_n_per_m_s_deg", l.l_alpha_n_per_m_s_deg)?;
+    let r0 = finite("lift_mpog.r0_n", l.r0_n)?;
+    let r1 = finite("lift_mpog.r1_n", l.r1_n)?;
+    if l_u <= 0.0 {
+        return Err(bad(
+            "lift_mpog.l_u_n_per_m_s",
+            format!("must be > 0: the lift grows with the wind below U_L (got {l_u})"),
+        ));
+    }
+    if r1 <= r0 {
+        return Err(bad(
+            "lift_mpog.r1_n",
+            format!("must exceed r0_n = {r0} N for U_L = (R_1 − R_0)/L_U > 0 (Eq. 15) (got {r1})"),
+        ));
+    }
+    let lift = LiftMpog::new(l_u, l_alpha.to_degrees(), r0, r1).map_err(|m| bad("lift_mpog", m))?;
     let f = &model.frames;
     let missing = |name: &str| {
         ModelError::invalid(

@@ -266,8 +266,20 @@ fn reference_force_frames_and_parameters_load() {
 fn bad_parameters_are_named() {
     let e = params_err(&reference_params().replace("a_side_m2 = 30.0", "a_side_m2 = -30.0"));
     assert!(e.contains("drag.a_side_m2") && e.contains("-30"), "{e}");
-    let e = params_err(&reference_params().replace("r1_n = 11767.98", "r1_n = 1000.0"));
-    assert!(e.contains("lift_mpog") && e.contains("U_L"), "{e}");
+    // A relation between keys (U_L > 0, Eq. 15) is named at the key that breaks it, on its own line.
+    let original = reference_params();
+    let line = |key: &str| 1 + original.lines().position(|l| l.starts_with(key)).unwrap();
+    let text = original.replace("r1_n = 11767.98", "r1_n = 1000.0");
+    let e = params_err(&text);
+    let at = format!("line {}: key `lift_mpog.r1_n`", line("r1_n"));
+    assert!(e.contains(&at) && e.contains("U_L"), "{e}");
+    let text = original.replace("l_u_n_per_m_s = ", "l_u_n_per_m_s = -");
+    let e = params_err(&text);
+    let at = format!(
+        "line {}: key `lift_mpog.l_u_n_per_m_s`",
+        line("l_u_n_per_m_s")
+    );
+    assert!(e.contains(&at), "{e}");
     let e = params_err(&reference_params().replace("rw_0 = 0.04", "rw_0 = 0.04\nrw_45 = 0.5"));
     assert!(e.contains("p.toml") && e.contains("rw_45"), "{e}");
 }

@@ -20,6 +20,11 @@ pub enum TiltAxisFile {
     Pitch,
 }
 
+use super::defaults::limits;
+/// The bounds of a deck angle and of its rate, degrees and °/s (`defaults::limits`).
+const ANGLE: f64 = limits::DECK_ANGLE_DEG;
+const RATE: f64 = limits::DECK_RATE_DEG_S;
+
 /// One harmonic of a degree of freedom: `amplitude`·sin(2π t / `period_s` + `phase_deg`); amplitude in m for
 /// surge/sway/heave, degrees for roll/pitch/yaw.
 #[derive(Debug, Clone, Deserialize)]
@@ -179,7 +184,7 @@ impl DriftFile {
         Ok(Drift {
             start_s: c.finite(&format!("{key}.start_s"), self.start_s)?,
             rate: c
-                .finite(&format!("{key}.rate_deg_s"), self.rate_deg_s)?
+                .in_range(&format!("{key}.rate_deg_s"), self.rate_deg_s, -RATE, RATE)?
                 .to_radians(),
             ramp_s: c.non_negative(&format!("{key}.ramp_s"), self.ramp_s)?,
             max_change: match self.max_deg {
@@ -188,6 +193,12 @@ impl DriftFile {
             },
         })
     }
+}
+
+/// `v` if it is > 0 and at most `max`.
+fn positive_within(c: &Check, key: &str, v: f64, max: f64) -> Result<f64, HarnessError> {
+    c.positive(key, v)?;
+    c.in_range(key, v, 0.0, max)
 }
 
 fn harmonics(
@@ -200,10 +211,16 @@ fn harmonics(
         return Ok(Box::new(Zero));
     }
     let mut out = Vec::with_capacity(list.len());
+    // Angles in degrees (scale to radians), displacements in metres (scale 1).
+    let max = if scale == 1.0 {
+        limits::DECK_DISPLACEMENT_M
+    } else {
+        ANGLE
+    };
     for (i, h) in list.iter().enumerate() {
         let k = format!("deck_motion.{key}[{i}]");
         out.push(Harmonic::with_period(
-            c.finite(&format!("{k}.amplitude"), h.amplitude)? * scale,
+            c.in_range(&format!("{k}.amplitude"), h.amplitude, -max, max)? * scale,
             c.positive(&format!("{k}.period_s"), h.period_s)?,
             c.finite(&format!("{k}.phase_deg"), h.phase_deg)?
                 .to_radians(),
@@ -287,10 +304,10 @@ impl DeckMotionFile {
                     pivot_deck: pivot(pivot_deck_m)?,
                     profile: AngleProfile::Ramp {
                         hold_s: c.non_negative("deck_motion.hold_s", hold_s)?,
-                        rate: c
-                            .positive("deck_motion.rate_deg_s", rate_deg_s)?
+                        rate: positive_within(c, "deck_motion.rate_deg_s", rate_deg_s, RATE)?
                             .to_radians(),
-                        max: c.positive("deck_motion.max_deg", max_deg)?.to_radians(),
+                        max: positive_within(c, "deck_motion.max_deg", max_deg, ANGLE)?
+                            .to_radians(),
                     },
                 }),
                 None,
@@ -314,7 +331,7 @@ impl DeckMotionFile {
                     pivot_deck: pivot(pivot_deck_m)?,
                     profile: AngleProfile::Harmonic {
                         amplitude: c
-                            .finite("deck_motion.amplitude_deg", amplitude_deg)?
+                            .in_range("deck_motion.amplitude_deg", amplitude_deg, -ANGLE, ANGLE)?
                             .to_radians(),
                         period_s: c.positive("deck_motion.period_s", period_s)?,
                     },

@@ -28,4 +28,10 @@ pub(crate) mod limits {
     /// Steps of one run, duration × rate: memory does not grow with the run, its outputs do — 10 million steps
     /// (11.6 h at 240 Hz, 2.9 h at 960 Hz) write 8 GB of timeseries.csv (0.8 kB a row) and 3.6 GB of recording.
     pub const STEPS: f64 = 1e7;
+    /// A deck angle (harmonic amplitude, tilt), degrees: beyond 90° the deck is upside down.
+    pub const DECK_ANGLE_DEG: f64 = 90.0;
+    /// A deck's rate of turn (tilt ramp, yaw drift), °/s: a ship's deck turns at a few degrees a second.
+    pub const DECK_RATE_DEG_S: f64 = 90.0;
+    /// A vessel's linear harmonic amplitude (surge, sway, heave), m: ships move by metres, not hundreds of them.
+    pub const DECK_DISPLACEMENT_M: f64 = 100.0;
 }

@@ -143,11 +143,8 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     for (k, m) in raw.mpog.iter().enumerate() {
         if !(m.end_s > m.start_s) {
             return Err(bad(
-                &format!("mpog[{k}]"),
-                format!(
-                    "end_s must exceed start_s (got {} … {})",
-                    m.start_s, m.end_s
-                ),
+                &format!("mpog[{k}].end_s"),
+                format!("must exceed start_s = {} s (got {})", m.start_s, m.end_s),
             ));
         }
     }

@@ -4,6 +4,7 @@
 //! nothing. The pieces name the line of the offending key wherever it is written in a file (a missing key: the
 //! table that lacks it; a CSV cell: its row and column).
 
+use crate::util::repo;
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 
@@ -74,4 +75,48 @@ fn every_bad_input_class_exits_2_with_a_message_naming_file_key_and_value() {
         }
     }
     assert!(failures.is_empty(), "\n{}", failures.join("\n"));
+}
+
+/// Deck angles, their rates and a vessel's displacements are bounded to what a deck can do (90°, 90°/s, 100 m):
+/// a roll amplitude of 1e6° used to run and blow up at step 1, a tilt rate of 1e9°/s at the end of the hold.
+#[test]
+fn deck_motions_beyond_what_a_deck_can_do_are_refused_at_their_keys() {
+    for (file, from, to, key) in [
+        (
+            "reference/dynamic_roll",
+            "amplitude_deg = 25.0",
+            "amplitude_deg = 1e6",
+            "deck_motion.amplitude_deg",
+        ),
+        (
+            "reference/tilt_ramp_tip",
+            "rate_deg_s = 0.5",
+            "rate_deg_s = 1e9",
+            "deck_motion.rate_deg_s",
+        ),
+        (
+            "reference/heave_sway",
+            "heave = [{ amplitude = 3.0",
+            "heave = [{ amplitude = 3e3",
+            "deck_motion.heave[0].amplitude",
+        ),
+        (
+            "reference/heave_sway",
+            "roll = [{ amplitude = 17.0",
+            "roll = [{ amplitude = 170.0",
+            "deck_motion.roll[0].amplitude",
+        ),
+    ] {
+        let text = std::fs::read_to_string(repo(&format!("scenarios/{file}.toml"))).unwrap();
+        assert!(text.contains(from), "{file} has {from}");
+        let line = 1 + text.lines().position(|l| l.contains(from)).unwrap();
+        let path = repo(&format!("scenarios/{file}.toml"));
+        let e = helistab::scenario::parse(&path, text.replace(from, to))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains(&format!("line {line}: key `{key}`")) && e.contains("must be in"),
+            "{e}"
+        );
+    }
 }

@@ -267,3 +267,20 @@ fn loads_that_carry_no_weight_are_an_error_not_nan() {
         "{e}"
     );
 }
+
+/// A relation between keys is named at the key that breaks it, on its own line: an MPOG interval's end before its
+/// start is `mpog[0].end_s` at the end's line, not the `[[mpog]]` header's.
+#[test]
+fn an_mpog_interval_ending_before_it_starts_is_named_at_its_end() {
+    let text = std::fs::read_to_string(dir().join("trial.toml")).unwrap();
+    let line = 1 + text.lines().position(|l| l.starts_with("end_s")).unwrap();
+    let end = text.lines().nth(line - 1).unwrap().to_string();
+    let (code, e) = broken(|d| {
+        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
+        std::fs::write(d.join("trial.toml"), t.replacen(&end, "end_s = 1.0", 1)).unwrap();
+    });
+    assert!(
+        code == 2 && e.contains(&format!("line {line}: key `mpog[0].end_s`")),
+        "{e}"
+    );
+}

@@ -166,19 +166,16 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         &["time_s", "load_N_n", "load_P_n", "load_S_n"],
         4,
     )?;
-    for (k, name) in ["load_N_n", "load_P_n", "load_S_n"].iter().enumerate() {
-        if let Some(i) = loads.columns[k + 1].iter().position(|&v| v < 0.0) {
-            return Err(helistab_models::ModelError::Csv {
-                file: loads_path.clone(),
-                line: loads.lines[i],
-                column: (*name).to_string(),
-                message: format!(
-                    "a wheel load cannot be negative (got {})",
-                    loads.columns[k + 1][i]
-                ),
-            }
-            .into());
-        }
+    // Every channel within what its instrument can read (a wheel carries at most the weight of the heaviest type
+    // the URDF check admits, 1e6 kg): past it a cell is a fault, and would make the analysis non-finite.
+    for (k, name) in ["load_N_n", "load_P_n", "load_S_n"].into_iter().enumerate() {
+        in_range(
+            &loads,
+            &loads_path,
+            (k + 1, name),
+            0.0..=1e7,
+            "a wheel load, N, in [0, 1e7]",
+        )?;
     }
     let mru_path = base.join(&raw.mru.file);
     let mru = read_table(
@@ -188,8 +185,38 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         ],
         4,
     )?;
+    for (k, name) in ["f_x_m_s2", "f_y_m_s2"].into_iter().enumerate() {
+        let what = "a specific force, m/s², in [−50, 50] (5 g)";
+        in_range(&mru, &mru_path, (k + 1, name), -50.0..=50.0, what)?;
+    }
+    // a_z = −f_z must press the helicopter onto the deck, or ROS divides by nothing.
+    let what = "in [−50, −0.1] m/s²: the deck presses the helicopter down";
+    in_range(&mru, &mru_path, (3, "f_z_m_s2"), -50.0..=-0.1, what)?;
+    for (k, name) in ["p_deg_s", "q_deg_s", "r_deg_s"].into_iter().enumerate() {
+        let what = "an angular rate, °/s, in [−360, 360]";
+        in_range(&mru, &mru_path, (k + 4, name), -360.0..=360.0, what)?;
+    }
     let wind_path = base.join(&raw.anemometer.file);
     let wind = read_table(&wind_path, &["time_s", "speed_m_s", "from_deg", "w_m_s"], 4)?;
+    for (column, range, what) in [
+        (
+            (1, "speed_m_s"),
+            0.0..=100.0,
+            "a wind speed, m/s, in [0, 100]",
+        ),
+        (
+            (2, "from_deg"),
+            -360.0..=360.0,
+            "a direction, °, in [−360, 360]",
+        ),
+        (
+            (3, "w_m_s"),
+            -50.0..=50.0,
+            "a vertical wind, m/s, in [−50, 50]",
+        ),
+    ] {
+        in_range(&wind, &wind_path, column, range, what)?;
+    }
     let shift = |t: &[f64], off: f64| t.iter().map(|x| x + off).collect::<Vec<f64>>();
     let t_loads = loads.columns[0].clone();
     let t_mru = shift(&mru.columns[0], raw.mru.time_offset_s);
@@ -407,4 +434,25 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     super::plots::write_all(&out_dir.join("plots"), &series)?;
     crate::recording::write_trial(&out_dir.join("recording.rrd"), &series, &text)?;
     Ok(summary)
+}
+
+/// The first cell of column `(k, name)` of `table` (read from `path`) outside `range`, as an error at its line and
+/// column.
+fn in_range(
+    table: &helistab_models::Table,
+    path: &Path,
+    (k, name): (usize, &str),
+    range: std::ops::RangeInclusive<f64>,
+    what: &str,
+) -> Result<(), HarnessError> {
+    match table.columns[k].iter().position(|v| !range.contains(v)) {
+        None => Ok(()),
+        Some(i) => Err(helistab_models::ModelError::Csv {
+            file: path.to_path_buf(),
+            line: table.lines[i],
+            column: name.to_string(),
+            message: format!("must be {what} (got {})", table.columns[k][i]),
+        }
+        .into()),
+    }
 }

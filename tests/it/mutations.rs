@@ -1,7 +1,10 @@
-//! A deterministic mutation test over shipped inputs (a scenario, the weighing, the hover, a limits file, a trial): every number of a file set in turn to 0, −1, ±1e308, NaN and
-//! ±inf, every line deleted and every line doubled, and the command run on the result. The contract, whatever the
-//! input: exit 0, 1 or 2 — never a panic (101), an abort or a signal, never a hang; an exit 2 says why in one line
-//! naming the file; nothing is left under a temporary name.
+//! A deterministic mutation test over shipped inputs (a scenario, the weighing, the hover, a limits file, a trial):
+//! every number of a file set in turn to 0, −1, ±1e308, NaN and ±inf, every line deleted and every line doubled,
+//! and the command run on the result. The same over the trial's CSV records (cells of the first and last rows, a
+//! column deleted, rows swapped, doubled or cut) and over `ros` cases (every number of a case, every key deleted).
+//! The contract, whatever the input: exit 0, 1 or 2 — never a panic (101), an abort or a signal, never a hang; an
+//! exit 2 says why in one line naming the file; nothing is left under a temporary name; no NaN or null number in
+//! what is written.
 
 use crate::util::repo;
 use std::path::{Path, PathBuf};
@@ -196,6 +199,97 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
     (failures, exits)
 }
 
+/// The mutants of a CSV record: each cell of the first and the last data row set to each of VALUES and emptied,
+/// each column deleted, the first two data rows swapped (time order), a row doubled, the file cut mid-row.
+fn csv_mutants(text: &str) -> Vec<(String, String)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let columns = lines[0].split(',').count();
+    let join = |l: &[String]| l.join("\n") + "\n";
+    let owned = || lines.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    let mut out = Vec::new();
+    for row in [1, lines.len() - 1] {
+        for col in 0..columns {
+            for v in VALUES.iter().chain(&[""]) {
+                let mut l = owned();
+                let mut cells: Vec<&str> = lines[row].split(',').collect();
+                cells[col] = v;
+                l[row] = cells.join(",");
+                out.push((format!("row {row} column {col} → {v:?}"), join(&l)));
+            }
+        }
+    }
+    for col in 0..columns {
+        let l: Vec<String> = lines
+            .iter()
+            .map(|line| {
+                let mut cells: Vec<&str> = line.split(',').collect();
+                cells.remove(col);
+                cells.join(",")
+            })
+            .collect();
+        out.push((format!("column {col} deleted"), join(&l)));
+    }
+    let mut l = owned();
+    l.swap(1, 2);
+    out.push(("rows 1 and 2 swapped".into(), join(&l)));
+    let mut l = owned();
+    l.insert(1, lines[1].to_string());
+    out.push(("row 1 doubled".into(), join(&l)));
+    let cut = text.len() / 2;
+    let cut = (cut..text.len())
+        .find(|&i| text.is_char_boundary(i))
+        .unwrap();
+    out.push(("cut mid-file".into(), text[..cut].to_string()));
+    out.push(("header only".into(), format!("{}\n", lines[0])));
+    out
+}
+
+/// The failures of `trial` on every mutant of one of the synthetic trial's CSV records.
+fn check_trial_csv(csv: &str) -> (Vec<String>, [usize; 3]) {
+    let dir = repo("scenarios/trials/s76_synthetic");
+    let tmp = tempfile::tempdir().unwrap();
+    let text = absolute_paths(
+        &std::fs::read_to_string(dir.join("trial.toml")).unwrap(),
+        &dir,
+    );
+    let original = std::fs::read_to_string(dir.join(csv)).unwrap();
+    let (mut failures, mut exits) = (Vec::new(), [0usize; 3]);
+    for (k, (what, mutant)) in csv_mutants(&original).iter().enumerate() {
+        let file = tmp.path().join(format!("m{k}-{csv}"));
+        std::fs::write(&file, mutant).unwrap();
+        let trial = tmp.path().join(format!("m{k}-trial.toml"));
+        let pointed = text.replace(
+            &dir.join(csv).display().to_string(),
+            &file.display().to_string(),
+        );
+        std::fs::write(&trial, pointed).unwrap();
+        let out = tmp.path().join(format!("out{k}"));
+        let (code, _, stderr) = run("trial", &trial, Some(&out));
+        if let Some(c @ 0..=2) = code {
+            exits[c as usize] += 1;
+        }
+        let summary = std::fs::read_to_string(out.join("trial_summary.json")).unwrap_or_default();
+        let table = std::fs::read_to_string(out.join("trial.csv")).unwrap_or_default();
+        let problem = match code {
+            Some(0) if table.contains("NaN") => Some("NaN in trial.csv".to_string()),
+            Some(0) if summary.contains("NaN") => Some("NaN in trial_summary.json".to_string()),
+            Some(0) | Some(1) => None,
+            Some(2) if stderr.lines().count() == 1 && stderr.contains(csv) => None,
+            Some(2) => Some(format!("exit 2 without one line naming {csv}: {stderr:?}")),
+            other => Some(format!(
+                "exit {other:?}: {}",
+                stderr.lines().take(3).collect::<Vec<_>>().join(" / ")
+            )),
+        };
+        if let Some(p) = problem {
+            failures.push(format!("trial, {csv} {what}: {p}"));
+        } else if !walkdir_tmp(&out).is_empty() {
+            failures.push(format!("trial, {csv} {what}: left a temporary file"));
+        }
+    }
+    (failures, exits)
+}
+
 /// Files under `dir` with a temporary name.
 fn walkdir_tmp(dir: &Path) -> Vec<String> {
     let mut out = Vec::new();
@@ -245,4 +339,100 @@ fn mutated_inputs_exit_0_1_or_2_with_one_line_and_never_panic() {
         failures.len(),
         failures.join("\n")
     );
+}
+
+/// The trial's CSV records mutated cell by cell and row by row (see `csv_mutants`).
+#[test]
+fn mutated_trial_records_exit_0_1_or_2_with_one_line_naming_the_record() {
+    let mut failures = Vec::new();
+    for csv in ["loads.csv", "mru.csv", "wind.csv"] {
+        let (f, exits) = check_trial_csv(csv);
+        assert!(exits[2] > 0, "{csv}: exits 0/1/2 {exits:?}");
+        println!("trial {csv}: exits 0/1/2 {exits:?}");
+        failures.extend(f);
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// `ros` cases mutated: every number of the documented case set to each of VALUES, and every key deleted, all in
+/// one array (one process). Every result is either an error string or numbers that are all finite: no `null`
+/// where a number belongs (the nulls allowed are an absent `id`, `error`, `slide_error`, the sliding fields beside
+/// a `slide_error`, and a centre's absent wheel or point).
+#[test]
+fn mutated_ros_cases_give_errors_or_finite_numbers() {
+    let case = r#"{"id": "c", "geometry": {"FR": 5.0, "LY": 1.22, "CGX": 4.0, "CGY": 0.0, "CGZ": 1.6}, "mass": 5000.0, "mu": 0.65, "specific_force": [0.0, 1.0, -9.81], "forces": [{"label": "lift", "force": [0.0, 0.0, 9810.0], "point": [4.0, 0.0, 3.5]}], "moments": [[0.0, 0.0, 1200.0]]}"#;
+    let mut cases = Vec::new();
+    for (start, len) in numbers(case) {
+        for v in VALUES {
+            let mut m = case.to_string();
+            m.replace_range(
+                start..start + len,
+                if v == "nan" || v.ends_with("inf") {
+                    "\"x\""
+                } else {
+                    v
+                },
+            );
+            cases.push(m);
+        }
+        // JSON has no NaN or infinity: the nearest a file can say is an overflowing literal.
+        let mut m = case.to_string();
+        m.replace_range(start..start + len, "1e999");
+        cases.push(m);
+    }
+    let value: serde_json::Value = serde_json::from_str(case).unwrap();
+    for key in value.as_object().unwrap().keys() {
+        let mut v = value.clone();
+        v.as_object_mut().unwrap().remove(key);
+        cases.push(v.to_string());
+    }
+    let input = format!("[{}]", cases.join(",\n"));
+    let out = crate::util::helistab_with_stdin(&["ros", "--cases", "-"], &input);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let results: Vec<serde_json::Value> = serde_json::from_str(&out.stdout).unwrap();
+    assert_eq!(results.len(), cases.len());
+    let (mut errors, mut failures) = (0, Vec::new());
+    for (k, r) in results.iter().enumerate() {
+        if r["error"].is_string() {
+            errors += 1;
+            continue;
+        }
+        let sliding_undefined = r["slide_error"].is_string();
+        let mut stack = vec![("".to_string(), r)];
+        while let Some((path, v)) = stack.pop() {
+            match v {
+                serde_json::Value::Null => {
+                    let allowed = path == ".id"
+                        || path == ".error"
+                        || path == ".slide_error"
+                        || path.ends_with(".wheel")
+                        || path.ends_with(".point")
+                        || (sliding_undefined && path.starts_with(".ros_slide"));
+                    if !allowed {
+                        failures.push(format!("case {k}: null at {path}: {}", cases[k]));
+                    }
+                }
+                serde_json::Value::Object(m) => {
+                    stack.extend(m.iter().map(|(key, x)| (format!("{path}.{key}"), x)))
+                }
+                serde_json::Value::Array(a) => stack.extend(
+                    a.iter()
+                        .enumerate()
+                        .map(|(i, x)| (format!("{path}[{i}]"), x)),
+                ),
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        errors > 0 && errors < results.len(),
+        "{errors} of {} errors",
+        results.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

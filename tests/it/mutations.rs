@@ -179,6 +179,14 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
             {
                 Some("NaN in trial.csv".into())
             }
+            // A run's table holds finite numbers only, up to where it stopped.
+            Some(0) | Some(1)
+                if command == "run"
+                    && std::fs::read_to_string(out.join("timeseries.csv"))
+                        .is_ok_and(|t| t.contains("NaN") || t.contains("inf")) =>
+            {
+                Some("a non-finite number in timeseries.csv".into())
+            }
             Some(0) | Some(1) => None,
             Some(2) if stderr.lines().count() == 1 && stderr.starts_with("error: ") => None,
             Some(2) => Some(format!("exit 2 without one `error:` line: {stderr:?}")),

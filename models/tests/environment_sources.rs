@@ -633,3 +633,35 @@ fn wind_csv_unwraps_the_direction_and_rejects_negative_speeds() {
         "{e}"
     );
 }
+
+/// A wind record must keep to one direction format: a signed value (−3°) then a 0–360° one (359°) is refused at
+/// the second, named by line and column; each format alone replays the same wind.
+#[test]
+fn wind_csv_refuses_mixed_direction_formats_and_replays_both_alike() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wind.csv");
+    std::fs::write(
+        &path,
+        "time_s,speed_m_s,from_deg\n0,10,-3\n1,10,2\n2,10,359\n3,10,1\n",
+    )
+    .unwrap();
+    let e = load_wind_csv(&path).unwrap_err().to_string();
+    assert!(e.contains("line 4") && e.contains("from_deg"), "{e}");
+    std::fs::write(
+        &path,
+        "time_s,speed_m_s,from_deg\n0,10,-3\n1,10,2\n2,10,-1\n3,10,1\n",
+    )
+    .unwrap();
+    let signed = load_wind_csv(&path).unwrap();
+    std::fs::write(
+        &path,
+        "time_s,speed_m_s,from_deg\n0,10,357\n1,10,2\n2,10,359\n3,10,1\n",
+    )
+    .unwrap();
+    let wrapped = load_wind_csv(&path).unwrap();
+    for k in 0..=30 {
+        let t = 0.1 * k as f64;
+        let (a, b) = (signed.v_air_world(t), wrapped.v_air_world(t));
+        assert!((a - b).norm() < 1e-9, "t {t}: {a} {b}");
+    }
+}

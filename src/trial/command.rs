@@ -39,6 +39,7 @@ use crate::error::HarnessError;
 use crate::io::{write_atomic, write_atomic_with};
 use helistab_analytic::point_acceleration;
 use helistab_models::read_table;
+use helistab_models::signal::{unwrap_degrees, DirectionFormat};
 use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -53,7 +54,7 @@ struct TrialFile {
     placement: PlacementFile,
     loads: LoadsFile,
     mru: RemoteChannelFile,
-    anemometer: RemoteChannelFile,
+    anemometer: AnemometerFile,
     #[serde(default)]
     mpog: Vec<IntervalFile>,
     /// Air density ρ for the force models, kg/m³ (default 1.225).
@@ -88,6 +89,28 @@ struct RemoteChannelFile {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+/// The anemometer: a remote channel whose direction is written signed, (−180°, 180°], or 0–360°.
+struct AnemometerFile {
+    file: PathBuf,
+    #[serde(default)]
+    time_offset_s: f64,
+    #[serde(deserialize_with = "crate::io::exact")]
+    lever_arm_deck_m: [f64; 3],
+    /// Told from the values when not declared (see `DirectionFormat::detect`).
+    #[serde(default)]
+    direction_format: Option<DirectionFormatFile>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+enum DirectionFormatFile {
+    #[serde(rename = "signed")]
+    Signed,
+    #[serde(rename = "0_360")]
+    ZeroTo360,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct IntervalFile {
     start_s: f64,
     end_s: f64,
@@ -115,6 +138,9 @@ pub struct TrialSummary {
     /// The analysed span, s (loads' clock).
     pub span_s: [f64; 2],
     pub samples: usize,
+    /// How the anemometer writes its direction: `signed`, `0_360`, or `either` (every value in [0°, 180°]); the
+    /// direction is unwrapped before it is interpolated, so both give the same results.
+    pub anemometer_direction_format: &'static str,
     pub mass_fit: Option<MassFit>,
     pub lift: Option<LiftStats>,
     /// Mean relative wind over the MPOG samples: horizontal speed (m/s) and direction from the nose (deg).
@@ -253,8 +279,10 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
                 .collect()
         })
         .collect();
+    let direction_format = direction_format(&wind, &wind_path, raw.anemometer.direction_format)?;
     let speed = at(&t_wind, &wind.columns[1]);
-    let from = at(&t_wind, &wind.columns[2]);
+    // Unwrapped first: interpolating across 359° → 1° (or 179° → −179°) as plain numbers would swing through 180°.
+    let from = at(&t_wind, &unwrap_degrees(&wind.columns[2]));
     let r = Vector3::from(raw.mru.lever_arm_deck_m);
     let r_wind = Vector3::from(raw.anemometer.lever_arm_deck_m);
     let heading = raw.placement.heading_deg.to_radians();
@@ -411,6 +439,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         helicopter: model.name.clone(),
         span_s: [start, end],
         samples: n,
+        anemometer_direction_format: direction_format,
         mass_fit,
         lift,
         mpog_wind_m_s: mean_u,
@@ -452,6 +481,42 @@ fn in_range(
             line: table.lines[i],
             column: name.to_string(),
             message: format!("must be {what} (got {})", table.columns[k][i]),
+        }
+        .into()),
+    }
+}
+
+/// The anemometer's direction format: the declared one, every value checked against it, or the one its values
+/// show; an error at the first value that breaks it.
+fn direction_format(
+    wind: &helistab_models::Table,
+    path: &Path,
+    declared: Option<DirectionFormatFile>,
+) -> Result<&'static str, HarnessError> {
+    let from = &wind.columns[2];
+    let declared = declared.map(|d| match d {
+        DirectionFormatFile::Signed => DirectionFormat::Signed,
+        DirectionFormatFile::ZeroTo360 => DirectionFormat::ZeroTo360,
+    });
+    let (found, message) = match declared {
+        Some(f) => (
+            from.iter().position(|&d| !f.holds(d)).map_or(Ok(Some(f)), Err),
+            format!("is not in the declared direction_format = \"{}\"", f.name()),
+        ),
+        None => (
+            DirectionFormat::detect(from),
+            "is in neither direction format, signed (−180, 180] nor 0_360, or mixes them with a value before it \
+             (declare anemometer.direction_format)"
+                .to_string(),
+        ),
+    };
+    match found {
+        Ok(f) => Ok(f.map_or("either", DirectionFormat::name)),
+        Err(i) => Err(helistab_models::ModelError::Csv {
+            file: path.to_path_buf(),
+            line: wind.lines[i],
+            column: "from_deg".into(),
+            message: format!("{}° {message}", from[i]),
         }
         .into()),
     }

@@ -147,6 +147,12 @@ fn the_synthetic_trial_gives_back_its_truth() {
 }
 
 fn broken(edit: impl Fn(&Path)) -> (i32, String) {
+    let (code, stderr, _) = edited(edit);
+    (code, stderr)
+}
+
+/// The synthetic trial copied, edited by `edit` and analysed: (exit code, stderr, output folder).
+fn edited(edit: impl Fn(&Path)) -> (i32, String, tempfile::TempDir) {
     let tmp = tempfile::tempdir().unwrap();
     for f in ["trial.toml", "loads.csv", "mru.csv", "wind.csv"] {
         std::fs::copy(dir().join(f), tmp.path().join(f)).unwrap();
@@ -163,7 +169,7 @@ fn broken(edit: impl Fn(&Path)) -> (i32, String) {
     std::fs::write(tmp.path().join("trial.toml"), text).unwrap();
     edit(tmp.path());
     let (code, _, stderr) = trial(&tmp.path().join("trial.toml"), &tmp.path().join("out"));
-    (code, stderr)
+    (code, stderr, tmp)
 }
 
 #[test]
@@ -281,6 +287,91 @@ fn an_mpog_interval_ending_before_it_starts_is_named_at_its_end() {
     });
     assert!(
         code == 2 && e.contains(&format!("line {line}: key `mpog[0].end_s`")),
+        "{e}"
+    );
+}
+
+/// `a` and `b` alike, their numbers by `close`.
+fn same(a: &serde_json::Value, b: &serde_json::Value, close: &dyn Fn(f64, f64) -> bool) -> bool {
+    use serde_json::Value::*;
+    match (a, b) {
+        (Number(x), Number(y)) => close(x.as_f64().unwrap(), y.as_f64().unwrap()),
+        (Array(x), Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same(p, q, close))
+        }
+        (Object(x), Object(y)) => {
+            x.len() == y.len()
+                && x.iter()
+                    .all(|(k, v)| y.get(k).is_some_and(|w| same(v, w, close)))
+        }
+        _ => a == b,
+    }
+}
+
+/// The synthetic trial's wind comes from the bow and is written signed (−4° to +3.6°). Written 0–360° instead it
+/// crosses 0/360° at every sign change (1238 of its 2400 samples): the direction is unwrapped before it is
+/// interpolated, so the analysis must give the same trial.csv and the same summary but for the format it names.
+/// A declared format that the record breaks is an error at the cell.
+#[test]
+fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
+    let rewrite = |d: &Path, f: &dyn Fn(f64) -> f64| {
+        let text = std::fs::read_to_string(d.join("wind.csv")).unwrap();
+        let lines: Vec<String> = text
+            .lines()
+            .enumerate()
+            .map(|(k, l)| {
+                let mut cells: Vec<String> = l.split(',').map(String::from).collect();
+                if k > 0 {
+                    cells[2] = format!("{}", f(cells[2].parse().unwrap()));
+                }
+                cells.join(",")
+            })
+            .collect();
+        std::fs::write(d.join("wind.csv"), lines.join("\n")).unwrap();
+    };
+    let (code, e, signed) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, wrapped) = edited(|d| rewrite(d, &|x: f64| x.rem_euclid(360.0)));
+    assert_eq!(code, 0, "{e}");
+    let read = |d: &tempfile::TempDir, f: &str| {
+        std::fs::read_to_string(d.path().join("out").join(f)).unwrap()
+    };
+    // The same to rounding: a direction a whole turn away has the same sine and cosine to an ulp or so.
+    let close =
+        |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0) || (a.is_nan() && b.is_nan());
+    let (a, b) = (read(&signed, "trial.csv"), read(&wrapped, "trial.csv"));
+    assert_eq!(a.lines().count(), b.lines().count());
+    for (la, lb) in a.lines().zip(b.lines()).skip(1) {
+        for (x, y) in la.split(',').zip(lb.split(',')) {
+            let (x, y) = (x.parse().unwrap_or(f64::NAN), y.parse().unwrap_or(f64::NAN));
+            assert!(close(x, y), "{la}\n{lb}");
+        }
+    }
+    let summary = |d: &tempfile::TempDir| -> serde_json::Value {
+        serde_json::from_str(&read(d, "trial_summary.json")).unwrap()
+    };
+    let (mut a, mut b) = (summary(&signed), summary(&wrapped));
+    assert_eq!(a["anemometer_direction_format"], "signed");
+    assert_eq!(b["anemometer_direction_format"], "0_360");
+    a.as_object_mut()
+        .unwrap()
+        .remove("anemometer_direction_format");
+    b.as_object_mut()
+        .unwrap()
+        .remove("anemometer_direction_format");
+    assert!(same(&a, &b, &close), "{a}\n{b}");
+    // Declared 0–360 but written signed: the first negative direction is named.
+    let (code, e) = broken(|d| {
+        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
+        let t = t.replacen(
+            "[anemometer]\n",
+            "[anemometer]\ndirection_format = \"0_360\"\n",
+            1,
+        );
+        std::fs::write(d.join("trial.toml"), t).unwrap();
+    });
+    assert!(
+        code == 2 && e.contains("wind.csv") && e.contains("from_deg") && e.contains("0_360"),
         "{e}"
     );
 }

@@ -3,10 +3,12 @@
 //! Every signal answers its value and its first two time derivatives exactly ([`Channel`]), so that the
 //! kinematic deck of the simulation and the analytic model see the same, consistently differentiated motion.
 
+mod angles;
 mod drift;
 mod harmonics;
 mod spline;
 
+pub use angles::{unwrap_degrees, DirectionFormat};
 pub use drift::Drift;
 pub use harmonics::{Harmonic, Harmonics};
 pub use spline::CubicSpline;

@@ -5,7 +5,7 @@
 use super::{air_velocity_world, WindSource};
 use crate::csv_table::read_table_with_optional;
 use crate::error::ModelError;
-use crate::signal::{CubicSpline, Signal};
+use crate::signal::{unwrap_degrees, CubicSpline, DirectionFormat, Signal};
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -33,16 +33,21 @@ pub fn load_wind_csv(path: &Path) -> Result<ReplayedWind, ModelError> {
             message: format!("must be ≥ 0 (got {})", t.columns[1][i]),
         });
     }
-    let mut from = Vec::with_capacity(time.len());
-    for &d in &t.columns[2] {
-        let mut r = d.to_radians();
-        if let Some(&prev) = from.last() {
-            let prev: f64 = prev;
-            r = prev + (r - prev + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                - std::f64::consts::PI;
-        }
-        from.push(r);
+    if let Err(i) = DirectionFormat::detect(&t.columns[2]) {
+        return Err(ModelError::Csv {
+            file: path.to_path_buf(),
+            line: t.lines[i],
+            column: "from_deg".into(),
+            message: format!(
+                "{}° is in neither direction format, signed (−180, 180] nor 0–360, or mixes them with a value before it",
+                t.columns[2][i]
+            ),
+        });
     }
+    let from: Vec<f64> = unwrap_degrees(&t.columns[2])
+        .iter()
+        .map(|d| d.to_radians())
+        .collect();
     Ok(ReplayedWind {
         duration_s: time[time.len() - 1],
         speed: CubicSpline::new(time.clone(), t.columns[1].clone()),

@@ -7,7 +7,8 @@
 //! | `[placement] heading_deg` | nose relative to the bow, > 0 to starboard (default 0) |
 //! | `[loads] file` | CSV `time_s, load_N_n, load_P_n, load_S_n`: vertical wheel loads, N. Its clock is the reference |
 //! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s`: specific force at the MRU and angular rates, deck axes; the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
-//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, speed_m_s, from_deg, w_m_s`: the air's velocity relative to the deck at the anemometer (as a ship's anemometer measures it), horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up); the lever arm runs from the anemometer to the CoG (deck frame, m) |
+//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m`, `direction_format` | CSV `time_s, speed_m_s, from_deg, w_m_s`: the air's velocity relative to the deck at the anemometer (as a ship's anemometer measures it), horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up); the lever arm runs from the anemometer to the CoG (deck frame, m); the direction `signed` (−180°, 180°] or `0_360` (default: told from the values) |
+//! | `[loading] mass_kg`, `cg_body_m` | the trial's mass, kg — used only when no rotors-stationary sample fits it, and then required — and its CoG, body frame (origin N, x aft, y starboard, z up), m (default: the URDF's) |
 //! | `[[mpog]] start_s, end_s` | intervals (loads' clock) with the rotors at MPOG; stationary elsewhere |
 //! | `air_density_kg_m3` | ρ for the force models in ROS_mod, kg/m³ (default 1.225) |
 //!
@@ -57,9 +58,22 @@ struct TrialFile {
     anemometer: AnemometerFile,
     #[serde(default)]
     mpog: Vec<IntervalFile>,
+    #[serde(default)]
+    loading: LoadingFile,
     /// Air density ρ for the force models, kg/m³ (default 1.225).
     #[serde(default = "crate::scenario::defaults::air_density")]
     air_density_kg_m3: f64,
+}
+
+/// The trial's loading, when it differs from the URDF's (every trial loading does).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LoadingFile {
+    /// Used when there is no rotors-stationary sample to fit the mass from; reported beside the fit otherwise.
+    mass_kg: Option<f64>,
+    /// The CoG, body frame (origin N, x aft, y starboard, z up), m.
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    cg_body_m: Option<[f64; 3]>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -142,6 +156,12 @@ pub struct TrialSummary {
     /// direction is unwrapped before it is interpolated, so both give the same results.
     pub anemometer_direction_format: &'static str,
     pub mass_fit: Option<MassFit>,
+    /// The mass the analysis used, kg, and where it came from: `fit` (the rotors-stationary samples) or
+    /// `declared` (`[loading] mass_kg`, with no stationary sample).
+    pub mass_kg: f64,
+    pub mass_source: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub declared_mass_kg: Option<f64>,
     pub lift: Option<LiftStats>,
     /// Mean relative wind over the MPOG samples: horizontal speed (m/s) and direction from the nose (deg).
     pub mpog_wind_m_s: Option<f64>,
@@ -178,10 +198,21 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     if !(rho.is_finite() && rho > 0.0) {
         return Err(bad("air_density_kg_m3", format!("must be > 0 (got {rho})")));
     }
-    let model = HelicopterModel::load(
+    let mut model = HelicopterModel::load(
         &base.join(&raw.helicopter),
         Some(&base.join(&raw.helicopter_params)),
     )?;
+    let declared_mass = raw
+        .loading
+        .mass_kg
+        .map(|m| check.in_range("loading.mass_kg", m, f64::MIN_POSITIVE, 1e6))
+        .transpose()?;
+    if let Some(cg) = raw.loading.cg_body_m {
+        let cg = check.deck_point("loading.cg_body_m", cg)?;
+        model = model
+            .with_loading(model.mass, cg - model.p_cog_body)
+            .map_err(|e| check.bad("loading.cg_body_m", e.to_string()))?;
+    }
     let aero = model
         .aero
         .expect("a parameters file gives the force models");
@@ -339,7 +370,22 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             ),
         });
     }
-    let mass = mass_fit.map_or(model.mass, |m| m.mass_kg);
+    // The fit when there are rotors-stationary samples; else the declared mass; never silently the URDF's.
+    let (mass, mass_source) = match (mass_fit, declared_mass) {
+        (Some(fit), _) => (fit.mass_kg, "fit"),
+        (None, Some(m)) => (m, "declared"),
+        (None, None) => {
+            return Err(check.bad(
+                "loading.mass_kg",
+                "no rotors-stationary sample to fit the mass from (every sample is in an [[mpog]] interval): \
+                 declare the trial's mass, [loading] mass_kg"
+                    .into(),
+            ))
+        }
+    };
+    let model = model
+        .with_loading(mass, Vector3::zeros())
+        .map_err(|e| check.bad("loading.mass_kg", e.to_string()))?;
     let lift = lift_stats(&inferred_lift(&samples, mass));
     // Mean relative wind at the CoG over the MPOG samples (vector mean of the horizontal air velocity), body frame.
     let mpog_idx: Vec<usize> = (0..n).filter(|&j| samples[j].mpog).collect();
@@ -441,6 +487,9 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         samples: n,
         anemometer_direction_format: direction_format,
         mass_fit,
+        mass_kg: mass,
+        mass_source,
+        declared_mass_kg: declared_mass,
         lift,
         mpog_wind_m_s: mean_u,
         mpog_wind_beta_deg: mean_beta,

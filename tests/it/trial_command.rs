@@ -375,3 +375,62 @@ fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
         "{e}"
     );
 }
+
+/// With no rotors-stationary sample there is no mass to fit: the trial must declare it (`[loading] mass_kg`),
+/// which the summary then says it used; it is never silently the URDF's. A declared CoG (`[loading] cg_body_m`)
+/// is the one the analysis uses: the URDF's own gives the same results, another changes them.
+#[test]
+fn the_trials_loading_is_fitted_declared_or_an_error_never_the_urdfs() {
+    let all_mpog = |d: &Path, extra: &str| {
+        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
+        let (head, _) = t.split_once("[[mpog]]").unwrap();
+        std::fs::write(
+            d.join("trial.toml"),
+            format!("{head}{extra}[[mpog]]\nstart_s = -1e6\nend_s = 1e6\n"),
+        )
+        .unwrap();
+    };
+    let (code, e) = broken(|d| all_mpog(d, ""));
+    assert!(
+        code == 2 && e.contains("loading.mass_kg") && e.contains("rotors-stationary"),
+        "{e}"
+    );
+    let (code, e, out) = edited(|d| all_mpog(d, "[loading]\nmass_kg = 5300.0\n\n"));
+    assert_eq!(code, 0, "{e}");
+    let s: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.path().join("out/trial_summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        (s["mass_source"].as_str(), s["mass_kg"].as_f64()),
+        (Some("declared"), Some(5300.0))
+    );
+    assert!(s["mass_fit"].is_null());
+    // The CoG: the URDF's own, then 0.2 m higher.
+    let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/helicopters/s76.urdf");
+    let cg = helistab_models::HelicopterModel::load(&urdf, None)
+        .unwrap()
+        .p_cog_body;
+    let with_cg = |z: f64| {
+        let (code, e, out) = edited(|d| {
+            let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
+            let t = t.replacen(
+                "[[mpog]]",
+                &format!(
+                    "[loading]\ncg_body_m = [{}, {}, {}]\n\n[[mpog]]",
+                    cg.x,
+                    cg.y,
+                    cg.z + z
+                ),
+                1,
+            );
+            std::fs::write(d.join("trial.toml"), t).unwrap();
+        });
+        assert_eq!(code, 0, "{e}");
+        std::fs::read_to_string(out.path().join("out/trial.csv")).unwrap()
+    };
+    let (_, _, plain) = edited(|_| {});
+    let plain = std::fs::read_to_string(plain.path().join("out/trial.csv")).unwrap();
+    assert_eq!(with_cg(0.0), plain);
+    assert_ne!(with_cg(0.2), plain);
+}

@@ -5,9 +5,9 @@
 //! |---|---|
 //! | `helicopter`, `helicopter_params` | the type (URDF and parameters file), relative to the trial file |
 //! | `[placement] heading_deg` | nose relative to the bow, > 0 to starboard (default 0) |
-//! | `[loads] file` | CSV `time_s, load_N_n, load_P_n, load_S_n`: vertical wheel loads, N. Its clock is the reference |
+//! | `[loads] file`, `tare_n`, `scale` | CSV `time_s, load_N_n, load_P_n, load_S_n`: vertical wheel loads, N once each cell's declared tare (its reading at zero load, default 0) is taken off and its scale (default 1) applied. Its clock is the reference |
 //! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s`: specific force at the MRU and angular rates, deck axes; the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
-//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m`, `direction_format` | CSV `time_s, speed_m_s, from_deg, w_m_s`: the air's velocity relative to the deck at the anemometer (as a ship's anemometer measures it), horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up); the lever arm runs from the anemometer to the CoG (deck frame, m); the direction `signed` (−180°, 180°] or `0_360` (default: told from the values) |
+//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m`, `direction_format` | CSV `time_s, speed_m_s, from_deg, w_m_s`: the air's velocity relative to the deck at the anemometer (as a ship's anemometer measures it), horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up); the lever arm runs from the anemometer to the CoG (deck frame, m); the direction `signed` (−180°, 180°] or `0_360` (default: told from the values); `speed_unit` `m_s` (default) or `knots` for both speeds |
 //! | `[loading] mass_kg`, `cg_body_m` | the trial's mass, kg — used only when no rotors-stationary sample fits it, and then required — and its CoG, body frame (origin N, x aft, y starboard, z up), m (default: the URDF's) |
 //! | `[[mpog]] start_s, end_s` | intervals (loads' clock) with the rotors at MPOG; stationary elsewhere |
 //! | `air_density_kg_m3` | ρ for the force models in ROS_mod, kg/m³ (default 1.225) |
@@ -88,6 +88,12 @@ struct PlacementFile {
 /// The wheel loads: their clock is the reference, so they take no offset.
 struct LoadsFile {
     file: PathBuf,
+    /// Each load cell's reading at zero load (N, P, S), in the file's unit; default 0.
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    tare_n: Option<[f64; 3]>,
+    /// Each load cell's newtons per unit of reading once tared (N, P, S); default 1.
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    scale: Option<[f64; 3]>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -113,6 +119,18 @@ struct AnemometerFile {
     /// Told from the values when not declared (see `DirectionFormat::detect`).
     #[serde(default)]
     direction_format: Option<DirectionFormatFile>,
+    /// The unit of `speed_m_s` and `w_m_s` in the file (default m/s).
+    #[serde(default)]
+    speed_unit: SpeedUnit,
+}
+
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+enum SpeedUnit {
+    #[default]
+    #[serde(rename = "m_s")]
+    MetresPerSecond,
+    #[serde(rename = "knots")]
+    Knots,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize)]
@@ -218,11 +236,21 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .expect("a parameters file gives the force models");
 
     let loads_path = base.join(&raw.loads.file);
-    let loads = read_table(
+    let mut loads = read_table(
         &loads_path,
         &["time_s", "load_N_n", "load_P_n", "load_S_n"],
         4,
     )?;
+    // The load cells' declared calibration: load = (reading − tare)·scale.
+    let tare = raw.loads.tare_n.unwrap_or([0.0; 3]);
+    let scale = raw.loads.scale.unwrap_or([1.0; 3]);
+    for k in 0..3 {
+        check.in_range(&format!("loads.tare_n[{k}]"), tare[k], -1e7, 1e7)?;
+        check.in_range(&format!("loads.scale[{k}]"), scale[k], 1e-3, 1e3)?;
+        for v in &mut loads.columns[k + 1] {
+            *v = (*v - tare[k]) * scale[k];
+        }
+    }
     // Every channel within what its instrument can read (a wheel carries at most the weight of the heaviest type
     // the URDF check admits, 1e6 kg): past it a cell is a fault, and would make the analysis non-finite.
     for (k, name) in ["load_N_n", "load_P_n", "load_S_n"].into_iter().enumerate() {
@@ -254,7 +282,15 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         in_range(&mru, &mru_path, (k + 4, name), -360.0..=360.0, what)?;
     }
     let wind_path = base.join(&raw.anemometer.file);
-    let wind = read_table(&wind_path, &["time_s", "speed_m_s", "from_deg", "w_m_s"], 4)?;
+    let mut wind = read_table(&wind_path, &["time_s", "speed_m_s", "from_deg", "w_m_s"], 4)?;
+    // The anemometer's unit: its speeds (horizontal and vertical) in m/s from here on.
+    let unit = match raw.anemometer.speed_unit {
+        SpeedUnit::MetresPerSecond => 1.0,
+        SpeedUnit::Knots => 1852.0 / 3600.0,
+    };
+    for k in [1, 3] {
+        wind.columns[k].iter_mut().for_each(|v| *v *= unit);
+    }
     for (column, range, what) in [
         (
             (1, "speed_m_s"),

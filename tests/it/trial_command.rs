@@ -434,3 +434,76 @@ fn the_trials_loading_is_fitted_declared_or_an_error_never_the_urdfs() {
     assert_eq!(with_cg(0.0), plain);
     assert_ne!(with_cg(0.2), plain);
 }
+
+/// Column `col` of CSV `file` in `d` rewritten by `f`.
+fn rewrite_column(d: &Path, file: &str, col: usize, f: &dyn Fn(f64) -> f64) {
+    let text = std::fs::read_to_string(d.join(file)).unwrap();
+    let lines: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(k, l)| {
+            let mut cells: Vec<String> = l.split(',').map(String::from).collect();
+            if k > 0 {
+                cells[col] = format!("{}", f(cells[col].parse().unwrap()));
+            }
+            cells.join(",")
+        })
+        .collect();
+    std::fs::write(d.join(file), lines.join("\n")).unwrap();
+}
+
+/// The instruments' own conventions, declared: load cells that read 500 N at zero load and 2 % high (reading =
+/// load / 0.98 + 500), and an anemometer in knots (both speeds), give the analysis of the plain records to
+/// rounding, once the trial file says so.
+#[test]
+fn declared_load_cell_tares_and_scales_and_an_anemometer_in_knots_give_the_plain_analysis() {
+    let (code, e, plain) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, declared) = edited(|d| {
+        for col in 1..=3 {
+            rewrite_column(d, "loads.csv", col, &|v| v / 0.98 + 500.0);
+        }
+        for col in [1, 3] {
+            rewrite_column(d, "wind.csv", col, &|v| v * 3600.0 / 1852.0);
+        }
+        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
+        let t = t
+            .replacen(
+                "[loads]\n",
+                "[loads]\ntare_n = [500.0, 500.0, 500.0]\nscale = [0.98, 0.98, 0.98]\n",
+                1,
+            )
+            .replacen(
+                "[anemometer]\n",
+                "[anemometer]\nspeed_unit = \"knots\"\n",
+                1,
+            );
+        std::fs::write(d.join("trial.toml"), t).unwrap();
+    });
+    assert_eq!(code, 0, "{e}");
+    let read = |d: &tempfile::TempDir, f: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(d.path().join("out").join(f)).unwrap())
+            .unwrap()
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-7 * a.abs().max(1.0);
+    let (a, b) = (
+        read(&plain, "trial_summary.json"),
+        read(&declared, "trial_summary.json"),
+    );
+    assert!(same(&a, &b, &close), "{a}\n{b}");
+    // Undeclared, the same records are read as they are: the mass comes out 2 % heavier, plus the tares.
+    let (code, e, raw) = edited(|d| {
+        for col in 1..=3 {
+            rewrite_column(d, "loads.csv", col, &|v| v / 0.98 + 500.0);
+        }
+    });
+    assert_eq!(code, 0, "{e}");
+    let heavier = read(&raw, "trial_summary.json")["mass_kg"]
+        .as_f64()
+        .unwrap();
+    let mass = a["mass_kg"].as_f64().unwrap();
+    assert!(
+        heavier > mass / 0.98 + 1000.0 / 9.81,
+        "{heavier} against {mass}"
+    );
+}

@@ -161,6 +161,21 @@ pub struct RosStats {
     pub mod_max: f64,
     pub mod_minus_exp_mean: f64,
     pub mod_minus_exp_max_abs: f64,
+    /// ROS_exp (the same average) per rotor state: stationary, then MPOG, each when the trial has any.
+    pub by_rotor_state: Vec<RosStateStats>,
+}
+
+/// ROS_exp over the samples of one rotor state.
+#[derive(Debug, Serialize)]
+pub struct RosStateStats {
+    pub rotors: &'static str,
+    pub samples: usize,
+    pub min: f64,
+    pub mean: f64,
+    /// Fractions of the state's time with ROS_exp below 0.1 and below 0 (each sample weighted by the time
+    /// halfway to its neighbours).
+    pub time_below_0_1: f64,
+    pub time_below_0: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -509,6 +524,12 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
                 mod_max,
                 mod_minus_exp_mean: diff.iter().sum::<f64>() / diff.len() as f64,
                 mod_minus_exp_max_abs: diff.iter().map(|d| d.abs()).fold(0.0, f64::max),
+                by_rotor_state: [("stationary", false), ("mpog", true)]
+                    .into_iter()
+                    .filter_map(|(rotors, mpog)| {
+                        state_stats(rotors, &samples, s, |x| x.mpog == mpog)
+                    })
+                    .collect(),
             }
         })
         .collect();
@@ -605,4 +626,49 @@ fn direction_format(
         }
         .into()),
     }
+}
+
+/// ROS_exp `ros` (one per sample of `samples`) over the samples `in_state` picks, with each sample weighted by the
+/// time halfway to its neighbours; none when it picks none.
+fn state_stats(
+    rotors: &'static str,
+    samples: &[TrialSample],
+    ros: &[f64],
+    in_state: impl Fn(&TrialSample) -> bool,
+) -> Option<RosStateStats> {
+    let n = samples.len();
+    let weight = |k: usize| {
+        let before = if k > 0 {
+            samples[k].t - samples[k - 1].t
+        } else {
+            0.0
+        };
+        let after = if k + 1 < n {
+            samples[k + 1].t - samples[k].t
+        } else {
+            0.0
+        };
+        0.5 * (before + after)
+    };
+    let picked: Vec<usize> = (0..n).filter(|&k| in_state(&samples[k])).collect();
+    if picked.is_empty() {
+        return None;
+    }
+    let total: f64 = picked.iter().map(|&k| weight(k)).sum();
+    let below = |x: f64| {
+        picked
+            .iter()
+            .filter(|&&k| ros[k] < x)
+            .map(|&k| weight(k))
+            .sum::<f64>()
+            / total
+    };
+    Some(RosStateStats {
+        rotors,
+        samples: picked.len(),
+        min: picked.iter().map(|&k| ros[k]).fold(f64::INFINITY, f64::min),
+        mean: picked.iter().map(|&k| ros[k] * weight(k)).sum::<f64>() / total,
+        time_below_0_1: below(0.1),
+        time_below_0: below(0.0),
+    })
 }

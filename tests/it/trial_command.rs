@@ -507,3 +507,54 @@ fn declared_load_cell_tares_and_scales_and_an_anemometer_in_knots_give_the_plain
         "{heavier} against {mass}"
     );
 }
+
+/// ROS_exp per rotor state, recomputed here from trial.csv (its `t_s`, `mpog` and 1 s-averaged `ros_exp_*`
+/// columns): each state's minimum, its time-weighted mean, and the fractions of its time below 0.1 and 0. On the
+/// synthetic trial the MPOG minimum is the lower (the lateral cyclic and the lift take ROS from ≈ 1 to ≈ 0.75).
+#[test]
+fn ros_exp_is_reported_per_rotor_state() {
+    let (code, e, out) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let csv = std::fs::read_to_string(out.path().join("out/trial.csv")).unwrap();
+    let s: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.path().join("out/trial_summary.json")).unwrap(),
+    )
+    .unwrap();
+    let (t, mpog) = (column(&csv, "t_s"), column(&csv, "mpog"));
+    let n = t.len();
+    let w = |k: usize| {
+        0.5 * (if k > 0 { t[k] - t[k - 1] } else { 0.0 }
+            + if k + 1 < n { t[k + 1] - t[k] } else { 0.0 })
+    };
+    for axis in s["ros_exp"].as_array().unwrap() {
+        let name = axis["axis"].as_str().unwrap();
+        let ros = column(&csv, &format!("ros_exp_{name}"));
+        let states = axis["by_rotor_state"].as_array().unwrap();
+        assert_eq!(states.len(), 2);
+        for (state, flag) in states.iter().zip([0.0, 1.0]) {
+            let k: Vec<usize> = (0..n).filter(|&k| mpog[k] == flag).collect();
+            let total: f64 = k.iter().map(|&i| w(i)).sum();
+            let min = k.iter().map(|&i| ros[i]).fold(f64::INFINITY, f64::min);
+            let mean = k.iter().map(|&i| ros[i] * w(i)).sum::<f64>() / total;
+            let below = |x: f64| {
+                k.iter()
+                    .filter(|&&i| ros[i] < x)
+                    .map(|&i| w(i))
+                    .sum::<f64>()
+                    / total
+            };
+            let close = |key: &str, v: f64| (state[key].as_f64().unwrap() - v).abs() <= 1e-12;
+            assert_eq!(state["samples"].as_u64(), Some(k.len() as u64));
+            assert!(close("min", min) && close("mean", mean), "{name} {state}");
+            assert!(
+                close("time_below_0_1", below(0.1)) && close("time_below_0", below(0.0)),
+                "{state}"
+            );
+        }
+        assert_eq!(states[1]["rotors"], "mpog");
+        assert!(
+            states[1]["min"].as_f64() < states[0]["min"].as_f64(),
+            "{name}: {states:?}"
+        );
+    }
+}

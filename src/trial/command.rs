@@ -161,8 +161,22 @@ pub struct RosStats {
     pub mod_max: f64,
     pub mod_minus_exp_mean: f64,
     pub mod_minus_exp_max_abs: f64,
+    /// ROS_mod with the fitted constant updraft (`updraft_deg`) in place of the measured one, against ROS_exp;
+    /// absent when no updraft was fitted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fitted_updraft: Option<FittedUpdraftStats>,
     /// ROS_exp (the same average) per rotor state: stationary, then MPOG, each when the trial has any.
     pub by_rotor_state: Vec<RosStateStats>,
+}
+
+/// ROS_mod with the fitted constant updraft, 1 s moving average, and its difference from ROS_exp.
+#[derive(Debug, Serialize)]
+pub struct FittedUpdraftStats {
+    pub mod_min: f64,
+    pub mod_mean: f64,
+    pub mod_max: f64,
+    pub mod_minus_exp_mean: f64,
+    pub mod_minus_exp_max_abs: f64,
 }
 
 /// ROS_exp over the samples of one rotor state.
@@ -472,11 +486,21 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     // ROS_mod and FLAT_mod: the analytic model on the measured motion and wind (the lift model without its
     // fluctuation); FLAT_exp from the measured loads.
     let mut mod_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
+    // And ROS_mod with the fitted constant updraft in place of the measured one (section 7.1.6 used the fitted
+    // angle: the deck-edge anemometer read 23°).
+    let mut fitted_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
     let (mut flat_exp, mut flat_mod) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
         let m = model_at(&model, mass, f, w, alpha, v, s.mpog, rho);
         for (k, series) in mod_series.iter_mut().enumerate() {
             series.push(m.map_or(f64::NAN, |m| m.ros[k]));
+        }
+        if let Some(theta_u) = updraft {
+            let v_fitted = Vector3::new(v.x, v.y, v.x.hypot(v.y) * theta_u.to_radians().tan());
+            let m = model_at(&model, mass, f, w, alpha, &v_fitted, s.mpog, rho);
+            for (k, series) in fitted_series.iter_mut().enumerate() {
+                series.push(m.map_or(f64::NAN, |m| m.ros[k]));
+            }
         }
         flat_exp.push(lateral_force_equivalent(g, s.loads, mass, s.a_z));
         flat_mod.push(m.map_or(f64::NAN, |m| {
@@ -499,11 +523,16 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .iter()
         .map(|s| moving_average(s, window))
         .collect();
+    let fitted_avg: Vec<Vec<f64>> = fitted_series
+        .iter()
+        .map(|s| moving_average(s, window))
+        .collect();
     let ros_stats = axes
         .iter()
         .zip(&ros_avg)
         .zip(&mod_avg)
-        .map(|((axis, s), m)| {
+        .enumerate()
+        .map(|(k, ((axis, s), m))| {
             let stats = |v: &[f64]| {
                 (
                     v.iter().copied().fold(f64::INFINITY, f64::min),
@@ -524,6 +553,17 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
                 mod_max,
                 mod_minus_exp_mean: diff.iter().sum::<f64>() / diff.len() as f64,
                 mod_minus_exp_max_abs: diff.iter().map(|d| d.abs()).fold(0.0, f64::max),
+                fitted_updraft: fitted_avg.get(k).map(|f| {
+                    let (min, mean, max) = stats(f);
+                    let diff: Vec<f64> = f.iter().zip(s).map(|(a, b)| a - b).collect();
+                    FittedUpdraftStats {
+                        mod_min: min,
+                        mod_mean: mean,
+                        mod_max: max,
+                        mod_minus_exp_mean: diff.iter().sum::<f64>() / diff.len() as f64,
+                        mod_minus_exp_max_abs: diff.iter().map(|d| d.abs()).fold(0.0, f64::max),
+                    }
+                }),
                 by_rotor_state: [("stationary", false), ("mpog", true)]
                     .into_iter()
                     .filter_map(|(rotors, mpog)| {

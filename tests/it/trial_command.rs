@@ -558,3 +558,49 @@ fn ros_exp_is_reported_per_rotor_state() {
         );
     }
 }
+
+/// ROS_mod with the fitted constant updraft uses that angle, not the anemometer's vertical wind: with the record's
+/// `w_m_s` zeroed the fitted angle (from the loads' lift and the horizontal wind) and that ROS_mod are unchanged,
+/// while the ROS_mod of the measured updraft moves.
+#[test]
+fn ros_mod_with_the_fitted_updraft_ignores_the_measured_one() {
+    let summary = |d: &tempfile::TempDir| -> serde_json::Value {
+        serde_json::from_str(
+            &std::fs::read_to_string(d.path().join("out/trial_summary.json")).unwrap(),
+        )
+        .unwrap()
+    };
+    let (code, e, plain) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, still) = edited(|d| rewrite_column(d, "wind.csv", 3, &|_| 0.0));
+    assert_eq!(code, 0, "{e}");
+    let (a, b) = (summary(&plain), summary(&still));
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(1.0);
+    assert!(close(
+        a["updraft_deg"].as_f64().unwrap(),
+        b["updraft_deg"].as_f64().unwrap()
+    ));
+    for (x, y) in a["ros_exp"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(b["ros_exp"].as_array().unwrap())
+    {
+        assert!(
+            same(&x["fitted_updraft"], &y["fitted_updraft"], &close),
+            "{x}\n{y}"
+        );
+        assert!(x["fitted_updraft"]["mod_mean"].is_number());
+    }
+    let moved = |axis: usize| {
+        let m = |s: &serde_json::Value| s["ros_exp"][axis]["mod_mean"].as_f64().unwrap();
+        (m(&a) - m(&b)).abs()
+    };
+    assert!(
+        (0..3).any(|k| moved(k) > 1e-4),
+        "{} {} {}",
+        moved(0),
+        moved(1),
+        moved(2)
+    );
+}

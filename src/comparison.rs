@@ -147,7 +147,7 @@ pub struct Comparator<'a> {
     sim_brackets: [Bracket<[Option<(f64, f64)>; 2]>; 5],
     /// Onsets seen so far (a prefix of the run's list).
     onsets_seen: usize,
-    /// The earliest settled onset so far, s.
+    /// The earliest settled onset so far, or capsize (settled or not: nothing quasi-static is left after it), s.
     t_first_settled_onset: f64,
     /// Samples not yet decided.
     pending: std::collections::VecDeque<Pending>,
@@ -253,7 +253,7 @@ impl<'a> Comparator<'a> {
         let t = s.sim.t_mid;
         let settled = self.settled(t);
         for e in &onsets[self.onsets_seen.min(onsets.len())..] {
-            if self.settled(e.t) {
+            if self.settled(e.t) || e.kind == helistab_sim::OnsetKind::Capsize {
                 self.t_first_settled_onset = self.t_first_settled_onset.min(e.t);
             }
         }

@@ -710,8 +710,9 @@ fn heave_sway_point_mass_tips_later_than_the_rigid_body_at_the_hand_mms() {
 
 /// The comparison is made while the run goes on, keeping no sample (`Comparator`): its maxima of
 /// |ROS_sim − ROS_analytic| must be those of a pass over all the samples once the run is over — every sample
-/// outside the settling windows that ended before the first onset on either side (a settled simulated onset, a sim
-/// crossing, or the compared model's own crossing), recomputed here from the whole run. Scenarios with unloads,
+/// outside the settling windows that ended before the first onset on either side (a settled simulated onset, a
+/// capsize even inside a settling window, a sim crossing, or the compared model's own crossing), recomputed here
+/// from the whole run. Scenarios with unloads,
 /// slips and a settling window after a deck-velocity jump.
 #[test]
 fn the_streamed_comparison_is_that_of_all_the_samples() {
@@ -736,8 +737,8 @@ fn the_streamed_comparison_is_that_of_all_the_samples() {
             let t_first = run
                 .onsets
                 .iter()
+                .filter(|e| settled(e.t) || e.kind == helistab_sim::OnsetKind::Capsize)
                 .map(|e| e.t)
-                .filter(|&t| settled(t))
                 .chain(cmp.sim_crossings.iter().map(|z| z.t))
                 .chain(
                     cmp.zero_crossings

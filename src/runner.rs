@@ -104,6 +104,7 @@ pub fn run_with(
         steps: 0,
         planned_steps: n_steps,
     };
+    let mut scratch = Vec::new();
     for k in 1..=n_steps {
         let deck_next = motion.state(k as f64 * dt);
         // The environment's loads at the helicopter's actual state (its real heading and attitude).
@@ -189,7 +190,7 @@ pub fn run_with(
             aero_world: forces_world,
             air,
         };
-        if let Some(reason) = non_finite_output(&sample) {
+        if let Some(reason) = non_finite_output(&sample, &mut scratch) {
             run.failure = Some(HarnessError::RunFailed {
                 t: readout.t,
                 step: readout.step,
@@ -233,16 +234,22 @@ fn non_finite_model_value(a: &QuasiStaticSample, ros_sim: &ModeRos) -> Option<St
 /// The first non-finite number of what a sample hands on to the outputs (timeseries.csv, the recording) that
 /// [`health`] and [`non_finite_model_value`] have not already checked, named: no output holds a NaN or an empty cell
 /// for a number.
-fn non_finite_output(s: &Sample) -> Option<String> {
+///
+/// `numbers` is the run's scratch list of (what, which, value): this runs at every step, and allocates only to
+/// report (and at the first step).
+fn non_finite_output(
+    s: &Sample,
+    numbers: &mut Vec<(&'static str, &'static str, f64)>,
+) -> Option<String> {
     let a = &s.analytic;
     let att = &a.attitude;
-    // (what, which) with static names: this runs at every step, and allocates only to report.
-    let mut numbers: Vec<(&str, &str, f64)> = vec![
+    numbers.clear();
+    numbers.extend([
         ("the deck", "roll", att.roll),
         ("the deck", "pitch", att.pitch),
         ("the deck", "yaw", att.yaw),
         ("the deck's", "a_z", a.severity.a_z),
-    ];
+    ]);
     numbers.extend(a.p_o_world.iter().map(|&x| ("the deck's", "position", x)));
     if let Some(air) = &s.air {
         numbers.extend([
@@ -276,7 +283,7 @@ fn non_finite_output(s: &Sample) -> Option<String> {
         numbers.extend(f.p_world.iter().map(|&x| (name, "point", x)));
     }
     numbers
-        .into_iter()
+        .iter()
         .find(|(_, _, v)| !v.is_finite())
         .map(|(what, which, v)| format!("non-finite state: {what} {which} ({v})"))
 }

@@ -639,30 +639,21 @@ fn direction_format(
     path: &Path,
     declared: Option<DirectionFormatFile>,
 ) -> Result<&'static str, HarnessError> {
-    let from = &wind.columns[2];
     let declared = declared.map(|d| match d {
         DirectionFormatFile::Signed => DirectionFormat::Signed,
         DirectionFormatFile::ZeroTo360 => DirectionFormat::ZeroTo360,
     });
-    let (found, message) = match declared {
-        Some(f) => (
-            from.iter().position(|&d| !f.holds(d)).map_or(Ok(Some(f)), Err),
-            format!("is not in the declared direction_format = \"{}\"", f.name()),
-        ),
-        None => (
-            DirectionFormat::detect(from),
-            "is in neither direction format, signed (−180, 180] nor 0_360, or mixes them with a value before it \
-             (declare anemometer.direction_format)"
-                .to_string(),
-        ),
-    };
-    match found {
+    match DirectionFormat::check(&wind.columns[2], declared) {
         Ok(f) => Ok(f.map_or("either", DirectionFormat::name)),
-        Err(i) => Err(helistab_models::ModelError::Csv {
+        Err((i, why)) => Err(helistab_models::ModelError::Csv {
             file: path.to_path_buf(),
             line: wind.lines[i],
             column: "from_deg".into(),
-            message: format!("{}° {message}", from[i]),
+            message: if declared.is_some() {
+                why
+            } else {
+                format!("{why} (declare anemometer.direction_format)")
+            },
         }
         .into()),
     }

@@ -314,24 +314,10 @@ fn same(a: &serde_json::Value, b: &serde_json::Value, close: &dyn Fn(f64, f64) -
 /// A declared format that the record breaks is an error at the cell.
 #[test]
 fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
-    let rewrite = |d: &Path, f: &dyn Fn(f64) -> f64| {
-        let text = std::fs::read_to_string(d.join("wind.csv")).unwrap();
-        let lines: Vec<String> = text
-            .lines()
-            .enumerate()
-            .map(|(k, l)| {
-                let mut cells: Vec<String> = l.split(',').map(String::from).collect();
-                if k > 0 {
-                    cells[2] = format!("{}", f(cells[2].parse().unwrap()));
-                }
-                cells.join(",")
-            })
-            .collect();
-        std::fs::write(d.join("wind.csv"), lines.join("\n")).unwrap();
-    };
     let (code, e, signed) = edited(|_| {});
     assert_eq!(code, 0, "{e}");
-    let (code, e, wrapped) = edited(|d| rewrite(d, &|x: f64| x.rem_euclid(360.0)));
+    let (code, e, wrapped) =
+        edited(|d| rewrite_column(d, "wind.csv", 2, &|x: f64| x.rem_euclid(360.0)));
     assert_eq!(code, 0, "{e}");
     let read = |d: &tempfile::TempDir, f: &str| {
         std::fs::read_to_string(d.path().join("out").join(f)).unwrap()
@@ -485,6 +471,8 @@ fn declared_load_cell_tares_and_scales_and_an_anemometer_in_knots_give_the_plain
         serde_json::from_str(&std::fs::read_to_string(d.path().join("out").join(f)).unwrap())
             .unwrap()
     };
+    // Each rewritten cell is the exact value's shortest decimal, off by an ulp; the least-squares mass and the
+    // 1 s averages carry that ulp through sums of 10⁴ samples, far inside 1e-7 of each result.
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-7 * a.abs().max(1.0);
     let (a, b) = (
         read(&plain, "trial_summary.json"),

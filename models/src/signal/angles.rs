@@ -41,6 +41,25 @@ impl DirectionFormat {
         }
     }
 
+    /// The format of a record: `declared`, every value checked against it, or told from the values
+    /// ([`Self::detect`]); else the index of the first value that breaks it, and why.
+    pub fn check(
+        deg: &[f64],
+        declared: Option<DirectionFormat>,
+    ) -> Result<Option<Self>, (usize, String)> {
+        match declared {
+            Some(f) => match deg.iter().position(|&d| !f.holds(d)) {
+                None => Ok(Some(f)),
+                Some(i) => Err((i, format!("{}° is not in the declared direction_format = \"{}\"", deg[i], f.name()))),
+            },
+            None => Self::detect(deg).map_err(|i| {
+                let why = "is in neither direction format, signed (−180, 180] nor 0_360, or mixes them with a value \
+                           before it";
+                (i, format!("{}° {why}", deg[i]))
+            }),
+        }
+    }
+
     /// The format of a record, from its values: `Ok(None)` when every value is in [0°, 180°] (either format),
     /// `Err(i)` at the first value that neither format holds, or that contradicts the format of a value before it.
     pub fn detect(deg: &[f64]) -> Result<Option<DirectionFormat>, usize> {

@@ -33,15 +33,12 @@ pub fn load_wind_csv(path: &Path) -> Result<ReplayedWind, ModelError> {
             message: format!("must be ≥ 0 (got {})", t.columns[1][i]),
         });
     }
-    if let Err(i) = DirectionFormat::detect(&t.columns[2]) {
+    if let Err((i, message)) = DirectionFormat::check(&t.columns[2], None) {
         return Err(ModelError::Csv {
             file: path.to_path_buf(),
             line: t.lines[i],
             column: "from_deg".into(),
-            message: format!(
-                "{}° is in neither direction format, signed (−180, 180] nor 0–360, or mixes them with a value before it",
-                t.columns[2][i]
-            ),
+            message,
         });
     }
     let from: Vec<f64> = unwrap_degrees(&t.columns[2])

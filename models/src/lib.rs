@@ -32,7 +32,7 @@ mod urdf_loader;
 pub mod toml_lines;
 
 pub use attitude::DeckAttitude;
-pub use csv_table::{parse_table, read_table, write_table, Table};
+pub use csv_table::{parse_table, read_table, read_table_with_optional, write_table, Table};
 pub use deck_motion::{
     AngleProfile, DeckMotion, DeckState, SingleAxisRotation, SixDof, VesselMotion,
 };

@@ -49,35 +49,43 @@ impl TrialSample {
 }
 
 /// The least-squares mass.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MassFit {
     pub mass_kg: f64,
-    /// Standard error, kg.
-    pub std_error_kg: f64,
+    /// Standard error from the block bootstrap (it respects the records' autocorrelation), kg.
+    pub std_error_kg: Option<f64>,
+    /// The least-squares formula's standard error, which takes the residuals as independent, kg: beside the
+    /// bootstrap's, it shows how far the autocorrelation reaches.
+    pub iid_std_error_kg: f64,
     /// RMS of FZT_exp − m̂·a_z, N.
     pub residual_rms_n: f64,
     pub samples: usize,
+    /// How a load-cell error moves the fitted mass, per cell N, P, S: kg per newton of zero offset
+    /// (Σa_z/Σa_z², the same for every cell) and kg per 1 % of scale (0.01·ΣF_i·a_z/Σa_z²).
+    pub kg_per_n_offset: [f64; 3],
+    pub kg_per_percent_scale: [f64; 3],
 }
 
-/// Fits m in FZT = m·a_z over the rotors-stationary samples; `None` without at least two of them.
-pub fn fit_mass(samples: &[TrialSample]) -> Option<MassFit> {
-    let still: Vec<&TrialSample> = samples.iter().filter(|s| !s.mpog).collect();
-    if still.len() < 2 {
+/// Fits m in FZT = m·a_z over the rotors-stationary samples `still`; `None` without at least two of them.
+pub fn fit_mass<'a>(still: impl Iterator<Item = &'a TrialSample> + Clone) -> Option<MassFit> {
+    let n = still.clone().count();
+    if n < 2 {
         return None;
     }
-    let saa: f64 = still.iter().map(|s| s.a_z * s.a_z).sum();
-    let sfa: f64 = still.iter().map(|s| s.total_load() * s.a_z).sum();
+    let saa: f64 = still.clone().map(|s| s.a_z * s.a_z).sum();
+    let sa: f64 = still.clone().map(|s| s.a_z).sum();
+    let sfa: f64 = still.clone().map(|s| s.total_load() * s.a_z).sum();
     let m = sfa / saa;
-    let rss: f64 = still
-        .iter()
-        .map(|s| (s.total_load() - m * s.a_z).powi(2))
-        .sum();
-    let n = still.len() as f64;
+    let rss: f64 = still.clone().map(|s| (s.total_load() - m * s.a_z).powi(2)).sum();
+    let per_cell = |k: usize| still.clone().map(|s| s.loads[k] * s.a_z).sum::<f64>();
     Some(MassFit {
         mass_kg: m,
-        std_error_kg: (rss / (n - 1.0) / saa).sqrt(),
-        residual_rms_n: (rss / n).sqrt(),
-        samples: still.len(),
+        std_error_kg: None,
+        iid_std_error_kg: (rss / (n as f64 - 1.0) / saa).sqrt(),
+        residual_rms_n: (rss / n as f64).sqrt(),
+        samples: n,
+        kg_per_n_offset: [sa / saa; 3],
+        kg_per_percent_scale: [0, 1, 2].map(|k| 0.01 * per_cell(k) / saa),
     })
 }
 
@@ -85,21 +93,21 @@ pub fn fit_mass(samples: &[TrialSample]) -> Option<MassFit> {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LiftStats {
     pub mean_n: f64,
+    /// The mean's standard error (block bootstrap), N.
+    pub mean_se_n: Option<f64>,
     pub std_n: f64,
     pub min_n: f64,
     pub max_n: f64,
     /// ±2σ as a fraction of the mean (the paper's "±20 %").
     pub fluctuation_2sigma: f64,
+    /// Its standard error (block bootstrap), –.
+    pub fluctuation_2sigma_se: Option<f64>,
     pub samples: usize,
 }
 
-/// LIFT_exp = m·a_z − FZT_exp at each MPOG sample: (t, lift N).
-pub fn inferred_lift(samples: &[TrialSample], mass: f64) -> Vec<(f64, f64)> {
-    samples
-        .iter()
-        .filter(|s| s.mpog)
-        .map(|s| (s.t, s.lift(mass)))
-        .collect()
+/// LIFT_exp = m·a_z − FZT_exp at each of the MPOG samples `mpog`: (t, lift N).
+pub fn inferred_lift<'a>(mpog: impl Iterator<Item = &'a TrialSample>, mass: f64) -> Vec<(f64, f64)> {
+    mpog.map(|s| (s.t, s.lift(mass))).collect()
 }
 
 pub fn lift_stats(lift: &[(f64, f64)]) -> Option<LiftStats> {
@@ -111,10 +119,12 @@ pub fn lift_stats(lift: &[(f64, f64)]) -> Option<LiftStats> {
     let std = (lift.iter().map(|l| (l.1 - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
     Some(LiftStats {
         mean_n: mean,
+        mean_se_n: None,
         std_n: std,
         min_n: lift.iter().map(|l| l.1).fold(f64::INFINITY, f64::min),
         max_n: lift.iter().map(|l| l.1).fold(f64::NEG_INFINITY, f64::max),
         fluctuation_2sigma: 2.0 * std / mean,
+        fluctuation_2sigma_se: None,
         samples: lift.len(),
     })
 }
@@ -187,6 +197,15 @@ pub fn moving_average(values: &[f64], n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// [`moving_average`] within each of `segments` (contiguous index ranges covering `values`): no window reaches
+/// across a gap in the record or a change of rotor state.
+pub fn moving_average_in(values: &[f64], n: usize, segments: &[std::ops::Range<usize>]) -> Vec<f64> {
+    segments
+        .iter()
+        .flat_map(|r| moving_average(&values[r.clone()], n))
+        .collect()
+}
+
 /// FLAT (section 7.1.5): the lateral force (body y, > 0 to starboard) which, acting at the CoG, has the roll moment
 /// the wheels resist, from deck-normal wheel loads N, P, S (N) and the deck-normal load m·a_z at the CoG.
 ///
@@ -220,25 +239,23 @@ pub struct LateralStats {
     /// Mean FLAT_exp and FLAT_mod, N (> 0 to starboard).
     pub exp_mean_n: f64,
     pub mod_mean_n: f64,
-    /// FLAT_exp − FLAT_mod: mean, standard deviation, N.
+    /// FLAT_exp − FLAT_mod: mean, its standard error (block bootstrap), standard deviation, N.
     pub residual_mean_n: f64,
+    pub residual_mean_se_n: Option<f64>,
     pub residual_std_n: f64,
     /// Pearson correlation of the residual with LIFT_exp (MPOG only; the paper saw them vary together).
     pub residual_lift_correlation: Option<f64>,
 }
 
-/// [`LateralStats`] over the samples with the rotors at MPOG (`mpog`) or stationary, from the per-sample series
-/// `flat_exp`, `flat_mod` and `lift` (as read, e.g. 1 s moving averages); `None` with fewer than two samples.
+/// [`LateralStats`] over the samples `js` of one rotor state (`rotors`), from the per-sample series `flat_exp`,
+/// `flat_mod` and `lift` (as read, e.g. 1 s moving averages); `None` with fewer than two samples.
 pub fn lateral_stats(
-    samples: &[TrialSample],
+    rotors: &'static str,
+    js: &[usize],
     flat_exp: &[f64],
     flat_mod: &[f64],
     lift: &[f64],
-    mpog: bool,
 ) -> Option<LateralStats> {
-    let js: Vec<usize> = (0..samples.len())
-        .filter(|&j| samples[j].mpog == mpog)
-        .collect();
     if js.len() < 2 {
         return None;
     }
@@ -249,13 +266,14 @@ pub fn lateral_stats(
     let r_std = (residual.iter().map(|r| (r - r_mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
     let lift_here: Vec<f64> = js.iter().map(|&j| lift[j]).collect();
     Some(LateralStats {
-        rotors: if mpog { "mpog" } else { "stationary" },
+        rotors,
         samples: js.len(),
         exp_mean_n: mean(flat_exp),
         mod_mean_n: mean(flat_mod),
         residual_mean_n: r_mean,
+        residual_mean_se_n: None,
         residual_std_n: r_std,
-        residual_lift_correlation: if mpog {
+        residual_lift_correlation: if rotors == "mpog" {
             correlation(&residual, &lift_here)
         } else {
             None

@@ -32,219 +32,56 @@
 
 use super::analysis::{
     fit_mass, inferred_lift, lateral_force_equivalent, lateral_stats, lift_stats, model_at,
-    moving_average, ros_exp, updraft_for_lift, LateralStats, LiftStats, MassFit, TrialSample,
+    moving_average_in, ros_exp, updraft_for_lift, TrialSample,
 };
+use super::diagnostics::{attitude_check, noise_rms, zero_load_readings};
+use super::file::{IntervalState, TrialFile, WindReference};
+use super::instruments::{read_anemometer, read_loads, read_mru};
+use super::intervals::Intervals;
+use super::motion::{air_at_anemometer, air_at_cog, deck_motion_at, WindFrame};
 use super::resample::{linear_at, overlap};
 use super::series::TrialSeries;
+use super::summary::{
+    Alignment, FittedUpdraftStats, RosStateStats, RosStats, TrialSummary, Uncertainty,
+};
+use super::uncertainty::{block_length, replicates, standard_error, REPLICATES, SEED};
 use crate::error::HarnessError;
 use crate::io::{write_atomic, write_atomic_with};
-use helistab_analytic::point_acceleration;
-use helistab_models::read_table;
-use helistab_models::signal::{unwrap_degrees, DirectionFormat};
 use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct TrialFile {
-    helicopter: PathBuf,
-    helicopter_params: PathBuf,
-    #[serde(default)]
-    placement: PlacementFile,
-    loads: LoadsFile,
-    mru: RemoteChannelFile,
-    anemometer: AnemometerFile,
-    #[serde(default)]
-    mpog: Vec<IntervalFile>,
-    #[serde(default)]
-    loading: LoadingFile,
-    /// Air density ρ for the force models, kg/m³ (default 1.225).
-    #[serde(default = "crate::scenario::defaults::air_density")]
-    air_density_kg_m3: f64,
-}
-
-/// The trial's loading, when it differs from the URDF's (every trial loading does).
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct LoadingFile {
-    /// Used when there is no rotors-stationary sample to fit the mass from; reported beside the fit otherwise.
-    mass_kg: Option<f64>,
-    /// The CoG, body frame (origin N, x aft, y starboard, z up), m.
-    #[serde(default, deserialize_with = "crate::io::exact_option")]
-    cg_body_m: Option<[f64; 3]>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct PlacementFile {
-    #[serde(default)]
-    heading_deg: f64,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-/// The wheel loads: their clock is the reference, so they take no offset.
-struct LoadsFile {
-    file: PathBuf,
-    /// Each load cell's reading at zero load (N, P, S), in the file's unit; default 0.
-    #[serde(default, deserialize_with = "crate::io::exact_option")]
-    tare_n: Option<[f64; 3]>,
-    /// Each load cell's newtons per unit of reading once tared (N, P, S); default 1.
-    #[serde(default, deserialize_with = "crate::io::exact_option")]
-    scale: Option<[f64; 3]>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-/// A channel measured at a point of the deck away from the helicopter (the MRU, the anemometer).
-struct RemoteChannelFile {
-    file: PathBuf,
-    #[serde(default)]
-    time_offset_s: f64,
-    #[serde(deserialize_with = "crate::io::exact")]
-    lever_arm_deck_m: [f64; 3],
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-/// The anemometer: a remote channel whose direction is written signed, (−180°, 180°], or 0–360°.
-struct AnemometerFile {
-    file: PathBuf,
-    #[serde(default)]
-    time_offset_s: f64,
-    #[serde(deserialize_with = "crate::io::exact")]
-    lever_arm_deck_m: [f64; 3],
-    /// Told from the values when not declared (see `DirectionFormat::detect`).
-    #[serde(default)]
-    direction_format: Option<DirectionFormatFile>,
-    /// The unit of `speed_m_s` and `w_m_s` in the file (default m/s).
-    #[serde(default)]
-    speed_unit: SpeedUnit,
-}
-
-#[derive(Debug, Clone, Copy, Default, Deserialize)]
-enum SpeedUnit {
-    #[default]
-    #[serde(rename = "m_s")]
-    MetresPerSecond,
-    #[serde(rename = "knots")]
-    Knots,
-}
-
-#[derive(Debug, Clone, Copy, Deserialize)]
-enum DirectionFormatFile {
-    #[serde(rename = "signed")]
-    Signed,
-    #[serde(rename = "0_360")]
-    ZeroTo360,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct IntervalFile {
-    start_s: f64,
-    end_s: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct RosStats {
-    pub axis: &'static str,
-    /// ROS_exp (measured loads, Eq. 16), 1 s moving average.
-    pub min: f64,
-    pub mean: f64,
-    pub max: f64,
-    /// ROS_mod (the analytic model on the measured motion and wind), the same average.
-    pub mod_min: f64,
-    pub mod_mean: f64,
-    pub mod_max: f64,
-    pub mod_minus_exp_mean: f64,
-    pub mod_minus_exp_max_abs: f64,
-    /// ROS_mod with the fitted constant updraft (`updraft_deg`) in place of the measured one, against ROS_exp;
-    /// absent when no updraft was fitted.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub fitted_updraft: Option<FittedUpdraftStats>,
-    /// ROS_exp (the same average) per rotor state: stationary, then MPOG, each when the trial has any.
-    pub by_rotor_state: Vec<RosStateStats>,
-}
-
-/// ROS_mod with the fitted constant updraft, 1 s moving average, and its difference from ROS_exp.
-#[derive(Debug, Serialize)]
-pub struct FittedUpdraftStats {
-    pub mod_min: f64,
-    pub mod_mean: f64,
-    pub mod_max: f64,
-    pub mod_minus_exp_mean: f64,
-    pub mod_minus_exp_max_abs: f64,
-}
-
-/// ROS_exp over the samples of one rotor state.
-#[derive(Debug, Serialize)]
-pub struct RosStateStats {
-    pub rotors: &'static str,
-    pub samples: usize,
-    pub min: f64,
-    pub mean: f64,
-    /// Fractions of the state's time with ROS_exp below 0.1 and below 0 (each sample weighted by the time
-    /// halfway to its neighbours).
-    pub time_below_0_1: f64,
-    pub time_below_0: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct TrialSummary {
-    pub trial: String,
-    pub helicopter: String,
-    /// The analysed span, s (loads' clock).
-    pub span_s: [f64; 2],
-    pub samples: usize,
-    /// How the anemometer writes its direction: `signed`, `0_360`, or `either` (every value in [0°, 180°]); the
-    /// direction is unwrapped before it is interpolated, so both give the same results.
-    pub anemometer_direction_format: &'static str,
-    pub mass_fit: Option<MassFit>,
-    /// The mass the analysis used, kg, and where it came from: `fit` (the rotors-stationary samples) or
-    /// `declared` (`[loading] mass_kg`, with no stationary sample).
-    pub mass_kg: f64,
-    pub mass_source: &'static str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub declared_mass_kg: Option<f64>,
-    pub lift: Option<LiftStats>,
-    /// Mean relative wind over the MPOG samples: horizontal speed (m/s) and direction from the nose (deg).
-    pub mpog_wind_m_s: Option<f64>,
-    pub mpog_wind_beta_deg: Option<f64>,
-    /// The updraft angle that makes the Eq. (14) lift match the mean inferred lift, degrees.
-    pub updraft_deg: Option<f64>,
-    /// ROS_exp (1 s moving average) per axis.
-    pub ros_exp: Vec<RosStats>,
-    /// The lateral force per rotor state (stationary, then MPOG when there is any), 1 s moving averages.
-    pub lateral: Vec<LateralStats>,
-}
+/// The mass fit's residual past this many times the load cells' noise is flagged: something the fit cannot
+/// follow (a clock, a lever arm, an axis) is in the records.
+const RESIDUAL_TO_NOISE_MAX: f64 = 2.0;
 
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
-    let (raw, text): (TrialFile, String) = crate::io::read_toml(file)?;
+    let (mut raw, text): (TrialFile, String) = crate::io::read_toml(file)?;
     let base = file.parent().unwrap_or(Path::new("."));
     let check = crate::io::Check { file, text: &text };
     let bad = |key: &str, message: String| check.bad(key, message);
+    if raw.mpog.is_some() {
+        return Err(bad(
+            "mpog",
+            "`[[mpog]]` is replaced by `[[interval]] start_s, end_s, state = \"mpog\"`: declare the stationary \
+             and excluded intervals too, since samples outside every interval are not analysed"
+                .into(),
+        ));
+    }
+    let intervals = Intervals::checked(std::mem::take(&mut raw.interval), &check)?;
     check.finite("mru.time_offset_s", raw.mru.time_offset_s)?;
     check.finite("anemometer.time_offset_s", raw.anemometer.time_offset_s)?;
-    check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
-    check.deck_point(
+    let r_mru = check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
+    let r_wind = check.deck_point(
         "anemometer.lever_arm_deck_m",
         raw.anemometer.lever_arm_deck_m,
     )?;
-    for (k, m) in raw.mpog.iter().enumerate() {
-        if !(m.end_s > m.start_s) {
-            return Err(bad(
-                &format!("mpog[{k}].end_s"),
-                format!("must exceed start_s = {} s (got {})", m.start_s, m.end_s),
-            ));
-        }
-    }
     let rho = raw.air_density_kg_m3;
     if !(rho.is_finite() && rho > 0.0) {
         return Err(bad("air_density_kg_m3", format!("must be > 0 (got {rho})")));
     }
+    let gravity = check.in_range("gravity_m_s2", raw.gravity_m_s2, 9.7, 9.9)?;
     let mut model = HelicopterModel::load(
         &base.join(&raw.helicopter),
         Some(&base.join(&raw.helicopter_params)),
@@ -262,170 +99,84 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     }
     let aero = model
         .aero
+        .clone()
         .expect("a parameters file gives the force models");
 
     let loads_path = base.join(&raw.loads.file);
-    let mut loads = read_table(
-        &loads_path,
-        &["time_s", "load_N_n", "load_P_n", "load_S_n"],
-        4,
-    )?;
-    // The load cells' declared calibration: load = (reading − tare)·scale.
-    let tare = raw.loads.tare_n.unwrap_or([0.0; 3]);
-    let scale = raw.loads.scale.unwrap_or([1.0; 3]);
-    for k in 0..3 {
-        check.in_range(&format!("loads.tare_n[{k}]"), tare[k], -1e7, 1e7)?;
-        check.in_range(&format!("loads.scale[{k}]"), scale[k], 1e-3, 1e3)?;
-        for v in &mut loads.columns[k + 1] {
-            *v = (*v - tare[k]) * scale[k];
-        }
-    }
-    // Every channel within what its instrument can read (a wheel carries at most the weight of the heaviest type
-    // the URDF check admits, 1e6 kg): past it a cell is a fault, and would make the analysis non-finite.
-    for (k, name) in ["load_N_n", "load_P_n", "load_S_n"].into_iter().enumerate() {
-        in_range(
-            &loads,
-            &loads_path,
-            (k + 1, name),
-            0.0..=1e7,
-            "a wheel load, N, in [0, 1e7]",
-        )?;
-    }
-    let mru_path = base.join(&raw.mru.file);
-    let mru = read_table(
-        &mru_path,
-        &[
-            "time_s", "f_x_m_s2", "f_y_m_s2", "f_z_m_s2", "p_deg_s", "q_deg_s", "r_deg_s",
-        ],
-        4,
-    )?;
-    for (k, name) in ["f_x_m_s2", "f_y_m_s2"].into_iter().enumerate() {
-        let what = "a specific force, m/s², in [−50, 50] (5 g)";
-        in_range(&mru, &mru_path, (k + 1, name), -50.0..=50.0, what)?;
-    }
-    // a_z = −f_z must press the helicopter onto the deck, or ROS divides by nothing.
-    let what = "in [−50, −0.1] m/s²: the deck presses the helicopter down";
-    in_range(&mru, &mru_path, (3, "f_z_m_s2"), -50.0..=-0.1, what)?;
-    for (k, name) in ["p_deg_s", "q_deg_s", "r_deg_s"].into_iter().enumerate() {
-        let what = "an angular rate, °/s, in [−360, 360]";
-        in_range(&mru, &mru_path, (k + 4, name), -360.0..=360.0, what)?;
-    }
+    let loads = read_loads(&loads_path, &raw.loads, &check)?;
+    let mru = read_mru(&base.join(&raw.mru.file), &raw.mru, gravity, &check)?;
     let wind_path = base.join(&raw.anemometer.file);
-    let mut wind = read_table(&wind_path, &["time_s", "speed_m_s", "from_deg", "w_m_s"], 4)?;
-    // The anemometer's unit: its speeds (horizontal and vertical) in m/s from here on.
-    let unit = match raw.anemometer.speed_unit {
-        SpeedUnit::MetresPerSecond => 1.0,
-        SpeedUnit::Knots => 1852.0 / 3600.0,
-    };
-    for k in [1, 3] {
-        wind.columns[k].iter_mut().for_each(|v| *v *= unit);
-    }
-    for (column, range, what) in [
-        (
-            (1, "speed_m_s"),
-            0.0..=100.0,
-            "a wind speed, m/s, in [0, 100]",
-        ),
-        (
-            (2, "from_deg"),
-            -360.0..=360.0,
-            "a direction, °, in [−360, 360]",
-        ),
-        (
-            (3, "w_m_s"),
-            -50.0..=50.0,
-            "a vertical wind, m/s, in [−50, 50]",
-        ),
-    ] {
-        in_range(&wind, &wind_path, column, range, what)?;
-    }
-    let shift = |t: &[f64], off: f64| t.iter().map(|x| x + off).collect::<Vec<f64>>();
-    let t_loads = loads.columns[0].clone();
-    let t_mru = shift(&mru.columns[0], raw.mru.time_offset_s);
-    let t_wind = shift(&wind.columns[0], raw.anemometer.time_offset_s);
-    let Some((start, end)) = overlap(&[&t_loads, &t_mru, &t_wind]) else {
+    let wind = read_anemometer(&wind_path, &raw.anemometer)?;
+    let wind_frame = wind_frame(&raw, &mru, &wind, &check)?;
+    let Some((start, end)) = overlap(&[&loads.t, &mru.t, &wind.t]) else {
+        let span = |t: &[f64]| format!("{:.1}–{:.1} s", t[0], t[t.len() - 1]);
         return Err(bad(
             "loads, mru, anemometer",
             format!(
-                "the channels do not overlap in time (loads {:.1}–{:.1} s, MRU {:.1}–{:.1} s, anemometer {:.1}–{:.1} s on the loads' clock)",
-                t_loads[0], t_loads[t_loads.len() - 1], t_mru[0], t_mru[t_mru.len() - 1], t_wind[0], t_wind[t_wind.len() - 1]
+                "the channels do not overlap in time (loads {}, MRU {}, anemometer {} on the loads' clock)",
+                span(&loads.t),
+                span(&mru.t),
+                span(&wind.t)
             ),
         ));
     };
-    let idx: Vec<usize> = (0..t_loads.len())
-        .filter(|&i| t_loads[i] >= start && t_loads[i] <= end)
+    let in_span: Vec<usize> = (0..loads.t.len())
+        .filter(|&i| loads.t[i] >= start && loads.t[i] <= end)
         .collect();
-    let t: Vec<f64> = idx.iter().map(|&i| t_loads[i]).collect();
-    if t.len() < 2 {
+    let t_span: Vec<f64> = in_span.iter().map(|&i| loads.t[i]).collect();
+    let motion_span = deck_motion_at(&mru, &r_mru, &t_span, 0.0);
+    let (v_air_anemometer, height_factor) = air_at_anemometer(&wind, &wind_frame.frame());
+    let air_span = air_at_cog(&wind, &v_air_anemometer, &r_wind, &t_span, &motion_span);
+
+    // The analysed samples: inside a stationary or MPOG interval. Body frame for the model.
+    let heading = raw.placement.heading_deg.to_radians();
+    let q_body_deck =
+        nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading).inverse();
+    let mut samples = Vec::with_capacity(t_span.len());
+    let mut motion: Vec<[Vector3<f64>; 4]> = Vec::with_capacity(t_span.len());
+    let mut segments: Vec<Range<usize>> = Vec::new();
+    let mut previous: Option<(usize, bool)> = None;
+    for (j, &i) in in_span.iter().enumerate() {
+        let mpog = match intervals.at(loads.t[i]) {
+            Some(IntervalState::Stationary) => false,
+            Some(IntervalState::Mpog) => true,
+            Some(IntervalState::Exclude) | None => continue,
+        };
+        let m = &motion_span[j];
+        // A new segment where the record skips samples or the rotor state changes.
+        if previous != Some((j.wrapping_sub(1), mpog)) {
+            segments.push(samples.len()..samples.len());
+        }
+        previous = Some((j, mpog));
+        segments.last_mut().expect("pushed").end += 1;
+        motion.push([
+            q_body_deck * m.f_cog,
+            q_body_deck * m.w,
+            q_body_deck * m.alpha,
+            q_body_deck * air_span[j],
+        ]);
+        samples.push(TrialSample {
+            t: loads.t[i],
+            loads: [0, 1, 2].map(|k| loads.newtons[k][i]),
+            a_z: -m.f_cog.z,
+            mpog,
+        });
+    }
+    let n = samples.len();
+    if n < 2 {
         return Err(bad(
-            "loads",
+            "interval",
             format!(
-                "the channels' common span {start:.3}–{end:.3} s (on the loads' clock) holds {} wheel-load samples; the analysis needs at least 2",
-                t.len()
+                "the channels' common span {start:.3}–{end:.3} s (on the loads' clock) holds {n} wheel-load samples \
+                 inside a stationary or MPOG interval; the analysis needs at least 2"
             ),
         ));
     }
-    let at = |tt: &[f64], col: &[f64]| linear_at(tt, col, &t);
-    let f_mru: Vec<Vec<f64>> = (1..=3).map(|k| at(&t_mru, &mru.columns[k])).collect();
-    let rates: Vec<Vec<f64>> = (4..=6)
-        .map(|k| {
-            at(&t_mru, &mru.columns[k])
-                .iter()
-                .map(|v| v.to_radians())
-                .collect()
-        })
-        .collect();
-    let direction_format = direction_format(&wind, &wind_path, raw.anemometer.direction_format)?;
-    let speed = at(&t_wind, &wind.columns[1]);
-    // Unwrapped first: interpolating across 359° → 1° (or 179° → −179°) as plain numbers would swing through 180°.
-    let from = at(&t_wind, &unwrap_degrees(&wind.columns[2]));
-    let r = Vector3::from(raw.mru.lever_arm_deck_m);
-    let r_wind = Vector3::from(raw.anemometer.lever_arm_deck_m);
-    let heading = raw.placement.heading_deg.to_radians();
-    let n = t.len();
-    let mut samples = Vec::with_capacity(n);
-    let w_wind = at(&t_wind, &wind.columns[3]);
-    // Per sample, body frame: specific force at the CoG, ω, α, relative air velocity at the CoG (for ROS_mod).
-    let q_body_deck =
-        nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading).inverse();
-    let mut motion: Vec<[Vector3<f64>; 4]> = Vec::with_capacity(n);
-    for j in 0..n {
-        let w = Vector3::new(rates[0][j], rates[1][j], rates[2][j]);
-        let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
-        let alpha = (Vector3::new(rates[0][b], rates[1][b], rates[2][b])
-            - Vector3::new(rates[0][a], rates[1][a], rates[2][a]))
-            / (t[b] - t[a]).max(f64::MIN_POSITIVE);
-        // f_G = f_MRU − (a_G − a_MRU): the rigid-body transfer from the MRU to the CoG.
-        let f = Vector3::new(f_mru[0][j], f_mru[1][j], f_mru[2][j])
-            - point_acceleration(&Vector3::zeros(), &w, &alpha, &r);
-        let from_bow = from[j].to_radians();
-        let v_air_anemometer_deck = Vector3::new(
-            speed[j] * from_bow.cos(),
-            -speed[j] * from_bow.sin(),
-            w_wind[j],
-        );
-        let v_air_deck = v_air_anemometer_deck - w.cross(&r_wind);
-        motion.push([
-            q_body_deck * f,
-            q_body_deck * w,
-            q_body_deck * alpha,
-            q_body_deck * v_air_deck,
-        ]);
-        let i = idx[j];
-        samples.push(TrialSample {
-            t: t[j],
-            loads: [
-                loads.columns[1][i],
-                loads.columns[2][i],
-                loads.columns[3][i],
-            ],
-            a_z: -f.z,
-            mpog: raw.mpog.iter().any(|m| t[j] >= m.start_s && t[j] < m.end_s),
-        });
-    }
-    let mass_fit = fit_mass(&samples);
+    let state_idx = |mpog: bool| -> Vec<usize> { (0..n).filter(|&j| samples[j].mpog == mpog).collect() };
+    let (still, turning) = (state_idx(false), state_idx(true));
+    let mass_fit = fit_mass(still.iter().map(|&j| &samples[j]));
     // Loads that carry no weight (all zero, say) fit no mass, and every ROS_exp would divide by it.
-    if let Some(fit) = mass_fit.filter(|f| !(f.mass_kg.is_finite() && f.mass_kg > 0.0)) {
+    if let Some(fit) = mass_fit.as_ref().filter(|f| !(f.mass_kg.is_finite() && f.mass_kg > 0.0)) {
         return Err(HarnessError::Scenario {
             file: loads_path.clone(),
             message: format!(
@@ -436,13 +187,13 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         });
     }
     // The fit when there are rotors-stationary samples; else the declared mass; never silently the URDF's.
-    let (mass, mass_source) = match (mass_fit, declared_mass) {
+    let (mass, mass_source) = match (&mass_fit, declared_mass) {
         (Some(fit), _) => (fit.mass_kg, "fit"),
         (None, Some(m)) => (m, "declared"),
         (None, None) => {
             return Err(check.bad(
                 "loading.mass_kg",
-                "no rotors-stationary sample to fit the mass from (every sample is in an [[mpog]] interval): \
+                "no rotors-stationary sample to fit the mass from (no stationary interval holds two samples): \
                  declare the trial's mass, [loading] mass_kg"
                     .into(),
             ))
@@ -451,44 +202,36 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let model = model
         .with_loading(mass, Vector3::zeros())
         .map_err(|e| check.bad("loading.mass_kg", e.to_string()))?;
-    let lift = lift_stats(&inferred_lift(&samples, mass));
-    // Mean relative wind at the CoG over the MPOG samples (vector mean of the horizontal air velocity), body frame.
-    let mpog_idx: Vec<usize> = (0..n).filter(|&j| samples[j].mpog).collect();
-    let (mut mean_u, mut mean_beta, mut updraft) = (None, None, None);
-    if !mpog_idx.is_empty() {
-        let sum: Vector3<f64> = mpog_idx.iter().map(|&j| motion[j][3]).sum();
-        let v = sum / mpog_idx.len() as f64;
-        // v_air_body = U·(cos β, −sin β, ·).
-        let (u, beta) = (v.x.hypot(v.y), (-v.y).atan2(v.x));
-        mean_u = Some(u);
-        mean_beta = Some(beta.to_degrees());
-        updraft = lift
-            .and_then(|l| updraft_for_lift(&aero, u, beta, l.mean_n))
-            .map(f64::to_degrees);
-    }
+    let lift = lift_stats(&inferred_lift(turning.iter().map(|&j| &samples[j]), mass));
+    let mean_wind = |idx: &[usize]| mean_wind(&motion, idx);
+    let (mean_u, mean_beta) = mean_wind(&turning).unzip();
+    let updraft_of = |idx: &[usize], lift_mean: f64| {
+        mean_wind(idx).and_then(|(u, beta)| {
+            updraft_for_lift(&aero, u, beta.to_radians(), lift_mean).map(f64::to_degrees)
+        })
+    };
+    let updraft = lift.and_then(|l| updraft_of(&turning, l.mean_n));
     let g = model.geometry();
     let axes = ["NS", "NP", "PS"];
-    let mut ros_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
-    for s in &samples {
-        let r = ros_exp(g, s.loads, mass, s.a_z);
-        for k in 0..3 {
-            ros_series[k].push(r[k].unwrap_or(f64::NAN));
-        }
-    }
     let window = {
-        let dt = (t[n - 1] - t[0]) / (n as f64 - 1.0).max(1.0);
+        let dt = (samples[n - 1].t - samples[0].t) / (n as f64 - 1.0);
         ((1.0 / dt).round() as usize) | 1
     };
-    let ros_avg: Vec<Vec<f64>> = ros_series
-        .iter()
-        .map(|s| moving_average(s, window))
+    let average = |v: &[f64]| moving_average_in(v, window, &segments);
+    let ros_avg: Vec<Vec<f64>> = (0..3)
+        .map(|k| {
+            let raw: Vec<f64> = samples
+                .iter()
+                .map(|s| ros_exp(g, s.loads, mass, s.a_z)[k].unwrap_or(f64::NAN))
+                .collect();
+            average(&raw)
+        })
         .collect();
     // ROS_mod and FLAT_mod: the analytic model on the measured motion and wind (the lift model without its
-    // fluctuation); FLAT_exp from the measured loads.
-    let mut mod_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
-    // And ROS_mod with the fitted constant updraft in place of the measured one (section 7.1.6 used the fitted
-    // angle: the deck-edge anemometer read 23°).
-    let mut fitted_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
+    // fluctuation); FLAT_exp from the measured loads. And ROS_mod with the fitted constant updraft in place of the
+    // measured one (section 7.1.6 used the fitted angle: the deck-edge anemometer read 23°).
+    let mut mod_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    let mut fitted_series: Vec<Vec<f64>> = vec![Vec::new(); 3];
     let (mut flat_exp, mut flat_mod) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
         let m = model_at(&model, mass, f, w, alpha, v, s.mpog, rho);
@@ -507,42 +250,94 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             lateral_force_equivalent(g, m.reactions, mass, s.a_z)
         }));
     }
-    let (flat_exp, flat_mod) = (
-        moving_average(&flat_exp, window),
-        moving_average(&flat_mod, window),
-    );
-    let lift_avg = moving_average(
-        &samples.iter().map(|s| s.lift(mass)).collect::<Vec<_>>(),
-        window,
-    );
-    let lateral = [false, true]
-        .into_iter()
-        .filter_map(|mpog| lateral_stats(&samples, &flat_exp, &flat_mod, &lift_avg, mpog))
-        .collect();
-    let mod_avg: Vec<Vec<f64>> = mod_series
-        .iter()
-        .map(|s| moving_average(s, window))
-        .collect();
+    let (flat_exp, flat_mod) = (average(&flat_exp), average(&flat_mod));
+    let flat_residual: Vec<f64> = flat_exp.iter().zip(&flat_mod).map(|(e, m)| e - m).collect();
+    let lift_avg = average(&samples.iter().map(|s| s.lift(mass)).collect::<Vec<_>>());
+    let mod_avg: Vec<Vec<f64>> = mod_series.iter().map(|s| average(s)).collect();
     let fitted_avg: Vec<Vec<f64>> = fitted_series
         .iter()
-        .map(|s| moving_average(s, window))
+        .filter(|s| !s.is_empty())
+        .map(|s| average(s))
+        .collect();
+    let weights = time_weights(&samples, &segments);
+    let states = [("stationary", &still), ("mpog", &turning)];
+    let lateral_of = |rotors, idx: &[usize]| lateral_stats(rotors, idx, &flat_exp, &flat_mod, &lift_avg);
+    let ros_state_of = |rotors, idx: &[usize], k: usize, scale: f64| {
+        state_stats(rotors, idx, &ros_avg[k], &weights, scale)
+    };
+
+    // Standard errors: every estimate again on block-bootstrap replicates of each state's samples. ROS_exp is
+    // ∝ 1/m, so a replicate's ROS statistics are those of the series scaled by m̂/m*.
+    let block = |idx: &[usize], series: &[&[f64]]| -> Option<usize> {
+        (idx.len() >= 2).then(|| {
+            series
+                .iter()
+                .map(|s| block_length(&idx.iter().map(|&j| s[j]).collect::<Vec<_>>()))
+                .max()
+                .unwrap_or(1)
+        })
+    };
+    let mass_residual: Vec<f64> = samples
+        .iter()
+        .map(|s| s.total_load() - mass * s.a_z)
+        .collect();
+    let blocks = [
+        block(&still, &[&mass_residual, &flat_residual, &ros_avg[0], &ros_avg[1], &ros_avg[2]]),
+        block(&turning, &[&lift_avg, &flat_residual, &ros_avg[0], &ros_avg[1], &ros_avg[2]]),
+    ];
+    let reps = replicates(
+        &[&still, &turning],
+        &[blocks[0].unwrap_or(1), blocks[1].unwrap_or(1)],
+        |drawn| {
+            let m = match &mass_fit {
+                Some(_) => fit_mass(drawn[0].iter().map(|&j| &samples[j])).map_or(f64::NAN, |f| f.mass_kg),
+                None => mass,
+            };
+            let l = lift_stats(&inferred_lift(drawn[1].iter().map(|&j| &samples[j]), m));
+            let per_state = |k: usize, s: usize| {
+                ros_state_of("", &drawn[s], k, mass / m)
+                    .map_or([f64::NAN; 4], |r| [r.min, r.mean, r.time_below_0_1, r.time_below_0])
+            };
+            Replicate {
+                mass: m,
+                lift_mean: l.map_or(f64::NAN, |l| l.mean_n),
+                lift_fluctuation: l.map_or(f64::NAN, |l| l.fluctuation_2sigma),
+                updraft_deg: l.and_then(|l| updraft_of(&drawn[1], l.mean_n)).unwrap_or(f64::NAN),
+                lateral: [0, 1].map(|s| {
+                    lateral_of("", &drawn[s]).map_or(f64::NAN, |l| l.residual_mean_n)
+                }),
+                ros: [0, 1, 2].map(|k| [0, 1].map(|s| per_state(k, s))),
+            }
+        },
+    );
+    let se = |f: &dyn Fn(&Replicate) -> f64| standard_error(reps.iter().map(f));
+    let mass_fit = mass_fit.map(|mut fit| {
+        fit.std_error_kg = se(&|r| r.mass);
+        fit
+    });
+    let lift = lift.map(|mut l| {
+        l.mean_se_n = se(&|r| r.lift_mean);
+        l.fluctuation_2sigma_se = se(&|r| r.lift_fluctuation);
+        l
+    });
+    let lateral: Vec<_> = states
+        .iter()
+        .enumerate()
+        .filter_map(|(s, (rotors, idx))| {
+            lateral_of(rotors, idx).map(|mut l| {
+                l.residual_mean_se_n = se(&|r| r.lateral[s]);
+                l
+            })
+        })
         .collect();
     let ros_stats = axes
         .iter()
-        .zip(&ros_avg)
-        .zip(&mod_avg)
         .enumerate()
-        .map(|(k, ((axis, s), m))| {
-            let stats = |v: &[f64]| {
-                (
-                    v.iter().copied().fold(f64::INFINITY, f64::min),
-                    v.iter().sum::<f64>() / v.len() as f64,
-                    v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                )
-            };
-            let (min, mean, max) = stats(s);
-            let (mod_min, mod_mean, mod_max) = stats(m);
-            let diff: Vec<f64> = m.iter().zip(s).map(|(a, b)| a - b).collect();
+        .map(|(k, axis)| {
+            let (e, m) = (&ros_avg[k], &mod_avg[k]);
+            let (min, mean, max) = min_mean_max(e);
+            let (mod_min, mod_mean, mod_max) = min_mean_max(m);
+            let (mod_minus_exp_mean, mod_minus_exp_max_abs) = difference(m, e);
             RosStats {
                 axis,
                 min,
@@ -551,28 +346,46 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
                 mod_min,
                 mod_mean,
                 mod_max,
-                mod_minus_exp_mean: diff.iter().sum::<f64>() / diff.len() as f64,
-                mod_minus_exp_max_abs: diff.iter().map(|d| d.abs()).fold(0.0, f64::max),
+                mod_minus_exp_mean,
+                mod_minus_exp_max_abs,
                 fitted_updraft: fitted_avg.get(k).map(|f| {
-                    let (min, mean, max) = stats(f);
-                    let diff: Vec<f64> = f.iter().zip(s).map(|(a, b)| a - b).collect();
+                    let (mod_min, mod_mean, mod_max) = min_mean_max(f);
+                    let (mod_minus_exp_mean, mod_minus_exp_max_abs) = difference(f, e);
                     FittedUpdraftStats {
-                        mod_min: min,
-                        mod_mean: mean,
-                        mod_max: max,
-                        mod_minus_exp_mean: diff.iter().sum::<f64>() / diff.len() as f64,
-                        mod_minus_exp_max_abs: diff.iter().map(|d| d.abs()).fold(0.0, f64::max),
+                        mod_min,
+                        mod_mean,
+                        mod_max,
+                        mod_minus_exp_mean,
+                        mod_minus_exp_max_abs,
                     }
                 }),
-                by_rotor_state: [("stationary", false), ("mpog", true)]
-                    .into_iter()
-                    .filter_map(|(rotors, mpog)| {
-                        state_stats(rotors, &samples, s, |x| x.mpog == mpog)
+                by_rotor_state: states
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(s, (rotors, idx))| {
+                        let mut st = ros_state_of(rotors, idx, k, 1.0)?;
+                        st.min_se = se(&|r| r.ros[k][s][0]);
+                        st.mean_se = se(&|r| r.ros[k][s][1]);
+                        st.time_below_0_1_se = se(&|r| r.ros[k][s][2]);
+                        st.time_below_0_se = se(&|r| r.ros[k][s][3]);
+                        Some(st)
                     })
                     .collect(),
             }
         })
         .collect();
+    let dt_median = median_step(&samples);
+    let alignment = alignment(
+        &samples,
+        &segments,
+        &still,
+        mass_fit.as_ref().map(|f| f.residual_rms_n),
+        &lateral,
+        (&mru, &r_mru, raw.mru.time_offset_s, (start, end)),
+    );
+    for w in &alignment.warnings {
+        eprintln!("warning: {w}");
+    }
     let name = file
         .file_stem()
         .map_or("trial".into(), |s| s.to_string_lossy().into_owned());
@@ -582,7 +395,13 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         helicopter: model.name.clone(),
         span_s: [start, end],
         samples: n,
-        anemometer_direction_format: direction_format,
+        samples_excluded: t_span.len() - n,
+        anemometer_direction_format: wind.format,
+        anemometer_reference: match raw.anemometer.reference {
+            WindReference::Relative => "relative",
+            WindReference::True => "true",
+        },
+        anemometer_height_factor: height_factor,
         mass_fit,
         mass_kg: mass,
         mass_source,
@@ -591,8 +410,19 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         mpog_wind_m_s: mean_u,
         mpog_wind_beta_deg: mean_beta,
         updraft_deg: updraft,
+        updraft_se_deg: updraft.and(se(&|r| r.updraft_deg)),
         ros_exp: ros_stats,
         lateral,
+        zero_load_readings: zero_load_readings(&loads),
+        alignment,
+        uncertainty: Uncertainty {
+            method: "circular block bootstrap per rotor state, block length by Politis & White (2004)",
+            replicates: REPLICATES,
+            seed: SEED,
+            block_s: blocks.map(|b| b.map(|b| b as f64 * dt_median)),
+            note: "every estimate is recomputed on each replicate, the mass included; FLAT_mod is held at the \
+                   fitted mass (its effect on the lateral residual is through CGY/CGZ, ≈ 2 % of the mass's)",
+        },
     };
     let json = serde_json::to_string_pretty(&summary).expect("serialises");
     write_atomic(&out_dir.join("trial_summary.json"), json.as_bytes())?;
@@ -611,95 +441,285 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     Ok(summary)
 }
 
-/// The first cell of column `(k, name)` of `table` (read from `path`) outside `range`, as an error at its line and
-/// column.
-fn in_range(
-    table: &helistab_models::Table,
-    path: &Path,
-    (k, name): (usize, &str),
-    range: std::ops::RangeInclusive<f64>,
-    what: &str,
-) -> Result<(), HarnessError> {
-    match table.columns[k].iter().position(|v| !range.contains(v)) {
-        None => Ok(()),
-        Some(i) => Err(helistab_models::ModelError::Csv {
-            file: path.to_path_buf(),
-            line: table.lines[i],
-            column: name.to_string(),
-            message: format!("must be {what} (got {})", table.columns[k][i]),
+/// One bootstrap replicate of the estimates that get a standard error.
+struct Replicate {
+    mass: f64,
+    lift_mean: f64,
+    lift_fluctuation: f64,
+    updraft_deg: f64,
+    /// The lateral residual's mean, stationary and MPOG.
+    lateral: [f64; 2],
+    /// Per axis, per state: ROS_exp's minimum, mean, time below 0.1 and below 0.
+    ros: [[[f64; 4]; 2]; 3],
+}
+
+/// The checked inputs of the wind's frame: the true-wind conversion and the height transfer.
+struct CheckedWindFrame {
+    true_wind: bool,
+    heading_deg: Option<Vec<f64>>,
+    ship_velocity_ne: [f64; 2],
+    heights_m: Option<(f64, f64)>,
+}
+
+impl CheckedWindFrame {
+    fn frame(&self) -> WindFrame<'_> {
+        WindFrame {
+            true_wind: self.true_wind,
+            heading_deg: self.heading_deg.as_deref(),
+            ship_velocity_ne: self.ship_velocity_ne,
+            heights_m: self.heights_m,
         }
-        .into()),
     }
 }
 
-/// The anemometer's direction format: the declared one, every value checked against it, or the one its values
-/// show; an error at the first value that breaks it.
-fn direction_format(
-    wind: &helistab_models::Table,
-    path: &Path,
-    declared: Option<DirectionFormatFile>,
-) -> Result<&'static str, HarnessError> {
-    let declared = declared.map(|d| match d {
-        DirectionFormatFile::Signed => DirectionFormat::Signed,
-        DirectionFormatFile::ZeroTo360 => DirectionFormat::ZeroTo360,
-    });
-    match DirectionFormat::check(&wind.columns[2], declared) {
-        Ok(f) => Ok(f.map_or("either", DirectionFormat::name)),
-        Err((i, why)) => Err(helistab_models::ModelError::Csv {
-            file: path.to_path_buf(),
-            line: wind.lines[i],
-            column: "from_deg".into(),
-            message: if declared.is_some() {
-                why
-            } else {
-                format!("{why} (declare anemometer.direction_format)")
-            },
+/// What the anemometer's reference and height need: the bow's heading at the anemometer's samples (from the
+/// MRU's heading channel, or declared), the ship's velocity over ground, the two heights.
+fn wind_frame(
+    raw: &TrialFile,
+    mru: &super::instruments::Mru,
+    wind: &super::instruments::Anemometer,
+    check: &crate::io::Check,
+) -> Result<CheckedWindFrame, HarnessError> {
+    let ship = &raw.ship;
+    let true_wind = raw.anemometer.reference == WindReference::True;
+    let speed = ship
+        .speed_m_s
+        .map(|v| check.in_range("ship.speed_m_s", v, 0.0, 30.0))
+        .transpose()?;
+    let course = ship
+        .course_deg
+        .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
+        .transpose()?;
+    if speed.is_some() != course.is_some() {
+        let key = if speed.is_some() { "ship.course_deg" } else { "ship.speed_m_s" };
+        return Err(check.bad(key, "the ship's velocity needs both speed_m_s and course_deg".into()));
+    }
+    if true_wind && speed.is_none() {
+        return Err(check.bad(
+            "anemometer.reference",
+            "a true-wind anemometer needs the ship's velocity over ground to give the wind relative to the ship: \
+             declare [ship] speed_m_s and course_deg (0 and any course for a ship without way on)"
+                .into(),
+        ));
+    }
+    let declared_heading = ship
+        .heading_deg
+        .map(|v| check.in_range("ship.heading_deg", v, -360.0, 360.0))
+        .transpose()?;
+    if declared_heading.is_some() && mru.heading_deg.is_some() {
+        return Err(check.bad(
+            "ship.heading_deg",
+            "the MRU record has a heading_deg channel: the heading is that, not a constant".into(),
+        ));
+    }
+    let moving = speed.is_some_and(|v| v > 0.0);
+    let heading_deg = match (&mru.heading_deg, declared_heading) {
+        (Some(h), _) => Some(linear_at(&mru.t, h, &wind.t)),
+        (None, Some(h)) => Some(vec![h; wind.t.len()]),
+        (None, None) if true_wind || moving => {
+            return Err(check.bad(
+                "ship.heading_deg",
+                "the ship's heading is needed (a true-wind anemometer, or a ship under way) and the MRU record has \
+                 no heading_deg channel: declare [ship] heading_deg"
+                    .into(),
+            ))
         }
-        .into()),
+        (None, None) => None,
+    };
+    let ship_velocity_ne = match (speed, course) {
+        (Some(v), Some(c)) => [v * c.to_radians().cos(), v * c.to_radians().sin()],
+        _ => [0.0, 0.0],
+    };
+    let heights_m = raw
+        .anemometer
+        .height_m
+        .map(|z| {
+            let z = check.in_range("anemometer.height_m", z, 0.5, 500.0)?;
+            let z_cog = z + raw.anemometer.lever_arm_deck_m[2];
+            if !(z_cog >= 0.5) {
+                return Err(check.bad(
+                    "anemometer.height_m",
+                    format!(
+                        "with the lever arm's {} m it puts the CoG at {z_cog} m above the sea (at least 0.5 m)",
+                        raw.anemometer.lever_arm_deck_m[2]
+                    ),
+                ));
+            }
+            Ok((z, z_cog))
+        })
+        .transpose()?;
+    Ok(CheckedWindFrame {
+        true_wind,
+        heading_deg,
+        ship_velocity_ne,
+        heights_m,
+    })
+}
+
+/// The vector mean of the horizontal relative wind (body frame, the 4th of `motion`) over `idx`: its speed (m/s)
+/// and direction from the nose (deg); `None` over no sample.
+fn mean_wind(motion: &[[Vector3<f64>; 4]], idx: &[usize]) -> Option<(f64, f64)> {
+    (!idx.is_empty()).then(|| {
+        let v = idx.iter().map(|&j| motion[j][3]).sum::<Vector3<f64>>() / idx.len() as f64;
+        // v_air_body = U·(cos β, −sin β, ·).
+        (v.x.hypot(v.y), (-v.y).atan2(v.x).to_degrees())
+    })
+}
+
+/// Minimum, mean and maximum of `v`.
+fn min_mean_max(v: &[f64]) -> (f64, f64, f64) {
+    (
+        v.iter().copied().fold(f64::INFINITY, f64::min),
+        v.iter().sum::<f64>() / v.len() as f64,
+        v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// The mean and the largest magnitude of `a − b`.
+fn difference(a: &[f64], b: &[f64]) -> (f64, f64) {
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    (
+        d.iter().sum::<f64>() / d.len() as f64,
+        d.iter().map(|x| x.abs()).fold(0.0, f64::max),
+    )
+}
+
+/// Each sample's share of time: halfway to its neighbours within its segment.
+fn time_weights(samples: &[TrialSample], segments: &[Range<usize>]) -> Vec<f64> {
+    let mut w = vec![0.0; samples.len()];
+    for r in segments {
+        for k in r.clone() {
+            let before = if k > r.start { samples[k].t - samples[k - 1].t } else { 0.0 };
+            let after = if k + 1 < r.end { samples[k + 1].t - samples[k].t } else { 0.0 };
+            w[k] = 0.5 * (before + after);
+        }
+    }
+    w
+}
+
+/// The median interval between consecutive samples, s.
+fn median_step(samples: &[TrialSample]) -> f64 {
+    let mut d: Vec<f64> = samples.windows(2).map(|w| w[1].t - w[0].t).collect();
+    d.sort_by(f64::total_cmp);
+    d.get(d.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// The alignment diagnostics: the load noise, the mass fit's residual against it, the MRU offset that fits best
+/// (the MRU's channels re-read at 0.01 s steps within ±2 s of the declared offset), the stationary lateral
+/// residual and the attitude check; and what they point at.
+fn alignment(
+    samples: &[TrialSample],
+    segments: &[Range<usize>],
+    still: &[usize],
+    residual_rms: Option<f64>,
+    lateral: &[super::analysis::LateralStats],
+    (mru, r_mru, declared_offset, span): (&super::instruments::Mru, &Vector3<f64>, f64, (f64, f64)),
+) -> Alignment {
+    // The load noise, pooled over the segments' second differences.
+    let (mut sum, mut count) = (0.0, 0usize);
+    for r in segments {
+        let fzt: Vec<f64> = samples[r.clone()].iter().map(TrialSample::total_load).collect();
+        if let Some(rms) = noise_rms(&fzt) {
+            sum += rms * rms * (fzt.len() - 2) as f64;
+            count += fzt.len() - 2;
+        }
+    }
+    let load_noise = (count > 0).then(|| (sum / count as f64).sqrt());
+    let t_still: Vec<f64> = still.iter().map(|&j| samples[j].t).collect();
+    let residual_at = |shift: f64| -> Option<f64> {
+        let motion = deck_motion_at(mru, r_mru, &t_still, shift);
+        let moved: Vec<TrialSample> = still
+            .iter()
+            .zip(&motion)
+            .map(|(&j, m)| TrialSample {
+                a_z: -m.f_cog.z,
+                ..samples[j]
+            })
+            .collect();
+        fit_mass(moved.iter()).map(|f| f.residual_rms_n)
+    };
+    let best = (still.len() >= 2)
+        .then(|| {
+            (-200..=200)
+                .map(|k| k as f64 * 0.01)
+                .filter_map(|shift| residual_at(shift).map(|r| (shift, r)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+        })
+        .flatten();
+    let residual_to_noise = residual_rms.zip(load_noise).map(|(r, n)| r / n);
+    let stationary_lateral = lateral
+        .iter()
+        .find(|l| l.rotors == "stationary")
+        .map(|l| l.residual_mean_n);
+    let attitude = attitude_check(mru, span);
+    let mut warnings = Vec::new();
+    if let Some(ratio) = residual_to_noise.filter(|r| *r > RESIDUAL_TO_NOISE_MAX) {
+        warnings.push(format!(
+            "the mass fit's residual is {ratio:.1} times the load cells' noise: the loads and m·a_z do not follow \
+             each other (check the MRU's clock offset, axes, linear channel and lever arm)"
+        ));
+    }
+    if let Some((shift, r)) = best.filter(|(shift, _)| shift.abs() > 0.05) {
+        warnings.push(format!(
+            "the mass fit's residual is least ({r:.1} N) with the MRU's clock offset at {:.2} s, not the declared \
+             {declared_offset} s",
+            declared_offset + shift
+        ));
+    }
+    if let Some(a) = attitude
+        .as_ref()
+        .filter(|a| a.accelerometer_tilt_deg.iter().any(|x| x.abs() > 0.2))
+    {
+        warnings.push(format!(
+            "the accelerometers read gravity turned by roll {:.2}°, pitch {:.2}° from the attitude channels \
+             (check mru.misalignment_deg and mru.axes)",
+            a.accelerometer_tilt_deg[0], a.accelerometer_tilt_deg[1]
+        ));
+    }
+    Alignment {
+        load_noise_rms_n: load_noise,
+        mass_fit_residual_rms_n: residual_rms,
+        residual_to_noise,
+        mru_time_offset_declared_s: declared_offset,
+        mru_time_offset_best_s: best.map(|(shift, _)| declared_offset + shift),
+        mass_fit_residual_rms_at_best_n: best.map(|(_, r)| r),
+        stationary_lateral_residual_mean_n: stationary_lateral,
+        mru_attitude: attitude,
+        warnings,
     }
 }
 
-/// ROS_exp `ros` (one per sample of `samples`) over the samples `in_state` picks, with each sample weighted by the
-/// time halfway to its neighbours; none when it picks none.
+/// ROS_exp `ros` (1 s averages, one per sample) over the samples `idx` of one rotor state, scaled by `scale`, each
+/// sample weighted by `weights` (its share of time); none over no sample. The standard errors are left to the
+/// bootstrap.
 fn state_stats(
     rotors: &'static str,
-    samples: &[TrialSample],
+    idx: &[usize],
     ros: &[f64],
-    in_state: impl Fn(&TrialSample) -> bool,
+    weights: &[f64],
+    scale: f64,
 ) -> Option<RosStateStats> {
-    let n = samples.len();
-    let weight = |k: usize| {
-        let before = if k > 0 {
-            samples[k].t - samples[k - 1].t
-        } else {
-            0.0
-        };
-        let after = if k + 1 < n {
-            samples[k + 1].t - samples[k].t
-        } else {
-            0.0
-        };
-        0.5 * (before + after)
-    };
-    let picked: Vec<usize> = (0..n).filter(|&k| in_state(&samples[k])).collect();
-    if picked.is_empty() {
+    if idx.is_empty() {
         return None;
     }
-    let total: f64 = picked.iter().map(|&k| weight(k)).sum();
+    let total: f64 = idx.iter().map(|&k| weights[k]).sum();
     let below = |x: f64| {
-        picked
-            .iter()
-            .filter(|&&k| ros[k] < x)
-            .map(|&k| weight(k))
+        idx.iter()
+            .filter(|&&k| scale * ros[k] < x)
+            .map(|&k| weights[k])
             .sum::<f64>()
             / total
     };
     Some(RosStateStats {
         rotors,
-        samples: picked.len(),
-        min: picked.iter().map(|&k| ros[k]).fold(f64::INFINITY, f64::min),
-        mean: picked.iter().map(|&k| ros[k] * weight(k)).sum::<f64>() / total,
+        samples: idx.len(),
+        min: idx.iter().map(|&k| scale * ros[k]).fold(f64::INFINITY, f64::min),
+        min_se: None,
+        mean: idx.iter().map(|&k| scale * ros[k] * weights[k]).sum::<f64>() / total,
+        mean_se: None,
         time_below_0_1: below(0.1),
+        time_below_0_1_se: None,
         time_below_0: below(0.0),
+        time_below_0_se: None,
     })
 }

@@ -1,13 +1,23 @@
 //! Trial-data analysis (sections 6 and 7.1): what the paper's authors did by hand with the Foinaven records —
 //! ROS from measured wheel loads, the effective weight against the sum of the loads, the mass that reconciles
-//! them, the main-rotor lift inferred over MPOG intervals and the updraft angle that makes Eq. (14) match it.
+//! them, the main-rotor lift inferred over MPOG intervals and the updraft angle that makes Eq. (14) match it —
+//! on records as real instruments write them, each estimate with a standard error.
 //!
-//! [`analysis`] holds the computations on aligned samples; [`resample`] the explicit alignment of channels on
-//! different clocks; [`command`] the `helistab trial` command (files in, summary and CSV out); [`series`] the
-//! analysed time series, which [`plots`] draws as SVG and [`recording`] writes to Rerun.
+//! Data flows: [`file`] (the trial file) → [`instruments`] (each record in helistab's conventions) and
+//! [`intervals`] (rotor states) → [`motion`] (the deck and the air at the CoG, on the loads' clock, via
+//! [`resample`]) → [`analysis`] (the computations on aligned samples), [`uncertainty`] (block bootstrap) and
+//! [`diagnostics`] (zero-load readings, alignment) → [`summary`] and [`series`], which [`plots`] draws as SVG and
+//! the recording writes to Rerun. [`command`] is `helistab trial`.
 
 pub mod analysis;
 pub mod command;
+pub mod diagnostics;
+pub mod file;
+pub mod instruments;
+pub mod intervals;
+pub mod motion;
 pub mod plots;
 pub mod resample;
 pub mod series;
+pub mod summary;
+pub mod uncertainty;

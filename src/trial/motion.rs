@@ -1,0 +1,128 @@
+//! The deck's motion and the air at the helicopter's CoG, from the MRU and the anemometer read at other points of
+//! the deck, at given times on the loads' clock.
+//!
+//! - The specific force at the CoG is the MRU's less the rigid-body transfer terms: f_G = f_MRU − (α × r +
+//!   ω × (ω × r)), r from the MRU to the CoG, and a_z = −f_G,z. α is the central difference of the MRU's own rate
+//!   samples, interpolated like the other channels.
+//! - The air velocity relative to the deck at the CoG is the anemometer's less the deck's rotation between them,
+//!   v_G = v_A − ω × r (the same wind at both points). A true-wind sensor is turned into the wind relative to the
+//!   ship with the bow's heading and the ship's velocity over ground; with the anemometer's height declared, the
+//!   wind over ground is carried to the CoG's height by the Frøya mean profile (DNV-RP-C205 §2.3.2).
+
+use super::instruments::{Anemometer, Mru};
+use super::resample::linear_at;
+use helistab_analytic::point_acceleration;
+use nalgebra::Vector3;
+
+/// The deck's motion at the CoG at one instant, deck axes.
+#[derive(Debug, Clone, Copy)]
+pub struct DeckMotionAt {
+    /// The apparent gravity g − a at the CoG, m/s².
+    pub f_cog: Vector3<f64>,
+    /// Angular velocity, rad/s, and acceleration, rad/s².
+    pub w: Vector3<f64>,
+    pub alpha: Vector3<f64>,
+}
+
+/// The MRU's channels at the CoG, `r` from the MRU (deck axes, m), at `times` shifted by `shift` s (the times at
+/// which the MRU's clock reads `times` − `shift`; 0 for the declared offset).
+pub fn deck_motion_at(mru: &Mru, r: &Vector3<f64>, times: &[f64], shift: f64) -> Vec<DeckMotionAt> {
+    let n = mru.t.len();
+    let alpha: Vec<Vector3<f64>> = (0..n)
+        .map(|j| {
+            let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
+            (mru.w_deck[b] - mru.w_deck[a]) / (mru.t[b] - mru.t[a]).max(f64::MIN_POSITIVE)
+        })
+        .collect();
+    let t_mru: Vec<f64> = mru.t.iter().map(|t| t + shift).collect();
+    let at = |v: &[Vector3<f64>]| -> Vec<Vector3<f64>> {
+        let c: Vec<Vec<f64>> = (0..3)
+            .map(|k| linear_at(&t_mru, &v.iter().map(|x| x[k]).collect::<Vec<_>>(), times))
+            .collect();
+        (0..times.len())
+            .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]))
+            .collect()
+    };
+    let (f, w, alpha) = (at(&mru.f_deck), at(&mru.w_deck), at(&alpha));
+    (0..times.len())
+        .map(|j| DeckMotionAt {
+            f_cog: f[j] - point_acceleration(&Vector3::zeros(), &w[j], &alpha[j], r),
+            w: w[j],
+            alpha: alpha[j],
+        })
+        .collect()
+}
+
+/// What the wind needs besides the anemometer: whether it reads the true wind, the bow's heading (degrees from
+/// north, at the anemometer's times), the ship's velocity over ground (north, east, m/s), and the height factor.
+pub struct WindFrame<'a> {
+    pub true_wind: bool,
+    pub heading_deg: Option<&'a [f64]>,
+    pub ship_velocity_ne: [f64; 2],
+    /// The anemometer's height above the sea and the CoG's, m, when declared.
+    pub heights_m: Option<(f64, f64)>,
+}
+
+/// The air velocity relative to the deck at the anemometer (deck axes, m/s) at each of its samples, and the
+/// Frøya height factor applied (1 without a declared height).
+pub fn air_at_anemometer(wind: &Anemometer, frame: &WindFrame) -> (Vec<Vector3<f64>>, f64) {
+    let n = wind.t.len();
+    // The ship's velocity in its own horizontal axes (forward, starboard) at sample j.
+    let ship_fs = |j: usize| {
+        let psi = frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
+        let [vn, ve] = frame.ship_velocity_ne;
+        (vn * psi.cos() + ve * psi.sin(), -vn * psi.sin() + ve * psi.cos())
+    };
+    // The air's horizontal velocity over ground, ship axes (forward, starboard).
+    let over_ground: Vec<(f64, f64)> = (0..n)
+        .map(|j| {
+            let (u, from) = (wind.speed_m_s[j], wind.from_deg[j].to_radians());
+            if frame.true_wind {
+                let psi = frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
+                // Blowing towards −(cos, sin) of where it comes from, north and east; then into ship axes.
+                let (n_, e) = (-u * from.cos(), -u * from.sin());
+                (n_ * psi.cos() + e * psi.sin(), -n_ * psi.sin() + e * psi.cos())
+            } else {
+                // From the bow, > 0 from starboard: blowing aft and to port.
+                let (fs, ss) = ship_fs(j);
+                (-u * from.cos() + fs, u * from.sin() * -1.0 + ss)
+            }
+        })
+        .collect();
+    let factor = frame.heights_m.map_or(1.0, |(z_a, z_g)| {
+        let mean = over_ground.iter().map(|(f, s)| f.hypot(*s)).sum::<f64>() / n as f64;
+        if mean > 1e-3 {
+            let profile = helistab_models::Froya::with_mean_at(mean, z_a);
+            profile.mean_at(z_g) / mean
+        } else {
+            1.0
+        }
+    });
+    let v = (0..n)
+        .map(|j| {
+            let (fs, ss) = ship_fs(j);
+            let (f, s) = over_ground[j];
+            // Relative to the ship, forward/starboard, then deck axes x aft, y starboard.
+            let (f, s) = (factor * f - fs, factor * s - ss);
+            Vector3::new(-f, s, wind.w_m_s[j])
+        })
+        .collect();
+    (v, factor)
+}
+
+/// The air velocity relative to the deck at the CoG (deck axes, m/s) at `times`, from the anemometer's `v_air`
+/// (deck axes, at its samples), `r` from the anemometer to the CoG and the deck's rotation `motion` at `times`.
+pub fn air_at_cog(
+    wind: &Anemometer,
+    v_air: &[Vector3<f64>],
+    r: &Vector3<f64>,
+    times: &[f64],
+    motion: &[DeckMotionAt],
+) -> Vec<Vector3<f64>> {
+    let c: Vec<Vec<f64>> = (0..3)
+        .map(|k| linear_at(&wind.t, &v_air.iter().map(|x| x[k]).collect::<Vec<_>>(), times))
+        .collect();
+    (0..times.len())
+        .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]) - motion[j].w.cross(r))
+        .collect()
+}

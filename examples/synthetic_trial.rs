@@ -1,25 +1,35 @@
-//! Generates the synthetic trial `scenarios/trials/s76_synthetic/` with our own simulation (known truth), for
-//! `helistab trial` and its test:
+//! Generates the synthetic trial `scenarios/trials/s76_synthetic/` with our own simulation (known truth), written
+//! as real instruments write their records, for `helistab trial` and its tests:
 //!
 //!     cargo run --release --example synthetic_trial
 //!
-//! Two runs of the s76 Foinaven-like aligned scenarios (rigid wheels): 120 s with the rotors stationary, then 120 s
-//! at MPOG (lift fluctuation ±20 %, 10 m/s with Frøya gusts and a 4° updraft, and the lateral cyclic off centre by
-//! [`LATERAL_CYCLIC`], which the trial analysis is not told: the paper's first explanation of the rotors-turning side
-//! force, section 7.1.5). Channels as a trial records them:
-//! - wheel loads at 48 Hz (every 5th step): the simulated normal forces + N(0, 50 N) noise, +50 N bias on P;
-//! - MRU at 20 Hz, 2 m forward of and 1 m below the CoG: specific force (deck axes) + N(0, 0.01 m/s²), angular
-//!   rates + N(0, 0.01 °/s), its clock 0.35 s behind the loads' (the trial file corrects it);
-//! - anemometer at 10 Hz, 3 m forward of, 10 m to port of and 5 m above the CoG: the air's velocity relative to the
-//!   deck there (what a ship's anemometer measures) + N(0, 0.2 m/s), its clock 0.8 s ahead.
+//! Two runs of the s76 Foinaven-like aligned scenarios (rigid wheels), on one clock:
+//! - 0–10 s the helicopter is off the deck (the wheels read their cells' zero-load readings), excluded;
+//! - 10–130 s rotors stationary;
+//! - 130–150 s the rotors' run-up to MPOG speed, excluded;
+//! - 150–270 s at MPOG (lift fluctuation ±20 %, 10 m/s with Frøya gusts and a 4° updraft, and the lateral cyclic
+//!   off centre by [`LATERAL_CYCLIC`], which the trial analysis is not told: the paper's first explanation of the
+//!   rotors-turning side force, section 7.1.5).
 //!
-//! The truth (mass, mean deck-normal lift over MPOG, updraft, the unmodelled side force's equivalent at the CoG,
-//! F_CY·z_hub/CGZ, and the sim's ROS at the load samples) goes to `truth.json` and `truth_ros.csv`.
+//! The channels:
+//! - wheel loads at 48 Hz (every 5th step): the simulated normal forces + N(0, 50 N), +50 N on P that the declared
+//!   tare does not take off; written through each cell's tare and scale ([`TARE`], [`SCALE`]);
+//! - MRU at 20 Hz, 2 m forward of and 1 m below the CoG, in marine axes (x forward, y starboard, z down), mounted
+//!   turned by [`MISALIGNMENT_DEG`]: accelerometer (a − g) + N(0, 0.01 m/s²), rates + N(0, 0.01 °/s), and its
+//!   attitude (roll, pitch, heading from north, the ship's bow at [`HEADING_DEG`]) + N(0, 0.01°); its clock 0.35 s
+//!   behind the loads';
+//! - anemometer at 10 Hz, 3 m forward of, 10 m to port of and 5 m above the CoG: the air's velocity relative to the
+//!   deck there (a ship's anemometer), in knots, its direction 0–360° (the bow wind crosses north), + N(0, 0.2 m/s);
+//!   its clock 0.8 s ahead.
+//!
+//! `truth.json` holds what a correct analysis returns and the noise that bounds how closely; `truth_ros.csv` the
+//! simulation's ROS at the load samples.
 
+use helistab::trial::analysis::updraft_for_lift;
 use helistab::{runner, scenario};
 use helistab_analytic::point_acceleration;
 use helistab_models::forces::control_schedule::{ControlInputs, ControlSchedule};
-use helistab_models::GaussianNoise;
+use helistab_models::{DeckAttitude, GaussianNoise};
 use nalgebra::{Point3, Vector3};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -28,6 +38,20 @@ const MRU_OFFSET_S: f64 = 0.35;
 const WIND_OFFSET_S: f64 = -0.8;
 /// The lateral cyclic input at MPOG (–): F_CY = control_y_n · this at the hub.
 const LATERAL_CYCLIC: f64 = 0.15;
+/// Each cell's reading at zero load and its newtons per unit of reading (N, P, S).
+const TARE: [f64; 3] = [312.0, -145.0, 488.0];
+const SCALE: [f64; 3] = [1.0, 0.98, 1.02];
+/// A load on P that the tare does not take off, N: what the zero-load reading shows.
+const UNDECLARED_BIAS_N: [f64; 3] = [0.0, 50.0, 0.0];
+/// The MRU's roll, pitch and yaw on the deck, degrees (marine senses).
+const MISALIGNMENT_DEG: [f64; 3] = [0.4, -0.6, 1.5];
+/// The bow's mean true heading, degrees from north.
+const HEADING_DEG: f64 = 250.0;
+const AIRBORNE_S: f64 = 10.0;
+const RUN_UP_S: f64 = 20.0;
+const STATE_S: f64 = 120.0;
+/// Noise: loads N, MRU linear m/s², rates °/s, attitude °, wind m/s.
+const NOISE: [f64; 5] = [50.0, 0.01, 0.01, 0.01, 0.2];
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -36,7 +60,9 @@ fn main() {
     let mut noise = GaussianNoise::new(7, 3);
     let (mut loads, mut mru, mut wind, mut truth_ros) = (
         String::from("time_s,load_N_n,load_P_n,load_S_n\n"),
-        String::from("time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s\n"),
+        String::from(
+            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,heading_deg\n",
+        ),
         String::from("time_s,speed_m_s,from_deg,w_m_s\n"),
         String::from("time_s,ros_NS,ros_NP,ros_PS\n"),
     );
@@ -44,8 +70,15 @@ fn main() {
     let lever = Vector3::new(2.0, 0.0, 1.0);
     // From the anemometer to the CoG, deck frame.
     let lever_wind = Vector3::new(3.0, 10.0, -5.0);
+    let [roll, pitch, yaw] = MISALIGNMENT_DEG.map(f64::to_radians);
+    let q_deck_unit = DeckAttitude { roll, pitch, yaw }.to_rotation();
+    // Marine axes from x aft, y starboard, z up: a half turn about y.
+    let marine = |v: Vector3<f64>| Vector3::new(-v.x, v.y, -v.z);
     let (mut lift_sum, mut lift_n, mut mass) = (0.0, 0usize, 0.0);
+    let (mut saa, mut sa) = (0.0, 0.0);
+    let mut v_air_mpog = Vector3::zeros();
     let mut side_force_equivalent = 0.0;
+    let mut aero = None;
     for (k, name) in [
         "foinaven_like_aligned_stationary",
         "foinaven_like_aligned_mpog",
@@ -54,40 +87,69 @@ fn main() {
     .enumerate()
     {
         let mut sc = scenario::load(&root.join(format!("scenarios/s76/{name}.toml"))).unwrap();
-        sc.duration_s = 120.0;
+        // The first run: off the deck, then stationary; the second: the run-up, then MPOG.
+        let (t0, lead) = if k == 0 {
+            (0.0, AIRBORNE_S)
+        } else {
+            (AIRBORNE_S + STATE_S, RUN_UP_S)
+        };
+        sc.duration_s = lead + STATE_S;
         if k == 1 {
             sc.environment.rotors.controls = ControlSchedule::constant(ControlInputs {
                 cyclic_lon: 0.0,
                 cyclic_lat: LATERAL_CYCLIC,
                 pedal: 0.0,
             });
+            sc.environment.rotors.spin_up_s = RUN_UP_S;
         }
         let model = sc.helicopter().unwrap();
         mass = model.mass;
-        let aero = model.aero.as_ref().unwrap();
+        let a = model.aero.unwrap();
         side_force_equivalent =
-            aero.rotor.k_y * LATERAL_CYCLIC * aero.p_hub_body.z / model.geometry().cgz();
-        let mast_z = model.aero.as_ref().unwrap().n_mast_body.z;
+            a.rotor.k_y * LATERAL_CYCLIC * a.p_hub_body.z / model.geometry().cgz();
+        let mast_z = a.n_mast_body.z;
+        aero = Some(a);
         let (_, samples) = runner::run(&sc, &model);
-        let t0 = 120.0 * k as f64;
         for s in &samples {
             let step = s.sim.step;
             let t = t0 + s.sim.t_mid;
-            if k == 1 {
-                if let Some(a) = s.air {
-                    lift_sum += a.lift * mast_z;
-                    lift_n += 1;
-                }
-            }
-            if step % 5 == 0 {
-                let w = s.sim.wheels;
-                let _ = writeln!(
-                    loads,
-                    "{t:.6},{:.2},{:.2},{:.2}",
-                    w[0].normal + 50.0 * noise.normal(),
-                    w[1].normal + 50.0 + 50.0 * noise.normal(),
-                    w[2].normal + 50.0 * noise.normal()
+            let in_state = s.sim.t_mid >= lead;
+            let deck = sc.deck_motion.state(s.sim.t_mid);
+            let q = deck.iso_world_deck.rotation;
+            let iso_world_body = deck.iso_world_deck * sc.placement.iso_deck_body();
+            let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
+            // The deck point at `lever` from the CoG: its apparent gravity and its velocity, deck axes.
+            let point = |lever: &Vector3<f64>| {
+                let r = (p_cog_world - q * lever).coords - deck.iso_world_deck.translation.vector;
+                let a = point_acceleration(
+                    &deck.a_o_world,
+                    &deck.w_deck_world,
+                    &deck.alpha_deck_world,
+                    &r,
                 );
+                let v = deck.v_o_world + deck.w_deck_world.cross(&r);
+                (q.inverse() * (sc.g_world - a), v)
+            };
+            let air = |lever: &Vector3<f64>| {
+                let v_air = sc
+                    .environment
+                    .wind
+                    .as_ref()
+                    .unwrap()
+                    .v_air_world(s.sim.t_mid);
+                q.inverse() * (v_air - point(lever).1)
+            };
+            if step % 5 == 0 {
+                let airborne = k == 0 && !in_state;
+                let w = s.sim.wheels;
+                let cells: Vec<String> = (0..3)
+                    .map(|c| {
+                        let load = if airborne { 0.0 } else { w[c].normal };
+                        let read = load + UNDECLARED_BIAS_N[c] + NOISE[0] * noise.normal();
+                        format!("{:.2}", read / SCALE[c] + TARE[c])
+                    })
+                    .collect();
+                let _ = writeln!(loads, "{t:.6},{}", cells.join(","));
                 let r = s.ros_sim.values;
                 let _ = writeln!(
                     truth_ros,
@@ -96,59 +158,51 @@ fn main() {
                     r[1].unwrap_or(f64::NAN),
                     r[2].unwrap_or(f64::NAN)
                 );
+                if in_state {
+                    let a_z = -point(&Vector3::zeros()).0.z;
+                    if k == 0 {
+                        saa += a_z * a_z;
+                        sa += a_z;
+                    } else {
+                        // The truth at the load samples, the ones the analysis averages over.
+                        v_air_mpog += air(&Vector3::zeros());
+                        lift_sum += s.air.expect("force models at MPOG").lift * mast_z;
+                        lift_n += 1;
+                    }
+                }
             }
             if step % 12 == 0 {
-                // Specific force at the MRU point of the deck, deck axes: f = g − a_point.
-                let deck = sc.deck_motion.state(s.sim.t_mid);
-                let q = deck.iso_world_deck.rotation;
-                let iso_world_body = deck.iso_world_deck * sc.placement.iso_deck_body();
-                let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
-                let p_mru_world = p_cog_world - q * lever;
-                let r = p_mru_world.coords - deck.iso_world_deck.translation.vector;
-                let a = point_acceleration(
-                    &deck.a_o_world,
-                    &deck.w_deck_world,
-                    &deck.alpha_deck_world,
-                    &r,
+                let (f, _) = point(&lever);
+                // The unit reads in its own axes: an accelerometer's a − g, and the rates.
+                let f_unit = marine(q_deck_unit.inverse() * -f);
+                let w_unit = marine(q_deck_unit.inverse() * (q.inverse() * deck.w_deck_world));
+                let att = DeckAttitude::from_rotation(&(q * q_deck_unit));
+                let mut cells: Vec<f64> = Vec::new();
+                cells.extend(f_unit.iter().map(|x| x + NOISE[1] * noise.normal()));
+                cells.extend(
+                    w_unit
+                        .iter()
+                        .map(|x| x.to_degrees() + NOISE[2] * noise.normal()),
                 );
-                let f = q.inverse() * (sc.g_world - a);
-                let w = q.inverse() * deck.w_deck_world;
-                let _ = writeln!(
-                    mru,
-                    "{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
-                    t - MRU_OFFSET_S,
-                    f.x + 0.01 * noise.normal(),
-                    f.y + 0.01 * noise.normal(),
-                    f.z + 0.01 * noise.normal(),
-                    w.x.to_degrees() + 0.01 * noise.normal(),
-                    w.y.to_degrees() + 0.01 * noise.normal(),
-                    w.z.to_degrees() + 0.01 * noise.normal()
+                cells.push(att.roll.to_degrees() + NOISE[3] * noise.normal());
+                cells.push(att.pitch.to_degrees() + NOISE[3] * noise.normal());
+                cells.push(
+                    (HEADING_DEG + att.yaw.to_degrees() + NOISE[3] * noise.normal())
+                        .rem_euclid(360.0),
                 );
+                let cells: Vec<String> = cells.iter().map(|x| format!("{x:.6}")).collect();
+                let _ = writeln!(mru, "{:.6},{}", t - MRU_OFFSET_S, cells.join(","));
             }
             if step % 24 == 0 {
-                // The air relative to the deck point at the anemometer, deck axes.
-                let deck = sc.deck_motion.state(s.sim.t_mid);
-                let q = deck.iso_world_deck.rotation;
-                let iso_world_body = deck.iso_world_deck * sc.placement.iso_deck_body();
-                let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
-                let r =
-                    (p_cog_world - q * lever_wind).coords - deck.iso_world_deck.translation.vector;
-                let v_point_world = deck.v_o_world + deck.w_deck_world.cross(&r);
-                let v = q.inverse()
-                    * (sc
-                        .environment
-                        .wind
-                        .as_ref()
-                        .unwrap()
-                        .v_air_world(s.sim.t_mid)
-                        - v_point_world);
-                let speed = v.x.hypot(v.y) + 0.2 * noise.normal();
-                let from = (-v.y).atan2(v.x).to_degrees();
+                let v = air(&lever_wind);
+                let knots = 3600.0 / 1852.0;
+                let speed = (v.x.hypot(v.y) + NOISE[4] * noise.normal()) * knots;
+                let from = (-v.y).atan2(v.x).to_degrees().rem_euclid(360.0);
                 let _ = writeln!(
                     wind,
                     "{:.6},{speed:.3},{from:.3},{:.3}",
                     t - WIND_OFFSET_S,
-                    v.z + 0.2 * noise.normal()
+                    (v.z + NOISE[4] * noise.normal()) * knots
                 );
             }
         }
@@ -161,21 +215,74 @@ fn main() {
     ] {
         std::fs::write(out.join(file), text).unwrap();
     }
-    let truth = format!(
-        "{{\n  \"mass_kg\": {mass},\n  \"mean_lift_normal_n\": {},\n  \"updraft_deg\": 4.0,\n  \"mpog_side_force_equivalent_n\": {side_force_equivalent}\n}}\n",
-        lift_sum / lift_n as f64
+    // What the analysis must return from noise-free records: the mass with the undeclared bias seen through the
+    // least-squares fit, m + b·Σa_z/Σa_z²; the updraft the paper's method (Eq. 14 at the mean wind) gives from
+    // the true mean wind and lift.
+    let lift = lift_sum / lift_n as f64;
+    let v = v_air_mpog / lift_n as f64;
+    let (u, beta) = (v.x.hypot(v.y), (-v.y).atan2(v.x));
+    let updraft = updraft_for_lift(aero.as_ref().unwrap(), u, beta, lift)
+        .unwrap()
+        .to_degrees();
+    let bias: f64 = UNDECLARED_BIAS_N.iter().sum();
+    let truth = serde_json::json!({
+        "mass_kg": mass,
+        "mass_fit_expected_kg": mass + bias * sa / saa,
+        "mean_lift_normal_n": lift,
+        "updraft_deg": 4.0,
+        "updraft_expected_deg": updraft,
+        "mpog_wind_m_s": u,
+        "mpog_side_force_equivalent_n": side_force_equivalent,
+        "undeclared_bias_n": UNDECLARED_BIAS_N,
+        "airborne_s": [0.0, AIRBORNE_S],
+        "run_up_s": [AIRBORNE_S + STATE_S, AIRBORNE_S + STATE_S + RUN_UP_S],
+        "noise": {
+            "load_n": NOISE[0],
+            "mru_linear_m_s2": NOISE[1],
+            "mru_rate_deg_s": NOISE[2],
+            "mru_attitude_deg": NOISE[3],
+            "wind_m_s": NOISE[4],
+        },
+    });
+    std::fs::write(
+        out.join("truth.json"),
+        serde_json::to_string_pretty(&truth).unwrap() + "\n",
+    )
+    .unwrap();
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let interval = |start: f64, end: f64, state: &str| {
+        format!("[[interval]]\nstart_s = {start:.1}\nend_s = {end:.1}\nstate = \"{state}\"\n")
+    };
+    let (a, b, c) = (
+        AIRBORNE_S,
+        AIRBORNE_S + STATE_S,
+        AIRBORNE_S + STATE_S + RUN_UP_S,
     );
-    std::fs::write(out.join("truth.json"), truth).unwrap();
     let trial = format!(
         "# Synthetic trial made by `cargo run --release --example synthetic_trial` (see that file for the truth, the\n\
-         # noise, the biases and the clock offsets). `helistab trial` on it must recover the truth in truth.json.\n\
+         # noise, the biases and the clock offsets). `helistab trial` on it must recover truth.json.\n\
          helicopter = \"../../helicopters/s76.urdf\"\n\
          helicopter_params = \"../../helicopters/s76.toml\"\n\n\
-         [loads]\nfile = \"loads.csv\"\n\n\
-         [mru]\nfile = \"mru.csv\"\ntime_offset_s = {MRU_OFFSET_S}\nlever_arm_deck_m = [{}, {}, {}]\n\n\
-         [anemometer]\nfile = \"wind.csv\"\ntime_offset_s = {WIND_OFFSET_S}\nlever_arm_deck_m = [{}, {}, {}]\n\n\
-         [[mpog]]\nstart_s = 120.0\nend_s = 240.0\n",
-        lever.x, lever.y, lever.z, lever_wind.x, lever_wind.y, lever_wind.z
+         [loads]\nfile = \"loads.csv\"\ntare_n = [{}]\nscale = [{}]\n\n\
+         [mru]\nfile = \"mru.csv\"\ntime_offset_s = {MRU_OFFSET_S}\nlever_arm_deck_m = [{}]\n\
+         axes = \"x_fwd_y_stbd_z_down\"\nlinear = \"accelerometer\"\nmisalignment_deg = [{}]\n\n\
+         [anemometer]\nfile = \"wind.csv\"\ntime_offset_s = {WIND_OFFSET_S}\nlever_arm_deck_m = [{}]\n\
+         speed_unit = \"knots\"\ndirection_format = \"0_360\"\nreference = \"relative\"\n\n\
+         {}\n{}\n{}\n{}",
+        list(&TARE),
+        list(&SCALE),
+        list(lever.as_slice()),
+        list(&MISALIGNMENT_DEG),
+        list(lever_wind.as_slice()),
+        interval(0.0, a, "exclude"),
+        interval(a, b, "stationary"),
+        interval(b, c, "exclude"),
+        interval(c, c + STATE_S, "mpog"),
     );
     std::fs::write(out.join("trial.toml"), trial).unwrap();
     println!("wrote {}", out.display());

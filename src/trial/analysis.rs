@@ -5,7 +5,7 @@
 //!   [`moving_average`], since the nose-wheel load cell's noise alone moves ROS_PS by noise/(m·a_z·d_G/d_N).
 //! - **FGZ_mod = m·a_z** (the effective weight from the deck motion) against **FZT_exp = Σ F_R**; over the
 //!   rotors-stationary intervals the mass that reconciles them in least squares, m̂ = Σ FZT·a_z / Σ a_z², with its
-//!   standard error from the residuals (section 7.1.2 adjusted it by hand).
+//!   sensitivity to a load-cell offset or scale (section 7.1.2 adjusted it by hand).
 //! - **LIFT_exp = FGZ_mod − FZT_exp = m̂·a_z − Σ F_R** over the MPOG intervals (the lift unloads the wheels) (section 7.1.3, Fig. 9): its mean and fluctuation. It is
 //!   the deck-normal component of the lift, which for a mast tilted by γ is L·cos γ (to 0.4 % at 5°).
 //! - **FLAT_exp**, the lateral force at the CoG equivalent to the roll moment the main wheels resist (section 7.1.5,
@@ -76,7 +76,10 @@ pub fn fit_mass<'a>(still: impl Iterator<Item = &'a TrialSample> + Clone) -> Opt
     let sa: f64 = still.clone().map(|s| s.a_z).sum();
     let sfa: f64 = still.clone().map(|s| s.total_load() * s.a_z).sum();
     let m = sfa / saa;
-    let rss: f64 = still.clone().map(|s| (s.total_load() - m * s.a_z).powi(2)).sum();
+    let rss: f64 = still
+        .clone()
+        .map(|s| (s.total_load() - m * s.a_z).powi(2))
+        .sum();
     let per_cell = |k: usize| still.clone().map(|s| s.loads[k] * s.a_z).sum::<f64>();
     Some(MassFit {
         mass_kg: m,
@@ -106,7 +109,10 @@ pub struct LiftStats {
 }
 
 /// LIFT_exp = m·a_z − FZT_exp at each of the MPOG samples `mpog`: (t, lift N).
-pub fn inferred_lift<'a>(mpog: impl Iterator<Item = &'a TrialSample>, mass: f64) -> Vec<(f64, f64)> {
+pub fn inferred_lift<'a>(
+    mpog: impl Iterator<Item = &'a TrialSample>,
+    mass: f64,
+) -> Vec<(f64, f64)> {
     mpog.map(|s| (s.t, s.lift(mass))).collect()
 }
 
@@ -199,7 +205,11 @@ pub fn moving_average(values: &[f64], n: usize) -> Vec<f64> {
 
 /// [`moving_average`] within each of `segments` (contiguous index ranges covering `values`): no window reaches
 /// across a gap in the record or a change of rotor state.
-pub fn moving_average_in(values: &[f64], n: usize, segments: &[std::ops::Range<usize>]) -> Vec<f64> {
+pub fn moving_average_in(
+    values: &[f64],
+    n: usize,
+    segments: &[std::ops::Range<usize>],
+) -> Vec<f64> {
     segments
         .iter()
         .flat_map(|r| moving_average(&values[r.clone()], n))

@@ -1,34 +1,32 @@
 //! `helistab trial TRIAL.toml [--out DIR]`: a field trial's records through the analyses of [`super::analysis`].
+//! What each instrument's conventions mean for its channels is in `docs/trial-conventions.md`.
 //!
-//! ## The trial file
+//! ## The trial file ([`super::file`])
 //! | key | meaning |
 //! |---|---|
 //! | `helicopter`, `helicopter_params` | the type (URDF and parameters file), relative to the trial file |
 //! | `[placement] heading_deg` | nose relative to the bow, > 0 to starboard (default 0) |
-//! | `[loads] file`, `tare_n`, `scale` | CSV `time_s, load_N_n, load_P_n, load_S_n`: vertical wheel loads, N once each cell's declared tare (its reading at zero load, default 0) is taken off and its scale (default 1) applied. Its clock is the reference |
-//! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s`: specific force at the MRU and angular rates, deck axes; the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
-//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m`, `direction_format` | CSV `time_s, speed_m_s, from_deg, w_m_s`: the air's velocity relative to the deck at the anemometer (as a ship's anemometer measures it), horizontal speed, direction from the bow (> 0 starboard), vertical component (> 0 up); the lever arm runs from the anemometer to the CoG (deck frame, m); the direction `signed` (−180°, 180°] or `0_360` (default: told from the values); `speed_unit` `m_s` (default) or `knots` for both speeds |
+//! | `[loads] file`, `tare_n`, `scale` | CSV `time_s, load_N_n, load_P_n, load_S_n`: each cell's reading, N once its tare (its reading at zero load, default 0) is taken off and its scale (default 1) applied. Its clock is the reference |
+//! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m`, `axes`, `linear`, `misalignment_deg` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s` and optionally `roll_deg, pitch_deg, heading_deg`: the linear channel (`apparent_gravity` g − a, the default; `accelerometer` a − g; `kinematic_acceleration` a, which needs the attitude) and the rates in the unit's axes (`x_aft_y_stbd_z_up`, the default, or `x_fwd_y_stbd_z_down`), the unit turned on the deck by the misalignment (roll, pitch, yaw, degrees); the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
+//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m`, `direction_format`, `speed_unit`, `reference`, `height_m` | CSV `time_s, speed_m_s, from_deg, w_m_s`: horizontal speed, where it comes from, vertical component (> 0 up); `reference` `relative` (default: to the deck, from the bow, > 0 starboard) or `true` (over ground, from north); the lever arm runs from the anemometer to the CoG (deck frame, m); the direction `signed` (−180°, 180°] or `0_360` (default: told from the values); `speed_unit` `m_s` (default) or `knots` for both speeds; `height_m` above the sea carries the wind to the CoG's height by the Frøya profile |
+//! | `[ship] heading_deg`, `speed_m_s`, `course_deg` | the bow's true heading when the MRU has no heading channel; the velocity over ground (required for a true-wind anemometer) |
 //! | `[loading] mass_kg`, `cg_body_m` | the trial's mass, kg — used only when no rotors-stationary sample fits it, and then required — and its CoG, body frame (origin N, x aft, y starboard, z up), m (default: the URDF's) |
-//! | `[[mpog]] start_s, end_s` | intervals (loads' clock) with the rotors at MPOG; stationary elsewhere |
-//! | `air_density_kg_m3` | ρ for the force models in ROS_mod, kg/m³ (default 1.225) |
+//! | `[[interval]] start_s, end_s, state` | intervals (loads' clock, [start, end)) by rotor state: `stationary`, `mpog` or `exclude`; samples outside every interval are left out |
+//! | `air_density_kg_m3`, `gravity_m_s2` | ρ for the force models in ROS_mod, kg/m³ (default 1.225); g for the attitude's gravity, m/s² (default 9.80665) |
 //!
 //! ## Alignment (explicit)
 //! Each channel's times are shifted by its offset; only the span all three cover is analysed (an error if they do
-//! not overlap); the MRU and the anemometer are interpolated linearly at the loads' sample times. Angular
-//! accelerations are central differences of the interpolated rates. The specific force at the CoG is the MRU's
-//! less the rigid-body transfer terms: f_G = f_MRU − (α × r + ω × (ω × r)), and a_z = −f_G,z. The relative air
-//! velocity at the CoG is the anemometer's less the deck's rotation between them, v_G = v_A − ω × r (the same wind
-//! at both points).
+//! not overlap); the MRU and the anemometer are interpolated linearly at the loads' sample times
+//! ([`super::motion`]). Within the span, only the samples inside a stationary or MPOG interval are analysed; each
+//! contiguous run of them is a segment, and no moving average reaches across two.
 //!
 //! ## Outputs (`out/<trial>/`)
-//! - `trial_summary.json`: the mass fit, the lift statistics, the updraft angle; per axis the statistics of ROS_exp
-//!   and of ROS_mod (the analytic model fed with the measured motion and wind, Fig. 14) and their difference; per
-//!   rotor state the lateral force FLAT_exp (from S − P) against FLAT_mod and their residual, with the residual's
-//!   correlation with the inferred lift over MPOG (Figs. 11–13).
+//! - `trial_summary.json` ([`super::summary`]): the estimates with their standard errors ([`super::uncertainty`]),
+//!   the zero-load readings and the alignment diagnostics ([`super::diagnostics`]).
 //! - `trial.csv`: t, FZT_exp, FGZ_mod, LIFT_exp (raw); ROS_exp and ROS_mod per axis, FLAT_exp, FLAT_mod (1 s
-//!   moving averages); mpog.
-//! - `plots/*.svg` ([`super::plots`]) and `recording.rrd` ([`super::recording`]), written last: the summary and the
-//!   CSV are on disk before either starts.
+//!   moving averages); mpog. Analysed samples only.
+//! - `plots/*.svg` ([`super::plots`]) and `recording.rrd`, written last: the summary and the CSV are on disk before
+//!   either starts.
 
 use super::analysis::{
     fit_mass, inferred_lift, lateral_force_equivalent, lateral_stats, lift_stats, model_at,
@@ -55,6 +53,9 @@ use std::path::{Path, PathBuf};
 /// The mass fit's residual past this many times the load cells' noise is flagged: something the fit cannot
 /// follow (a clock, a lever arm, an axis) is in the records.
 const RESIDUAL_TO_NOISE_MAX: f64 = 2.0;
+/// A stationary lateral residual past the weight's component at this tilt is flagged: a load cell's offset gives
+/// tens of newtons, a misread MRU mounting m·g·sin(misalignment).
+const LATERAL_TILT_MAX_DEG: f64 = 0.2;
 
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
     let (mut raw, text): (TrialFile, String) = crate::io::read_toml(file)?;
@@ -99,7 +100,6 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     }
     let aero = model
         .aero
-        .clone()
         .expect("a parameters file gives the force models");
 
     let loads_path = base.join(&raw.loads.file);
@@ -172,11 +172,15 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             ),
         ));
     }
-    let state_idx = |mpog: bool| -> Vec<usize> { (0..n).filter(|&j| samples[j].mpog == mpog).collect() };
+    let state_idx =
+        |mpog: bool| -> Vec<usize> { (0..n).filter(|&j| samples[j].mpog == mpog).collect() };
     let (still, turning) = (state_idx(false), state_idx(true));
     let mass_fit = fit_mass(still.iter().map(|&j| &samples[j]));
     // Loads that carry no weight (all zero, say) fit no mass, and every ROS_exp would divide by it.
-    if let Some(fit) = mass_fit.as_ref().filter(|f| !(f.mass_kg.is_finite() && f.mass_kg > 0.0)) {
+    if let Some(fit) = mass_fit
+        .as_ref()
+        .filter(|f| !(f.mass_kg.is_finite() && f.mass_kg > 0.0))
+    {
         return Err(HarnessError::Scenario {
             file: loads_path.clone(),
             message: format!(
@@ -230,7 +234,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     // ROS_mod and FLAT_mod: the analytic model on the measured motion and wind (the lift model without its
     // fluctuation); FLAT_exp from the measured loads. And ROS_mod with the fitted constant updraft in place of the
     // measured one (section 7.1.6 used the fitted angle: the deck-edge anemometer read 23°).
-    let mut mod_series: Vec<Vec<f64>> = vec![Vec::with_capacity(n); 3];
+    let mut mod_series: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
     let mut fitted_series: Vec<Vec<f64>> = vec![Vec::new(); 3];
     let (mut flat_exp, mut flat_mod) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (s, [f, w, alpha, v]) in samples.iter().zip(&motion) {
@@ -261,7 +265,8 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .collect();
     let weights = time_weights(&samples, &segments);
     let states = [("stationary", &still), ("mpog", &turning)];
-    let lateral_of = |rotors, idx: &[usize]| lateral_stats(rotors, idx, &flat_exp, &flat_mod, &lift_avg);
+    let lateral_of =
+        |rotors, idx: &[usize]| lateral_stats(rotors, idx, &flat_exp, &flat_mod, &lift_avg);
     let ros_state_of = |rotors, idx: &[usize], k: usize, scale: f64| {
         state_stats(rotors, idx, &ros_avg[k], &weights, scale)
     };
@@ -282,30 +287,52 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .map(|s| s.total_load() - mass * s.a_z)
         .collect();
     let blocks = [
-        block(&still, &[&mass_residual, &flat_residual, &ros_avg[0], &ros_avg[1], &ros_avg[2]]),
-        block(&turning, &[&lift_avg, &flat_residual, &ros_avg[0], &ros_avg[1], &ros_avg[2]]),
+        block(
+            &still,
+            &[
+                &mass_residual,
+                &flat_residual,
+                &ros_avg[0],
+                &ros_avg[1],
+                &ros_avg[2],
+            ],
+        ),
+        block(
+            &turning,
+            &[
+                &lift_avg,
+                &flat_residual,
+                &ros_avg[0],
+                &ros_avg[1],
+                &ros_avg[2],
+            ],
+        ),
     ];
     let reps = replicates(
         &[&still, &turning],
         &[blocks[0].unwrap_or(1), blocks[1].unwrap_or(1)],
         |drawn| {
             let m = match &mass_fit {
-                Some(_) => fit_mass(drawn[0].iter().map(|&j| &samples[j])).map_or(f64::NAN, |f| f.mass_kg),
+                Some(_) => {
+                    fit_mass(drawn[0].iter().map(|&j| &samples[j])).map_or(f64::NAN, |f| f.mass_kg)
+                }
                 None => mass,
             };
             let l = lift_stats(&inferred_lift(drawn[1].iter().map(|&j| &samples[j]), m));
             let per_state = |k: usize, s: usize| {
-                ros_state_of("", &drawn[s], k, mass / m)
-                    .map_or([f64::NAN; 4], |r| [r.min, r.mean, r.time_below_0_1, r.time_below_0])
+                ros_state_of("", &drawn[s], k, mass / m).map_or([f64::NAN; 4], |r| {
+                    [r.min, r.mean, r.time_below_0_1, r.time_below_0]
+                })
             };
             Replicate {
                 mass: m,
                 lift_mean: l.map_or(f64::NAN, |l| l.mean_n),
                 lift_fluctuation: l.map_or(f64::NAN, |l| l.fluctuation_2sigma),
-                updraft_deg: l.and_then(|l| updraft_of(&drawn[1], l.mean_n)).unwrap_or(f64::NAN),
-                lateral: [0, 1].map(|s| {
-                    lateral_of("", &drawn[s]).map_or(f64::NAN, |l| l.residual_mean_n)
-                }),
+                updraft_deg: l
+                    .and_then(|l| updraft_of(&drawn[1], l.mean_n))
+                    .unwrap_or(f64::NAN),
+                lateral: [0, 1]
+                    .map(|s| lateral_of("", &drawn[s]).map_or(f64::NAN, |l| l.residual_mean_n)),
                 ros: [0, 1, 2].map(|k| [0, 1].map(|s| per_state(k, s))),
             }
         },
@@ -381,6 +408,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         &still,
         mass_fit.as_ref().map(|f| f.residual_rms_n),
         &lateral,
+        mass * gravity,
         (&mru, &r_mru, raw.mru.time_offset_s, (start, end)),
     );
     for w in &alignment.warnings {
@@ -491,8 +519,15 @@ fn wind_frame(
         .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
         .transpose()?;
     if speed.is_some() != course.is_some() {
-        let key = if speed.is_some() { "ship.course_deg" } else { "ship.speed_m_s" };
-        return Err(check.bad(key, "the ship's velocity needs both speed_m_s and course_deg".into()));
+        let key = if speed.is_some() {
+            "ship.course_deg"
+        } else {
+            "ship.speed_m_s"
+        };
+        return Err(check.bad(
+            key,
+            "the ship's velocity needs both speed_m_s and course_deg".into(),
+        ));
     }
     if true_wind && speed.is_none() {
         return Err(check.bad(
@@ -589,8 +624,16 @@ fn time_weights(samples: &[TrialSample], segments: &[Range<usize>]) -> Vec<f64> 
     let mut w = vec![0.0; samples.len()];
     for r in segments {
         for k in r.clone() {
-            let before = if k > r.start { samples[k].t - samples[k - 1].t } else { 0.0 };
-            let after = if k + 1 < r.end { samples[k + 1].t - samples[k].t } else { 0.0 };
+            let before = if k > r.start {
+                samples[k].t - samples[k - 1].t
+            } else {
+                0.0
+            };
+            let after = if k + 1 < r.end {
+                samples[k + 1].t - samples[k].t
+            } else {
+                0.0
+            };
             w[k] = 0.5 * (before + after);
         }
     }
@@ -605,7 +648,7 @@ fn median_step(samples: &[TrialSample]) -> f64 {
 }
 
 /// The alignment diagnostics: the load noise, the mass fit's residual against it, the MRU offset that fits best
-/// (the MRU's channels re-read at 0.01 s steps within ±2 s of the declared offset), the stationary lateral
+/// (the MRU's channels re-read within ±2 s of the declared offset, to 0.01 s), the stationary lateral
 /// residual and the attitude check; and what they point at.
 fn alignment(
     samples: &[TrialSample],
@@ -613,12 +656,16 @@ fn alignment(
     still: &[usize],
     residual_rms: Option<f64>,
     lateral: &[super::analysis::LateralStats],
+    weight: f64,
     (mru, r_mru, declared_offset, span): (&super::instruments::Mru, &Vector3<f64>, f64, (f64, f64)),
 ) -> Alignment {
     // The load noise, pooled over the segments' second differences.
     let (mut sum, mut count) = (0.0, 0usize);
     for r in segments {
-        let fzt: Vec<f64> = samples[r.clone()].iter().map(TrialSample::total_load).collect();
+        let fzt: Vec<f64> = samples[r.clone()]
+            .iter()
+            .map(TrialSample::total_load)
+            .collect();
         if let Some(rms) = noise_rms(&fzt) {
             sum += rms * rms * (fzt.len() - 2) as f64;
             count += fzt.len() - 2;
@@ -638,21 +685,34 @@ fn alignment(
             .collect();
         fit_mass(moved.iter()).map(|f| f.residual_rms_n)
     };
+    // Coarse (0.1 s) then fine (0.01 s) about the coarse minimum: the residual varies on the deck motion's time
+    // scale, seconds, so a 0.1 s grid brackets its minimum.
+    let least = |shifts: &mut dyn Iterator<Item = f64>| {
+        shifts
+            .filter_map(|shift| residual_at(shift).map(|r| (shift, r)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+    };
     let best = (still.len() >= 2)
-        .then(|| {
-            (-200..=200)
-                .map(|k| k as f64 * 0.01)
-                .filter_map(|shift| residual_at(shift).map(|r| (shift, r)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-        })
-        .flatten();
+        .then(|| least(&mut (-20..=20).map(|k| k as f64 * 0.1)))
+        .flatten()
+        .and_then(|(coarse, _)| least(&mut (-10..=10).map(|k| coarse + k as f64 * 0.01)));
     let residual_to_noise = residual_rms.zip(load_noise).map(|(r, n)| r / n);
+    let mut warnings = Vec::new();
     let stationary_lateral = lateral
         .iter()
         .find(|l| l.rotors == "stationary")
         .map(|l| l.residual_mean_n);
     let attitude = attitude_check(mru, span);
-    let mut warnings = Vec::new();
+    if let Some(r) =
+        stationary_lateral.filter(|r| r.abs() > weight * LATERAL_TILT_MAX_DEG.to_radians().sin())
+    {
+        warnings.push(format!(
+            "with the rotors stationary the lateral residual FLAT_exp − FLAT_mod is {r:.0} N, as if the specific \
+             force at the CoG were tilted by {:.2}° about the body x axis (check mru.misalignment_deg, mru.axes, \
+             the load cells' tares and the placement)",
+            (r / weight).asin().to_degrees()
+        ));
+    }
     if let Some(ratio) = residual_to_noise.filter(|r| *r > RESIDUAL_TO_NOISE_MAX) {
         warnings.push(format!(
             "the mass fit's residual is {ratio:.1} times the load cells' noise: the loads and m·a_z do not follow \
@@ -681,7 +741,8 @@ fn alignment(
         mass_fit_residual_rms_n: residual_rms,
         residual_to_noise,
         mru_time_offset_declared_s: declared_offset,
-        mru_time_offset_best_s: best.map(|(shift, _)| declared_offset + shift),
+        mru_time_offset_best_s: best
+            .map(|(shift, _)| ((declared_offset + shift) * 100.0).round() / 100.0),
         mass_fit_residual_rms_at_best_n: best.map(|(_, r)| r),
         stationary_lateral_residual_mean_n: stationary_lateral,
         mru_attitude: attitude,
@@ -713,9 +774,16 @@ fn state_stats(
     Some(RosStateStats {
         rotors,
         samples: idx.len(),
-        min: idx.iter().map(|&k| scale * ros[k]).fold(f64::INFINITY, f64::min),
+        min: idx
+            .iter()
+            .map(|&k| scale * ros[k])
+            .fold(f64::INFINITY, f64::min),
         min_se: None,
-        mean: idx.iter().map(|&k| scale * ros[k] * weights[k]).sum::<f64>() / total,
+        mean: idx
+            .iter()
+            .map(|&k| scale * ros[k] * weights[k])
+            .sum::<f64>()
+            / total,
         mean_se: None,
         time_below_0_1: below(0.1),
         time_below_0_1_se: None,

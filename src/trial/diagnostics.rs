@@ -90,9 +90,12 @@ pub struct AttitudeCheck {
     pub accelerometer_tilt_deg: [f64; 2],
 }
 
-/// [`AttitudeCheck`] over the MRU samples within `span` (loads' clock); `None` without attitude channels or
-/// without samples in the span.
+/// [`AttitudeCheck`] over the MRU samples within `span` (loads' clock); `None` without attitude channels, when the
+/// linear channel took its gravity from them, or without samples in the span.
 pub fn attitude_check(mru: &Mru, span: (f64, f64)) -> Option<AttitudeCheck> {
+    if mru.gravity_from_attitude {
+        return None;
+    }
     let g = mru.g_attitude_deck.as_ref()?;
     let js: Vec<usize> = (0..mru.t.len())
         .filter(|&j| mru.t[j] >= span.0 && mru.t[j] <= span.1)

@@ -7,8 +7,8 @@
 use super::file::{AnemometerFile, DirectionFormatFile, LoadsFile, MruAxes, MruFile, MruLinear};
 use crate::error::HarnessError;
 use crate::io::Check;
-use helistab_models::DeckAttitude;
 use helistab_models::signal::{unwrap_degrees, DirectionFormat};
+use helistab_models::DeckAttitude;
 use helistab_models::{read_table, read_table_with_optional, Table};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::path::Path;
@@ -24,7 +24,11 @@ pub struct Loads {
     pub scale: [f64; 3],
 }
 
-pub(crate) fn read_loads(path: &Path, file: &LoadsFile, check: &Check) -> Result<Loads, HarnessError> {
+pub(crate) fn read_loads(
+    path: &Path,
+    file: &LoadsFile,
+    check: &Check,
+) -> Result<Loads, HarnessError> {
     let table = read_table(path, &["time_s", "load_N_n", "load_P_n", "load_S_n"], 4)?;
     let tare = file.tare_n.unwrap_or([0.0; 3]);
     let scale = file.scale.unwrap_or([1.0; 3]);
@@ -71,6 +75,9 @@ pub struct Mru {
     pub g_attitude_deck: Option<Vec<Vector3<f64>>>,
     /// The bow's true heading, degrees clockwise from north, unwrapped, when the record has `heading_deg`.
     pub heading_deg: Option<Vec<f64>>,
+    /// Whether `f_deck` took its gravity from the attitude (a kinematic-acceleration channel): then the two
+    /// cannot check each other.
+    pub gravity_from_attitude: bool,
 }
 
 pub const MRU_COLUMNS: [&str; 7] = [
@@ -86,9 +93,21 @@ pub(crate) fn read_mru(
 ) -> Result<Mru, HarnessError> {
     let table = read_table_with_optional(path, &MRU_COLUMNS, &ATTITUDE_COLUMNS, 4)?;
     let limits = [
-        (1, -50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)"),
-        (2, -50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)"),
-        (3, -50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)"),
+        (
+            1,
+            -50.0..=50.0,
+            "a linear channel, m/s², in [−50, 50] (5 g)",
+        ),
+        (
+            2,
+            -50.0..=50.0,
+            "a linear channel, m/s², in [−50, 50] (5 g)",
+        ),
+        (
+            3,
+            -50.0..=50.0,
+            "a linear channel, m/s², in [−50, 50] (5 g)",
+        ),
         (4, -360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
         (5, -360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
         (6, -360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
@@ -134,7 +153,11 @@ pub(crate) fn read_mru(
         )
     };
     // The deck's attitude in the level frame from the unit's (yaw from north when there is a heading channel).
-    let angle = |k: usize, j: usize| table.optional[k].as_ref().map_or(0.0, |c| c[j].to_radians());
+    let angle = |k: usize, j: usize| {
+        table.optional[k]
+            .as_ref()
+            .map_or(0.0, |c| c[j].to_radians())
+    };
     let q_level_deck = |j: usize| -> UnitQuaternion<f64> {
         let q_level_unit = DeckAttitude {
             roll: angle(0, j),
@@ -146,7 +169,11 @@ pub(crate) fn read_mru(
     };
     let heading_deg = table.optional[2].as_ref().map(|_| {
         let bow: Vec<f64> = (0..n)
-            .map(|j| DeckAttitude::from_rotation(&q_level_deck(j)).yaw.to_degrees())
+            .map(|j| {
+                DeckAttitude::from_rotation(&q_level_deck(j))
+                    .yaw
+                    .to_degrees()
+            })
             .collect();
         unwrap_degrees(&bow)
     });
@@ -198,6 +225,7 @@ pub(crate) fn read_mru(
             .collect(),
         g_attitude_deck,
         heading_deg,
+        gravity_from_attitude: file.linear == MruLinear::KinematicAcceleration,
     })
 }
 

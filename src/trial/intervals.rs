@@ -11,7 +11,10 @@ pub struct Intervals(Vec<IntervalFile>);
 
 impl Intervals {
     /// The declared intervals: each finite with its end after its start, none overlapping another.
-    pub(crate) fn checked(intervals: Vec<IntervalFile>, check: &Check) -> Result<Self, HarnessError> {
+    pub(crate) fn checked(
+        intervals: Vec<IntervalFile>,
+        check: &Check,
+    ) -> Result<Self, HarnessError> {
         if intervals.is_empty() {
             return Err(check.bad(
                 "interval",

@@ -71,7 +71,10 @@ pub fn air_at_anemometer(wind: &Anemometer, frame: &WindFrame) -> (Vec<Vector3<f
     let ship_fs = |j: usize| {
         let psi = frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
         let [vn, ve] = frame.ship_velocity_ne;
-        (vn * psi.cos() + ve * psi.sin(), -vn * psi.sin() + ve * psi.cos())
+        (
+            vn * psi.cos() + ve * psi.sin(),
+            -vn * psi.sin() + ve * psi.cos(),
+        )
     };
     // The air's horizontal velocity over ground, ship axes (forward, starboard).
     let over_ground: Vec<(f64, f64)> = (0..n)
@@ -81,11 +84,14 @@ pub fn air_at_anemometer(wind: &Anemometer, frame: &WindFrame) -> (Vec<Vector3<f
                 let psi = frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
                 // Blowing towards −(cos, sin) of where it comes from, north and east; then into ship axes.
                 let (n_, e) = (-u * from.cos(), -u * from.sin());
-                (n_ * psi.cos() + e * psi.sin(), -n_ * psi.sin() + e * psi.cos())
+                (
+                    n_ * psi.cos() + e * psi.sin(),
+                    -n_ * psi.sin() + e * psi.cos(),
+                )
             } else {
                 // From the bow, > 0 from starboard: blowing aft and to port.
                 let (fs, ss) = ship_fs(j);
-                (-u * from.cos() + fs, u * from.sin() * -1.0 + ss)
+                (-u * from.cos() + fs, -u * from.sin() + ss)
             }
         })
         .collect();
@@ -120,7 +126,13 @@ pub fn air_at_cog(
     motion: &[DeckMotionAt],
 ) -> Vec<Vector3<f64>> {
     let c: Vec<Vec<f64>> = (0..3)
-        .map(|k| linear_at(&wind.t, &v_air.iter().map(|x| x[k]).collect::<Vec<_>>(), times))
+        .map(|k| {
+            linear_at(
+                &wind.t,
+                &v_air.iter().map(|x| x[k]).collect::<Vec<_>>(),
+                times,
+            )
+        })
         .collect();
     (0..times.len())
         .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]) - motion[j].w.cross(r))

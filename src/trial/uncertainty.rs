@@ -28,7 +28,14 @@ pub fn block_length(x: &[f64]) -> usize {
     let nf = n as f64;
     let mean = x.iter().sum::<f64>() / nf;
     let d: Vec<f64> = x.iter().map(|v| v - mean).collect();
-    let r = |k: usize| d[..n - k].iter().zip(&d[k..]).map(|(a, b)| a * b).sum::<f64>() / nf;
+    let r = |k: usize| {
+        d[..n - k]
+            .iter()
+            .zip(&d[k..])
+            .map(|(a, b)| a * b)
+            .sum::<f64>()
+            / nf
+    };
     let r0 = r(0);
     let b_max = (3.0 * nf.sqrt()).min(nf / 3.0).max(1.0);
     if !(r0 > 0.0) {
@@ -170,7 +177,9 @@ mod tests {
         let r = resample(&idx, 10, &mut rng);
         assert_eq!(r.len(), idx.len());
         assert!(r.iter().all(|i| idx.contains(i)));
-        let steps = r.windows(2).filter(|w| w[1] == w[0] + 1 || (w[0] == 136 && w[1] == 100));
+        let steps = r
+            .windows(2)
+            .filter(|w| w[1] == w[0] + 1 || (w[0] == 136 && w[1] == 100));
         assert!(steps.count() >= 30);
     }
 }

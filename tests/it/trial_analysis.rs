@@ -105,7 +105,7 @@ fn synthetic_trial_recovers_mass_lift_updraft_and_ros() {
         });
     }
     // Mass, from the rotors-stationary half.
-    let fit = fit_mass(&samples).unwrap();
+    let fit = fit_mass(samples.iter().filter(|s| !s.mpog)).unwrap();
     let rel = (fit.mass_kg - model.mass) / model.mass;
     assert!(
         rel.abs() < 0.005,
@@ -114,9 +114,9 @@ fn synthetic_trial_recovers_mass_lift_updraft_and_ros() {
         model.mass,
         100.0 * rel
     );
-    assert!((fit.mass_kg - model.mass).abs() < 4.0 * fit.std_error_kg + 0.002 * model.mass);
+    assert!((fit.mass_kg - model.mass).abs() < 4.0 * fit.iid_std_error_kg + 0.002 * model.mass);
     // Lift, from the MPOG half.
-    let lift = inferred_lift(&samples, fit.mass_kg);
+    let lift = inferred_lift(samples.iter().filter(|s| s.mpog), fit.mass_kg);
     let stats = lift_stats(&lift).unwrap();
     let true_mean = true_lift_normal.iter().sum::<f64>() / true_lift_normal.len() as f64;
     let rel = (stats.mean_n - true_mean) / true_mean;
@@ -158,7 +158,7 @@ fn synthetic_trial_recovers_mass_lift_updraft_and_ros() {
     eprintln!(
         "mass {:.1} ± {:.1} kg; lift {:.0} N (true {true_mean:.0}), ±{:.3}; θ_u {:.2}°; max |ΔROS| {worst:.4}",
         fit.mass_kg,
-        fit.std_error_kg,
+        fit.iid_std_error_kg,
         stats.mean_n,
         stats.fluctuation_2sigma,
         found.to_degrees()

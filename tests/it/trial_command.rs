@@ -1,8 +1,9 @@
 //! `helistab trial` on the shipped synthetic trial (made by our simulation; `cargo run --release --example
-//! synthetic_trial`), whose truth is known: the analysis must recover the mass within 0.5 %, the mean lift within
-//! 2 %, the updraft angle within 1°, and ROS_exp within 0.01 of the simulation's ROS (both through the same 1 s
-//! moving average). And the trial channels' bad input: no overlap in time, a negative or non-numeric load, a
-//! missing column.
+//! synthetic_trial`), whose records are written as real instruments write them (load cells with tares and scales,
+//! an MRU in marine axes reading acceleration with a mounting misalignment and attitude channels, an anemometer in
+//! knots crossing north, excluded periods) and whose truth is known: the analysis must recover it within
+//! tolerances derived from the injected noise. And the trial's bad input, its declared conventions against the
+//! same records rewritten in helistab's own, and the diagnostics that must flag a misread record.
 
 use helistab::trial::analysis::moving_average;
 use std::ffi::OsString;
@@ -31,49 +32,146 @@ fn column(csv: &str, name: &str) -> Vec<f64> {
         .collect()
 }
 
+fn truth() -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir().join("truth.json")).unwrap()).unwrap()
+}
+
+fn summary(d: &tempfile::TempDir) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(d.path().join("out/trial_summary.json")).unwrap())
+        .unwrap()
+}
+
+fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// The tolerances are four standard errors of each estimate from the noise the generator injected (truth.json),
+/// propagated through the estimator as for independent samples; the expected values are what the method returns on
+/// noise-free records (the mass with the undeclared +50 N seen through the fit, m + b·Σa_z/Σa_z²).
 #[test]
 fn the_synthetic_trial_gives_back_its_truth() {
-    let out = tempfile::tempdir().unwrap();
-    let (code, stdout, stderr) = trial(&dir().join("trial.toml"), out.path());
-    assert_eq!(code, 0, "{stderr}");
-    let s: serde_json::Value = serde_json::from_str(&stdout).unwrap();
-    let truth: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir().join("truth.json")).unwrap()).unwrap();
-    let rel = |a: f64, b: f64| (a - b) / b;
-    let mass = s["mass_fit"]["mass_kg"].as_f64().unwrap();
+    let (code, e, out) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let s = summary(&out);
+    let truth = truth();
+    let noise = &truth["noise"];
+    let g = 9.80665;
+    // The sum of three cells' noise; the MRU's deck-normal channel with its rates' share through α × r (the rates
+    // differenced over 0.1 s at 2 m: √2·σ_rate/0.1·2).
+    let sigma_fzt = num(&noise["load_n"]) * 3f64.sqrt();
+    let sigma_az = num(&noise["mru_linear_m_s2"])
+        .hypot(2f64.sqrt() * num(&noise["mru_rate_deg_s"]).to_radians() / 0.1 * 2.0);
+    let (n_still, n_mpog) = (num(&s["mass_fit"]["samples"]), num(&s["lift"]["samples"]));
+    // The MRU at 20 Hz, the loads at 48 Hz: the MRU's noise averages over 20/48 as many samples.
+    let (mru_still, mru_mpog) = (n_still * 20.0 / 48.0, n_mpog * 20.0 / 48.0);
+    let mass_truth = num(&truth["mass_kg"]);
+    let sigma_mass =
+        (sigma_fzt / (g * n_still.sqrt())).hypot(mass_truth * sigma_az / (g * mru_still.sqrt()));
+    let mass = num(&s["mass_fit"]["mass_kg"]);
+    let expected = num(&truth["mass_fit_expected_kg"]);
     assert!(
-        rel(mass, truth["mass_kg"].as_f64().unwrap()).abs() < 0.005,
-        "mass {mass}"
+        (mass - expected).abs() < 4.0 * sigma_mass,
+        "mass {mass} against {expected} ± {}",
+        4.0 * sigma_mass
     );
-    let lift = s["lift"]["mean_n"].as_f64().unwrap();
+    // The bootstrap's standard error cannot be below what the load noise alone gives.
+    let se = num(&s["mass_fit"]["std_error_kg"]);
+    assert!(se > 0.8 * sigma_fzt / (g * n_still.sqrt()), "mass SE {se}");
+    let sigma_lift = (sigma_fzt / n_mpog.sqrt())
+        .hypot(g * sigma_mass)
+        .hypot(mass_truth * sigma_az / mru_mpog.sqrt());
+    let lift = num(&s["lift"]["mean_n"]);
+    let lift_truth = num(&truth["mean_lift_normal_n"]);
     assert!(
-        rel(lift, truth["mean_lift_normal_n"].as_f64().unwrap()).abs() < 0.02,
-        "lift {lift}"
+        (lift - lift_truth).abs() < 4.0 * sigma_lift,
+        "lift {lift} against {lift_truth} ± {}",
+        4.0 * sigma_lift
     );
-    let updraft = s["updraft_deg"].as_f64().unwrap();
+    // The mean wind: the anemometer's noise over its 10 Hz samples.
+    let sigma_u = num(&noise["wind_m_s"]) / (n_mpog * 10.0 / 48.0).sqrt();
+    let u = num(&s["mpog_wind_m_s"]);
+    let u_truth = num(&truth["mpog_wind_m_s"]);
     assert!(
-        (updraft - truth["updraft_deg"].as_f64().unwrap()).abs() < 1.0,
-        "updraft {updraft}°"
+        (u - u_truth).abs() < 4.0 * sigma_u,
+        "wind {u} against {u_truth} ± {}",
+        4.0 * sigma_u
     );
-    // ROS_exp against the simulation's ROS at the same load samples (the analysed span starts where the MRU and the
-    // anemometer cover the loads, so align on time).
-    let exp = std::fs::read_to_string(out.path().join("trial.csv")).unwrap();
+    // The updraft: the lift's and the wind's errors as a lift error (L ∝ U² about the mean), through the lift
+    // model's slope in θ_u.
+    let aero = helistab_models::HelicopterModel::load(
+        &dir().join("../../helicopters/s76.urdf"),
+        Some(&dir().join("../../helicopters/s76.toml")),
+    )
+    .unwrap()
+    .aero
+    .unwrap();
+    let sigma_l = sigma_lift.hypot(2.0 * lift_truth * sigma_u / u_truth);
+    let beta = num(&s["mpog_wind_beta_deg"]).to_radians();
+    let theta = |l: f64| {
+        helistab::trial::analysis::updraft_for_lift(&aero, u, beta, l)
+            .unwrap()
+            .to_degrees()
+    };
+    let tol = (theta(lift_truth + 4.0 * sigma_l) - theta(lift_truth)).abs();
+    let updraft = num(&s["updraft_deg"]);
+    let updraft_truth = num(&truth["updraft_expected_deg"]);
+    assert!(
+        (updraft - updraft_truth).abs() < tol,
+        "updraft {updraft}° against {updraft_truth}° ± {tol}"
+    );
+    // The excluded periods (off the deck, the run-up) are left out: every load sample of the span inside them.
+    let loads = std::fs::read_to_string(dir().join("loads.csv")).unwrap();
+    let span = [num(&s["span_s"][0]), num(&s["span_s"][1])];
+    let inside = |r: &serde_json::Value, t: f64| t >= num(&r[0]) && t < num(&r[1]);
+    let excluded = column(&loads, "time_s")
+        .into_iter()
+        .filter(|&t| t >= span[0] && t <= span[1])
+        .filter(|&t| inside(&truth["airborne_s"], t) || inside(&truth["run_up_s"], t))
+        .count();
+    assert_eq!(s["samples_excluded"].as_u64(), Some(excluded as u64));
+    // Off the deck, each cell reads its zero-load reading: the declared tare, plus the undeclared bias on P.
+    let zero = s["zero_load_readings"].as_array().unwrap();
+    assert_eq!(zero.len(), 3, "{zero:?}");
+    for (k, z) in zero.iter().enumerate() {
+        let n = num(&z["samples"]);
+        let (load, bias) = (num(&z["load_mean_n"]), num(&truth["undeclared_bias_n"][k]));
+        assert!(
+            (load - bias).abs() < 4.0 * num(&noise["load_n"]) / n.sqrt(),
+            "{z}: against the bias {bias} N"
+        );
+        assert!(
+            num(&z["start_s"]) < 1.0 && (num(&z["end_s"]) - 10.0).abs() < 0.1,
+            "{z}"
+        );
+    }
+    assert_eq!(s["alignment"]["warnings"], serde_json::json!([]));
+    // The accelerometers and the attitude, both read through the declared axes and mounting, agree: over the record
+    // the deck's mean acceleration is nearly nil, so their mean difference is a small tilt (measured −0.031° of
+    // roll: the mean centripetal acceleration of a deck 100 m from the centre of motion, ω²·r ≈ 0.005 m/s²; an axis
+    // or sign misread by the attitude handling would be whole degrees).
+    let tilt = &s["alignment"]["mru_attitude"]["accelerometer_tilt_deg"];
+    assert!(
+        num(&tilt[0]).abs() < 0.05 && num(&tilt[1]).abs() < 0.05,
+        "{tilt}"
+    );
+    assert!((num(&s["alignment"]["mru_time_offset_best_s"]) - 0.35).abs() < 0.015);
+    // ROS_exp against the simulation's ROS at the same load samples (align on time; ROS_exp is a 1 s average within
+    // each interval, so compare away from the interval ends).
+    let exp = std::fs::read_to_string(out.path().join("out/trial.csv")).unwrap();
     let tru = std::fs::read_to_string(dir().join("truth_ros.csv")).unwrap();
     let (t_exp, t_tru) = (column(&exp, "t_s"), column(&tru, "time_s"));
-    let first = t_tru
-        .iter()
-        .position(|t| (t - t_exp[0]).abs() < 1e-6)
-        .expect("common samples");
     let mut worst: f64 = 0.0;
     for axis in ["NS", "NP", "PS"] {
         let e = column(&exp, &format!("ros_exp_{axis}"));
-        let t = column(&tru, &format!("ros_{axis}"));
-        let t = moving_average(&t[first..first + e.len()], 49);
-        // Away from the run boundary at 120 s (the two simulated runs are joined there) and the ends.
-        for (j, (a, b)) in e.iter().zip(&t).enumerate() {
+        let t = moving_average(&column(&tru, &format!("ros_{axis}")), 49);
+        for (j, a) in e.iter().enumerate() {
             let time = t_exp[j];
-            if (time - 120.0).abs() > 2.0 && time > 3.0 && time < 237.0 {
-                worst = worst.max((a - b).abs());
+            let away = [10.0, 130.0, 150.0, 270.0]
+                .iter()
+                .all(|b| (time - b).abs() > 1.0);
+            if away {
+                let k = t_tru.iter().position(|x| (x - time).abs() < 1e-6).unwrap();
+                worst = worst.max((a - t[k]).abs());
             }
         }
     }
@@ -93,7 +191,7 @@ fn the_synthetic_trial_gives_back_its_truth() {
                 .map(|j| (m[j] - e[j]).abs())
                 .fold(0.0, f64::max)
         };
-        let (still, turning) = (gap(0.0, 3.0, 118.0), gap(1.0, 122.0, 237.0));
+        let (still, turning) = (gap(0.0, 11.0, 129.0), gap(1.0, 151.0, 269.0));
         assert!(
             still < 0.01,
             "{axis}: stationary |ROS_mod − ROS_exp| up to {still}"
@@ -103,24 +201,25 @@ fn the_synthetic_trial_gives_back_its_truth() {
             "{axis}: MPOG {turning} vs stationary {still}"
         );
     }
-    // The lateral force (section 7.1.5). Stationary, FLAT_exp − FLAT_mod is the load cells' +50 N bias on P seen
-    // through the roll balance, −50·LY/CGZ; at MPOG it grows by the unmodelled lateral cyclic's F_CY·z_hub/CGZ
-    // (truth.json): the paper's Figs. 12–13 with a known cause. The 1 s averages of the residual scatter by the
-    // load noise, 50 N·√2·LY/CGZ/√48 ≈ 8 N, and the model's inputs (about 20 N measured): 15 N bounds both means.
+    // The lateral force (section 7.1.5). Stationary, FLAT_exp − FLAT_mod is the load cells' undeclared +50 N on P
+    // seen through the roll balance, −50·LY/CGZ; at MPOG it grows by the unmodelled lateral cyclic's
+    // F_CY·z_hub/CGZ (truth.json): the paper's Figs. 12–13 with a known cause. The 1 s averages of the residual
+    // scatter by the load noise, 50 N·√2·LY/CGZ/√48 ≈ 8 N, and the model's inputs (about 20 N measured): 15 N bounds
+    // both means.
     let model = helistab_models::load_urdf(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/helicopters/s76.urdf"),
     )
     .unwrap();
     let (ly, cgz) = (model.geometry().ly(), model.geometry().cgz());
     let lateral = s["lateral"].as_array().unwrap();
-    let residual = |i: usize| lateral[i]["residual_mean_n"].as_f64().unwrap();
+    let residual = |i: usize| num(&lateral[i]["residual_mean_n"]);
     let bias = -50.0 * ly / cgz;
     assert!(
         (residual(0) - bias).abs() < 15.0,
         "stationary residual {} vs the bias's {bias}",
         residual(0)
     );
-    let side = truth["mpog_side_force_equivalent_n"].as_f64().unwrap();
+    let side = num(&truth["mpog_side_force_equivalent_n"]);
     assert!(
         (residual(1) - residual(0) - side).abs() < 15.0,
         "MPOG residual {} − stationary {} vs the side force's {side}",
@@ -132,14 +231,12 @@ fn the_synthetic_trial_gives_back_its_truth() {
     // over-predicts NS and under-predicts NP (Fig. 14's reading: an unmodelled side force makes the model
     // over-predict the ROS towards the side it pushes).
     let mean_gap = |axis: &str| {
-        s["ros_exp"]
+        num(&s["ros_exp"]
             .as_array()
             .unwrap()
             .iter()
             .find(|r| r["axis"] == axis)
-            .unwrap()["mod_minus_exp_mean"]
-            .as_f64()
-            .unwrap()
+            .unwrap()["mod_minus_exp_mean"])
     };
     assert!(mean_gap("PS").abs() < 0.005, "PS: {}", mean_gap("PS"));
     assert!(mean_gap("NS") > 0.005 && mean_gap("NP") < -0.005);
@@ -211,7 +308,7 @@ fn trial_channels_bad_input_names_file_line_and_column() {
         code == 2 && e.contains("trial.toml") && e.contains("0 wheel-load samples"),
         "{e}"
     );
-    // A negative load on line 3.
+    // A load of −12 kN on line 3 (a little below zero is a tared cell's noise on an unloaded wheel).
     let edit_line = |col: usize, value: &'static str| {
         move |d: &Path| {
             let text = std::fs::read_to_string(d.join("loads.csv")).unwrap();
@@ -222,13 +319,13 @@ fn trial_channels_bad_input_names_file_line_and_column() {
             std::fs::write(d.join("loads.csv"), lines.join("\n") + "\n").unwrap();
         }
     };
-    let (code, e) = broken(edit_line(2, "-120.5"));
+    let (code, e) = broken(edit_line(2, "-12000.5"));
     assert!(
         code == 2
             && e.contains("loads.csv")
             && e.contains("line 3")
             && e.contains("load_P_n")
-            && e.contains("-120.5"),
+            && e.contains("-12000.5"),
         "{e}"
     );
     let (code, e) = broken(edit_line(1, "NaN"));
@@ -274,21 +371,32 @@ fn loads_that_carry_no_weight_are_an_error_not_nan() {
     );
 }
 
-/// A relation between keys is named at the key that breaks it, on its own line: an MPOG interval's end before its
-/// start is `mpog[0].end_s` at the end's line, not the `[[mpog]]` header's.
+/// A relation between keys is named at the key that breaks it, on its own line: an interval's end before its
+/// start is `interval[0].end_s` at the end's line, not the `[[interval]]` header's.
 #[test]
-fn an_mpog_interval_ending_before_it_starts_is_named_at_its_end() {
+fn an_interval_ending_before_it_starts_is_named_at_its_end() {
     let text = std::fs::read_to_string(dir().join("trial.toml")).unwrap();
     let line = 1 + text.lines().position(|l| l.starts_with("end_s")).unwrap();
     let end = text.lines().nth(line - 1).unwrap().to_string();
-    let (code, e) = broken(|d| {
-        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
-        std::fs::write(d.join("trial.toml"), t.replacen(&end, "end_s = 1.0", 1)).unwrap();
-    });
+    let (code, e) = broken(|d| edit_toml(d, &|t| t.replacen(&end, "end_s = -1.0", 1)));
     assert!(
-        code == 2 && e.contains(&format!("line {line}: key `mpog[0].end_s`")),
+        code == 2 && e.contains(&format!("line {line}: key `interval[0].end_s`")),
         "{e}"
     );
+}
+
+/// The trial file of `d` rewritten by `f`.
+fn edit_toml(d: &Path, f: &dyn Fn(String) -> String) {
+    let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
+    std::fs::write(d.join("trial.toml"), f(t)).unwrap();
+}
+
+/// The trial file's intervals replaced by `intervals` (TOML), with `extra` before them.
+fn with_intervals(d: &Path, extra: &str, intervals: &str) {
+    edit_toml(d, &|t| {
+        let (head, _) = t.split_once("[[interval]]").unwrap();
+        format!("{head}{extra}{intervals}")
+    });
 }
 
 /// `a` and `b` alike, their numbers by `close`.
@@ -308,16 +416,32 @@ fn same(a: &serde_json::Value, b: &serde_json::Value, close: &dyn Fn(f64, f64) -
     }
 }
 
-/// The synthetic trial's wind comes from the bow and is written signed (−4° to +3.6°). Written 0–360° instead it
-/// crosses 0/360° at every sign change (1238 of its 2400 samples): the direction is unwrapped before it is
-/// interpolated, so the analysis must give the same trial.csv and the same summary but for the format it names.
-/// A declared format that the record breaks is an error at the cell.
+/// The synthetic trial's wind comes from the bow and is written 0–360°, so it crosses north at every sign change
+/// of the direction (58 times). Written signed instead (−4° to +3.6°) it crosses nothing: each sample is turned into a
+/// velocity before it is interpolated, so the analysis must give the same trial.csv and the same summary but for
+/// the format it names. A declared format that the record breaks is an error at the cell.
 #[test]
 fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
-    let (code, e, signed) = edited(|_| {});
+    let (code, e, wrapped) = edited(|_| {});
     assert_eq!(code, 0, "{e}");
-    let (code, e, wrapped) =
-        edited(|d| rewrite_column(d, "wind.csv", 2, &|x: f64| x.rem_euclid(360.0)));
+    let crossings = {
+        let wind = std::fs::read_to_string(dir().join("wind.csv")).unwrap();
+        let from = column(&wind, "from_deg");
+        from.windows(2)
+            .filter(|w| (w[1] - w[0]).abs() > 180.0)
+            .count()
+    };
+    assert!(crossings > 10, "{crossings} crossings of north");
+    let (code, e, signed) = edited(|d| {
+        rewrite_column(d, "wind.csv", 2, &|x: f64| {
+            if x > 180.0 {
+                x - 360.0
+            } else {
+                x
+            }
+        });
+        edit_toml(d, &|t| t.replacen("direction_format = \"0_360\"\n", "", 1));
+    });
     assert_eq!(code, 0, "{e}");
     let read = |d: &tempfile::TempDir, f: &str| {
         std::fs::read_to_string(d.path().join("out").join(f)).unwrap()
@@ -333,31 +457,27 @@ fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
             assert!(close(x, y), "{la}\n{lb}");
         }
     }
-    let summary = |d: &tempfile::TempDir| -> serde_json::Value {
-        serde_json::from_str(&read(d, "trial_summary.json")).unwrap()
-    };
     let (mut a, mut b) = (summary(&signed), summary(&wrapped));
     assert_eq!(a["anemometer_direction_format"], "signed");
     assert_eq!(b["anemometer_direction_format"], "0_360");
-    a.as_object_mut()
-        .unwrap()
-        .remove("anemometer_direction_format");
-    b.as_object_mut()
-        .unwrap()
-        .remove("anemometer_direction_format");
+    for s in [&mut a, &mut b] {
+        s.as_object_mut()
+            .unwrap()
+            .remove("anemometer_direction_format");
+    }
     assert!(same(&a, &b, &close), "{a}\n{b}");
-    // Declared 0–360 but written signed: the first negative direction is named.
+    // Declared signed but written 0–360: the first direction past 180° is named.
     let (code, e) = broken(|d| {
-        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
-        let t = t.replacen(
-            "[anemometer]\n",
-            "[anemometer]\ndirection_format = \"0_360\"\n",
-            1,
-        );
-        std::fs::write(d.join("trial.toml"), t).unwrap();
+        edit_toml(d, &|t| {
+            t.replacen(
+                "direction_format = \"0_360\"",
+                "direction_format = \"signed\"",
+                1,
+            )
+        })
     });
     assert!(
-        code == 2 && e.contains("wind.csv") && e.contains("from_deg") && e.contains("0_360"),
+        code == 2 && e.contains("wind.csv") && e.contains("from_deg") && e.contains("signed"),
         "{e}"
     );
 }
@@ -368,13 +488,11 @@ fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
 #[test]
 fn the_trials_loading_is_fitted_declared_or_an_error_never_the_urdfs() {
     let all_mpog = |d: &Path, extra: &str| {
-        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
-        let (head, _) = t.split_once("[[mpog]]").unwrap();
-        std::fs::write(
-            d.join("trial.toml"),
-            format!("{head}{extra}[[mpog]]\nstart_s = -1e6\nend_s = 1e6\n"),
+        with_intervals(
+            d,
+            extra,
+            "[[interval]]\nstart_s = -1e6\nend_s = 1e6\nstate = \"mpog\"\n",
         )
-        .unwrap();
     };
     let (code, e) = broken(|d| all_mpog(d, ""));
     assert!(
@@ -401,9 +519,9 @@ fn the_trials_loading_is_fitted_declared_or_an_error_never_the_urdfs() {
         let (code, e, out) = edited(|d| {
             let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
             let t = t.replacen(
-                "[[mpog]]",
+                "[[interval]]",
                 &format!(
-                    "[loading]\ncg_body_m = [{}, {}, {}]\n\n[[mpog]]",
+                    "[loading]\ncg_body_m = [{}, {}, {}]\n\n[[interval]]",
                     cg.x,
                     cg.y,
                     cg.z + z
@@ -438,61 +556,153 @@ fn rewrite_column(d: &Path, file: &str, col: usize, f: &dyn Fn(f64) -> f64) {
     std::fs::write(d.join(file), lines.join("\n")).unwrap();
 }
 
-/// The instruments' own conventions, declared: load cells that read 500 N at zero load and 2 % high (reading =
-/// load / 0.98 + 500), and an anemometer in knots (both speeds), give the analysis of the plain records to
-/// rounding, once the trial file says so.
+/// Every row of CSV `file` in `d` rewritten by `f` (its numbers in, the new row's out), under `header`.
+fn rewrite_rows(d: &Path, file: &str, header: &str, f: &dyn Fn(&[f64]) -> Vec<f64>) {
+    let text = std::fs::read_to_string(d.join(file)).unwrap();
+    let mut out = vec![header.to_string()];
+    for l in text.lines().skip(1) {
+        let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
+        out.push(
+            f(&v)
+                .iter()
+                .map(|x| format!("{x}"))
+                .collect::<Vec<_>>()
+                .join(","),
+        );
+    }
+    std::fs::write(d.join(file), out.join("\n") + "\n").unwrap();
+}
+
+/// The unit's misalignment as a rotation of the deck ← unit, built from the documented senses (roll > 0 starboard
+/// down: −φ about x aft; pitch > 0 bow up: +θ about y starboard; yaw > 0 bow to starboard: −ψ about z up), applied
+/// yaw · pitch · roll.
+fn deck_from_unit(roll_pitch_yaw_deg: [f64; 3]) -> nalgebra::Rotation3<f64> {
+    use nalgebra::{Rotation3, Vector3};
+    let [r, p, y] = roll_pitch_yaw_deg.map(f64::to_radians);
+    Rotation3::from_axis_angle(&Vector3::z_axis(), -y)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), p)
+        * Rotation3::from_axis_angle(&Vector3::x_axis(), -r)
+}
+
+/// The records rewritten in helistab's own conventions — loads in newtons, the MRU's apparent gravity g − a and its
+/// rates in deck axes (x aft, y starboard, z up) with the mounting taken out, the wind in m/s and signed — and
+/// every declaration taken out of the trial file: the analysis must be the same to rounding. The attitude
+/// channels go (they only feed the attitude check), as do the raw zero-load readings, which are in the file's unit.
 #[test]
-fn declared_load_cell_tares_and_scales_and_an_anemometer_in_knots_give_the_plain_analysis() {
-    let (code, e, plain) = edited(|_| {});
-    assert_eq!(code, 0, "{e}");
-    let (code, e, declared) = edited(|d| {
-        for col in 1..=3 {
-            rewrite_column(d, "loads.csv", col, &|v| v / 0.98 + 500.0);
-        }
-        for col in [1, 3] {
-            rewrite_column(d, "wind.csv", col, &|v| v * 3600.0 / 1852.0);
-        }
-        let t = std::fs::read_to_string(d.join("trial.toml")).unwrap();
-        let t = t
-            .replacen(
-                "[loads]\n",
-                "[loads]\ntare_n = [500.0, 500.0, 500.0]\nscale = [0.98, 0.98, 0.98]\n",
-                1,
-            )
-            .replacen(
-                "[anemometer]\n",
-                "[anemometer]\nspeed_unit = \"knots\"\n",
-                1,
-            );
-        std::fs::write(d.join("trial.toml"), t).unwrap();
-    });
-    assert_eq!(code, 0, "{e}");
-    let read = |d: &tempfile::TempDir, f: &str| -> serde_json::Value {
-        serde_json::from_str(&std::fs::read_to_string(d.path().join("out").join(f)).unwrap())
-            .unwrap()
+fn declared_instrument_conventions_give_the_analysis_of_the_records_in_helistabs_own() {
+    let text = std::fs::read_to_string(dir().join("trial.toml")).unwrap();
+    let table: toml::Value = toml::from_str(&text).unwrap();
+    let array = |v: &toml::Value| -> [f64; 3] {
+        let a = v.as_array().unwrap();
+        [0, 1, 2].map(|k| {
+            a[k].as_float()
+                .or(a[k].as_integer().map(|i| i as f64))
+                .unwrap()
+        })
     };
-    // Each rewritten cell is the exact value's shortest decimal, off by an ulp; the least-squares mass and the
-    // 1 s averages carry that ulp through sums of 10⁴ samples, far inside 1e-7 of each result.
-    let close = |a: f64, b: f64| (a - b).abs() <= 1e-7 * a.abs().max(1.0);
-    let (a, b) = (
-        read(&plain, "trial_summary.json"),
-        read(&declared, "trial_summary.json"),
+    let (tare, scale) = (
+        array(&table["loads"]["tare_n"]),
+        array(&table["loads"]["scale"]),
     );
-    assert!(same(&a, &b, &close), "{a}\n{b}");
-    // Undeclared, the same records are read as they are: the mass comes out 2 % heavier, plus the tares.
-    let (code, e, raw) = edited(|d| {
-        for col in 1..=3 {
-            rewrite_column(d, "loads.csv", col, &|v| v / 0.98 + 500.0);
-        }
+    let r = deck_from_unit(array(&table["mru"]["misalignment_deg"]));
+    let (code, e, declared) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, plain) = edited(|d| {
+        rewrite_rows(d, "loads.csv", "time_s,load_N_n,load_P_n,load_S_n", &|v| {
+            vec![
+                v[0],
+                (v[1] - tare[0]) * scale[0],
+                (v[2] - tare[1]) * scale[1],
+                (v[3] - tare[2]) * scale[2],
+            ]
+        });
+        rewrite_rows(
+            d,
+            "mru.csv",
+            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s",
+            &|v| {
+                // Marine axes to x aft, y starboard, z up (a half turn about y), then the mounting; the
+                // accelerometer's a − g negated.
+                let to_deck = |x: f64, y: f64, z: f64| r * nalgebra::Vector3::new(-x, y, -z);
+                let f = -to_deck(v[1], v[2], v[3]);
+                let w = to_deck(v[4], v[5], v[6]);
+                vec![v[0], f.x, f.y, f.z, w.x, w.y, w.z]
+            },
+        );
+        let knots = 1852.0 / 3600.0;
+        rewrite_rows(d, "wind.csv", "time_s,speed_m_s,from_deg,w_m_s", &|v| {
+            let from = if v[2] > 180.0 { v[2] - 360.0 } else { v[2] };
+            vec![v[0], v[1] * knots, from, v[3] * knots]
+        });
+        edit_toml(d, &|t| {
+            t.lines()
+                .filter(|l| {
+                    ![
+                        "tare_n",
+                        "scale",
+                        "axes",
+                        "linear",
+                        "misalignment_deg",
+                        "speed_unit",
+                        "direction_format",
+                    ]
+                    .iter()
+                    .any(|k| l.starts_with(&format!("{k} =")))
+                })
+                .map(|l| format!("{l}\n"))
+                .collect()
+        });
     });
     assert_eq!(code, 0, "{e}");
-    let heavier = read(&raw, "trial_summary.json")["mass_kg"]
-        .as_f64()
-        .unwrap();
-    let mass = a["mass_kg"].as_f64().unwrap();
+    let (mut a, mut b) = (summary(&declared), summary(&plain));
+    assert!(a["alignment"]["mru_attitude"].is_object() && b["alignment"]["mru_attitude"].is_null());
+    for s in [&mut a, &mut b] {
+        s.as_object_mut()
+            .unwrap()
+            .remove("anemometer_direction_format");
+        s["alignment"]
+            .as_object_mut()
+            .unwrap()
+            .remove("mru_attitude");
+        for z in s["zero_load_readings"].as_array_mut().unwrap() {
+            let z = z.as_object_mut().unwrap();
+            z.remove("reading_mean");
+            z.remove("reading_std");
+        }
+    }
+    // Each rewritten cell carries the rounding of its conversion (an ulp or so); the fits and averages over 10⁴
+    // samples keep it far inside 1e-7 of each result.
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-7 * x.abs().max(1.0);
+    assert!(same(&a, &b, &close), "{a}\n{b}");
+    // Undeclared, the same records are misread, and the analysis says where. The MRU in marine axes read as
+    // helistab's: its z is down, so gravity points up, an error at the first row.
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen("axes = \"x_fwd_y_stbd_z_down\"\n", "", 1)
+        })
+    });
     assert!(
-        heavier > mass / 0.98 + 1000.0 / 9.81,
-        "{heavier} against {mass}"
+        code == 2 && e.contains("mru.csv") && e.contains("line 2") && e.contains("f_z_m_s2"),
+        "{e}"
+    );
+    // The mounting left out: the accelerometers' 0.4° of roll on the deck is a lateral specific force of
+    // g·sin 0.4°, which with the rotors stationary the lateral residual shows and the analysis flags.
+    let (code, e, unmounted) = edited(|d| {
+        edit_toml(d, &|t| {
+            t.replacen("misalignment_deg = [0.4, -0.6, 1.5]\n", "", 1)
+        })
+    });
+    assert_eq!(code, 0, "{e}");
+    let s = summary(&unmounted);
+    let moved = num(&s["lateral"][0]["residual_mean_n"]) - num(&a["lateral"][0]["residual_mean_n"]);
+    assert!(
+        moved.abs() > 200.0,
+        "the stationary lateral residual moved by {moved} N"
+    );
+    let warnings = s["alignment"]["warnings"].to_string();
+    assert!(
+        warnings.contains("misalignment_deg") && e.contains("warning:"),
+        "{warnings}"
     );
 }
 
@@ -510,9 +720,18 @@ fn ros_exp_is_reported_per_rotor_state() {
     .unwrap();
     let (t, mpog) = (column(&csv, "t_s"), column(&csv, "mpog"));
     let n = t.len();
+    // Neighbours count within an interval: not across an excluded period (a gap in time) or a change of state.
+    let joined = |a: usize, b: usize| mpog[a] == mpog[b] && t[b] - t[a] < 0.03;
     let w = |k: usize| {
-        0.5 * (if k > 0 { t[k] - t[k - 1] } else { 0.0 }
-            + if k + 1 < n { t[k + 1] - t[k] } else { 0.0 })
+        0.5 * (if k > 0 && joined(k - 1, k) {
+            t[k] - t[k - 1]
+        } else {
+            0.0
+        } + if k + 1 < n && joined(k, k + 1) {
+            t[k + 1] - t[k]
+        } else {
+            0.0
+        })
     };
     for axis in s["ros_exp"].as_array().unwrap() {
         let name = axis["axis"].as_str().unwrap();
@@ -590,5 +809,293 @@ fn ros_mod_with_the_fitted_updraft_ignores_the_measured_one() {
         moved(0),
         moved(1),
         moved(2)
+    );
+}
+
+/// Samples outside every declared interval are left out, never counted as rotors-stationary: dropping the two
+/// `exclude` intervals changes nothing. Declaring the run-up stationary instead puts its rising lift into the mass
+/// fit, which moves the mass by far more than its standard error. Intervals that overlap, none at all, and the
+/// earlier `[[mpog]]` form are errors that say what to write.
+#[test]
+fn samples_outside_every_interval_are_left_out_never_counted_as_stationary() {
+    let truth = truth();
+    let (a, b) = (num(&truth["run_up_s"][0]), num(&truth["run_up_s"][1]));
+    let (code, e, plain) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let interval = |start: f64, end: f64, state: &str| {
+        format!("[[interval]]\nstart_s = {start}\nend_s = {end}\nstate = \"{state}\"\n")
+    };
+    let (code, e, undeclared) = edited(|d| {
+        let kept = interval(10.0, a, "stationary") + &interval(b, 270.0, "mpog");
+        with_intervals(d, "", &kept)
+    });
+    assert_eq!(code, 0, "{e}");
+    assert_eq!(summary(&plain), summary(&undeclared));
+    let (code, e, run_up_counted) = edited(|d| {
+        let all = interval(10.0, b, "stationary") + &interval(b, 270.0, "mpog");
+        with_intervals(d, "", &all)
+    });
+    assert_eq!(code, 0, "{e}");
+    let (m0, m1) = (
+        num(&summary(&plain)["mass_fit"]["mass_kg"]),
+        num(&summary(&run_up_counted)["mass_fit"]["mass_kg"]),
+    );
+    let se = num(&summary(&plain)["mass_fit"]["std_error_kg"]);
+    assert!((m1 - m0).abs() > 20.0 * se, "{m0} → {m1} kg (SE {se})");
+    let (code, e) = broken(|d| {
+        let overlapping = interval(10.0, 140.0, "stationary") + &interval(130.0, 270.0, "mpog");
+        with_intervals(d, "", &overlapping)
+    });
+    assert!(
+        code == 2 && e.contains("interval[1].start_s") && e.contains("overlaps interval[0]"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| with_intervals(d, "", ""));
+    assert!(code == 2 && e.contains("no [[interval]]"), "{e}");
+    let (code, e) = broken(|d| with_intervals(d, "", "[[mpog]]\nstart_s = 150.0\nend_s = 270.0\n"));
+    assert!(
+        code == 2 && e.contains("`mpog`") && e.contains("[[interval]]"),
+        "{e}"
+    );
+}
+
+/// The MRU's clock offset written with the wrong sign (−0.35 s for +0.35 s) puts a_z 0.7 s out of step with the
+/// loads: the mass fit's residual grows to many times the load cells' noise, and the offset that minimises it is
+/// the true one; both are warnings in the summary and on stderr, where the right offset gives none.
+#[test]
+fn an_mru_clock_offset_of_the_wrong_sign_is_flagged_with_the_offset_that_fits() {
+    let (code, e, flipped) = edited(|d| {
+        edit_toml(d, &|t| {
+            t.replacen("time_offset_s = 0.35", "time_offset_s = -0.35", 1)
+        })
+    });
+    assert_eq!(code, 0, "{e}");
+    let a = &summary(&flipped)["alignment"];
+    assert!(num(&a["residual_to_noise"]) > 5.0, "{a}");
+    assert!(
+        (num(&a["mru_time_offset_best_s"]) - 0.35).abs() < 0.015,
+        "{a}"
+    );
+    let warnings = a["warnings"].to_string();
+    assert!(
+        warnings.contains("times the load cells' noise") && warnings.contains("0.35 s"),
+        "{warnings}"
+    );
+    assert_eq!(e.matches("warning:").count(), 2, "{e}");
+    let (_, e, plain) = edited(|_| {});
+    let p = &summary(&plain)["alignment"];
+    assert!(
+        num(&p["residual_to_noise"]) < 1.5 && !e.contains("warning"),
+        "{p}\n{e}"
+    );
+}
+
+/// A true-wind anemometer (speed over ground, from north) with the ship's velocity and heading declared gives the
+/// analysis of the relative record it was made from: here the relative record turned true with the bow at 250° and
+/// the ship making 4 m/s on a course of 200°. A true wind without the ship's velocity, or a declared heading beside
+/// the MRU's heading channel, is an error.
+#[test]
+fn a_true_wind_anemometer_with_the_ships_velocity_gives_the_relative_analysis() {
+    let (psi, v, chi) = (250f64.to_radians(), 4.0, 200f64.to_radians());
+    let drop_heading = |d: &Path| {
+        let header = "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg";
+        rewrite_rows(d, "mru.csv", header, &|row| row[..9].to_vec());
+    };
+    let (code, e, relative) = edited(|d| {
+        drop_heading(d);
+        edit_toml(d, &|t| {
+            t + "\n[ship]\nheading_deg = 250.0\nspeed_m_s = 4.0\ncourse_deg = 200.0\n"
+        });
+    });
+    assert_eq!(code, 0, "{e}");
+    let (code, e, true_wind) = edited(|d| {
+        drop_heading(d);
+        rewrite_rows(d, "wind.csv", "time_s,speed_m_s,from_deg,w_m_s", &|row| {
+            let (u, from) = (row[1], row[2].to_radians());
+            // Relative to the ship, forward and starboard (blowing from the bow is blowing aft), plus the ship's
+            // velocity there (in knots, the record's unit); then north and east.
+            let knots = 3600.0 / 1852.0;
+            let (f, s) = (
+                -u * from.cos() + v * knots * (chi - psi).cos(),
+                -u * from.sin() + v * knots * (chi - psi).sin(),
+            );
+            let (n, e) = (f * psi.cos() - s * psi.sin(), f * psi.sin() + s * psi.cos());
+            vec![
+                row[0],
+                n.hypot(e),
+                (-e).atan2(-n).to_degrees().rem_euclid(360.0),
+                row[3],
+            ]
+        });
+        edit_toml(d, &|t| {
+            t.replacen("reference = \"relative\"", "reference = \"true\"", 1)
+                + "\n[ship]\nheading_deg = 250.0\nspeed_m_s = 4.0\ncourse_deg = 200.0\n"
+        });
+    });
+    assert_eq!(code, 0, "{e}");
+    let (mut a, mut b) = (summary(&relative), summary(&true_wind));
+    assert_eq!(
+        (
+            a["anemometer_reference"].as_str(),
+            b["anemometer_reference"].as_str()
+        ),
+        (Some("relative"), Some("true"))
+    );
+    for s in [&mut a, &mut b] {
+        for k in ["anemometer_reference", "anemometer_direction_format"] {
+            s.as_object_mut().unwrap().remove(k);
+        }
+    }
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-7 * x.abs().max(1.0);
+    assert!(same(&a, &b, &close), "{a}\n{b}");
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen("reference = \"relative\"", "reference = \"true\"", 1)
+        })
+    });
+    assert!(
+        code == 2 && e.contains("anemometer.reference") && e.contains("speed_m_s"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| edit_toml(d, &|t| t + "\n[ship]\nheading_deg = 250.0\n"));
+    assert!(
+        code == 2 && e.contains("ship.heading_deg") && e.contains("heading_deg channel"),
+        "{e}"
+    );
+}
+
+/// With the anemometer's height declared, the horizontal wind is carried to the CoG's height by the Frøya mean
+/// profile U(z) = U₀·(1 + C·ln(z/10)), C = 0.0573·√(1 + 0.148·U₀), U₀ fitted to the record's mean speed at the
+/// anemometer (solved here by bisection): the factor is the profile's ratio, and the mean MPOG wind moves by it
+/// (to the deck's rotation between the two points, which it does not scale).
+#[test]
+fn a_declared_anemometer_height_carries_the_wind_by_the_froya_profile() {
+    let (z_a, z_g) = (30.0, 25.0);
+    let (code, e, plain) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, high) = edited(|d| {
+        edit_toml(d, &|t| {
+            t.replacen(
+                "reference = \"relative\"\n",
+                "reference = \"relative\"\nheight_m = 30.0\n",
+                1,
+            )
+        })
+    });
+    assert_eq!(code, 0, "{e}");
+    let wind = std::fs::read_to_string(dir().join("wind.csv")).unwrap();
+    let speeds = column(&wind, "speed_m_s");
+    let mean = speeds.iter().sum::<f64>() / speeds.len() as f64 * 1852.0 / 3600.0;
+    let profile =
+        |u0: f64, z: f64| u0 * (1.0 + 0.0573 * (1.0 + 0.148 * u0).sqrt() * (z / 10.0f64).ln());
+    let (mut lo, mut hi) = (0.0, 100.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if profile(mid, z_a) > mean {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    let factor = profile(lo, z_g) / mean;
+    let s = summary(&high);
+    assert!(
+        (num(&s["anemometer_height_factor"]) - factor).abs() < 1e-9,
+        "{} against {factor}",
+        s["anemometer_height_factor"]
+    );
+    assert!(factor < 0.99, "{factor}");
+    let ratio = num(&s["mpog_wind_m_s"]) / num(&summary(&plain)["mpog_wind_m_s"]);
+    assert!((ratio - factor).abs() < 2e-3, "{ratio} against {factor}");
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen(
+                "reference = \"relative\"\n",
+                "reference = \"relative\"\nheight_m = 3.0\n",
+                1,
+            )
+        })
+    });
+    assert!(
+        code == 2 && e.contains("anemometer.height_m") && e.contains("above the sea"),
+        "{e}"
+    );
+}
+
+/// An MRU whose linear channel is the kinematic acceleration (gravity taken out, 0 at rest) takes gravity from its
+/// attitude channels: the synthetic record's accelerometer readings a − g turned into a by adding gravity in the
+/// unit's marine axes, g·(−sin θ, sin φ·cos θ, cos φ·cos θ) from its own roll φ and pitch θ, give the analysis of the
+/// accelerometer record to the attitude's 0.01° of noise (g·1.7e-4 per sample on the in-plane channels). Without
+/// the attitude channels it is an error naming `mru.linear`.
+#[test]
+fn a_kinematic_acceleration_channel_takes_its_gravity_from_the_attitude() {
+    let g = 9.80665;
+    let header =
+        "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,heading_deg";
+    let to_kinematic = |d: &Path| {
+        rewrite_rows(d, "mru.csv", header, &|v| {
+            let (phi, theta) = (v[7].to_radians(), v[8].to_radians());
+            let gravity = [
+                -theta.sin(),
+                phi.sin() * theta.cos(),
+                phi.cos() * theta.cos(),
+            ]
+            .map(|c| g * c);
+            let mut row = v.to_vec();
+            for k in 0..3 {
+                row[1 + k] += gravity[k];
+            }
+            row
+        });
+        edit_toml(d, &|t| {
+            t.replacen(
+                "linear = \"accelerometer\"",
+                "linear = \"kinematic_acceleration\"",
+                1,
+            )
+        });
+    };
+    let (code, e, accelerometer) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, kinematic) = edited(to_kinematic);
+    assert_eq!(code, 0, "{e}");
+    let (a, b) = (summary(&accelerometer), summary(&kinematic));
+    assert!(
+        b["alignment"]["mru_attitude"].is_null(),
+        "no check of the attitude against itself"
+    );
+    let se = num(&a["mass_fit"]["std_error_kg"]);
+    let dm = num(&b["mass_fit"]["mass_kg"]) - num(&a["mass_fit"]["mass_kg"]);
+    assert!(dm.abs() < 2.0 * se, "mass moved by {dm} kg (SE {se})");
+    for k in 0..2 {
+        let r = |s: &serde_json::Value| num(&s["lateral"][k]["residual_mean_n"]);
+        assert!(
+            (r(&a) - r(&b)).abs() < 5.0,
+            "lateral {} against {}",
+            r(&a),
+            r(&b)
+        );
+        for axis in 0..3 {
+            let m = |s: &serde_json::Value| num(&s["ros_exp"][axis]["by_rotor_state"][k]["mean"]);
+            assert!(
+                (m(&a) - m(&b)).abs() < 1e-3,
+                "ROS {} against {}",
+                m(&a),
+                m(&b)
+            );
+        }
+    }
+    let (code, e) = broken(|d| {
+        to_kinematic(d);
+        rewrite_rows(
+            d,
+            "mru.csv",
+            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s",
+            &|v| v[..7].to_vec(),
+        );
+    });
+    assert!(
+        code == 2 && e.contains("mru.linear") && e.contains("roll_deg"),
+        "{e}"
     );
 }

@@ -22,6 +22,7 @@ use helistab_models::forces::relative_wind::RelativeWind;
 use helistab_models::AeroModel;
 use nalgebra::Vector3;
 use serde::Serialize;
+use std::ops::Range;
 
 /// One aligned instant of a trial.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -334,5 +335,121 @@ pub fn model_at(
     Some(Modelled {
         ros: ros.ros,
         reactions: normal_reactions_unchecked(model.geometry(), &load).f_r,
+    })
+}
+
+/// ROS_exp over the samples of one rotor state, each statistic with its standard error (block bootstrap; the
+/// minimum's is a lower bound: a replicate holds no value below the record's).
+#[derive(Debug, Clone, Serialize)]
+pub struct RosStateStats {
+    pub rotors: &'static str,
+    pub samples: usize,
+    pub min: f64,
+    pub min_se: Option<f64>,
+    pub mean: f64,
+    pub mean_se: Option<f64>,
+    /// Fractions of the state's time with ROS_exp below 0.1 and below 0 (each sample weighted by the time
+    /// halfway to its neighbours).
+    pub time_below_0_1: f64,
+    pub time_below_0_1_se: Option<f64>,
+    pub time_below_0: f64,
+    pub time_below_0_se: Option<f64>,
+}
+
+/// The vector mean of the horizontal relative wind (body frame, the 4th of `motion`) over `idx`: its speed (m/s)
+/// and direction from the nose (deg); `None` over no sample.
+pub fn mean_wind(motion: &[[Vector3<f64>; 4]], idx: &[usize]) -> Option<(f64, f64)> {
+    (!idx.is_empty()).then(|| {
+        let v = idx.iter().map(|&j| motion[j][3]).sum::<Vector3<f64>>() / idx.len() as f64;
+        // v_air_body = U·(cos β, −sin β, ·).
+        (v.x.hypot(v.y), (-v.y).atan2(v.x).to_degrees())
+    })
+}
+
+/// Minimum, mean and maximum of `v`.
+pub fn min_mean_max(v: &[f64]) -> (f64, f64, f64) {
+    (
+        v.iter().copied().fold(f64::INFINITY, f64::min),
+        v.iter().sum::<f64>() / v.len() as f64,
+        v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// The mean and the largest magnitude of `a − b`.
+pub fn difference(a: &[f64], b: &[f64]) -> (f64, f64) {
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    (
+        d.iter().sum::<f64>() / d.len() as f64,
+        d.iter().map(|x| x.abs()).fold(0.0, f64::max),
+    )
+}
+
+/// Each sample's share of time: halfway to its neighbours within its segment.
+pub fn time_weights(samples: &[TrialSample], segments: &[Range<usize>]) -> Vec<f64> {
+    let mut w = vec![0.0; samples.len()];
+    for r in segments {
+        for k in r.clone() {
+            let before = if k > r.start {
+                samples[k].t - samples[k - 1].t
+            } else {
+                0.0
+            };
+            let after = if k + 1 < r.end {
+                samples[k + 1].t - samples[k].t
+            } else {
+                0.0
+            };
+            w[k] = 0.5 * (before + after);
+        }
+    }
+    w
+}
+
+/// The median interval between consecutive samples, s.
+pub fn median_step(samples: &[TrialSample]) -> f64 {
+    let mut d: Vec<f64> = samples.windows(2).map(|w| w[1].t - w[0].t).collect();
+    d.sort_by(f64::total_cmp);
+    d.get(d.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// ROS_exp `ros` (1 s averages, one per sample) over the samples `idx` of one rotor state, scaled by `scale`, each
+/// sample weighted by `weights` (its share of time); none over no sample. The standard errors are left to the
+/// bootstrap.
+pub fn state_stats(
+    rotors: &'static str,
+    idx: &[usize],
+    ros: &[f64],
+    weights: &[f64],
+    scale: f64,
+) -> Option<RosStateStats> {
+    if idx.is_empty() {
+        return None;
+    }
+    let total: f64 = idx.iter().map(|&k| weights[k]).sum();
+    let below = |x: f64| {
+        idx.iter()
+            .filter(|&&k| scale * ros[k] < x)
+            .map(|&k| weights[k])
+            .sum::<f64>()
+            / total
+    };
+    Some(RosStateStats {
+        rotors,
+        samples: idx.len(),
+        min: idx
+            .iter()
+            .map(|&k| scale * ros[k])
+            .fold(f64::INFINITY, f64::min),
+        min_se: None,
+        mean: idx
+            .iter()
+            .map(|&k| scale * ros[k] * weights[k])
+            .sum::<f64>()
+            / total,
+        mean_se: None,
+        time_below_0_1: below(0.1),
+        time_below_0_1_se: None,
+        time_below_0: below(0.0),
+        time_below_0_se: None,
     })
 }

@@ -1,7 +1,7 @@
 //! `helistab trial TRIAL.toml [--out DIR]`: a field trial's records through the analyses of [`super::analysis`].
 //! What each instrument's conventions mean for its channels is in `docs/trial-conventions.md`.
 //!
-//! ## The trial file ([`super::file`])
+//! ## The trial file ([`super::trial_file`])
 //! | key | meaning |
 //! |---|---|
 //! | `helicopter`, `helicopter_params` | the type (URDF and parameters file), relative to the trial file |
@@ -29,19 +29,19 @@
 //!   either starts.
 
 use super::analysis::{
-    fit_mass, inferred_lift, lateral_force_equivalent, lateral_stats, lift_stats, model_at,
-    moving_average_in, ros_exp, updraft_for_lift, TrialSample,
+    difference, fit_mass, inferred_lift, lateral_force_equivalent, lateral_stats, lift_stats,
+    mean_wind, median_step, min_mean_max, model_at, moving_average_in, ros_exp, state_stats,
+    time_weights, updraft_for_lift, TrialSample,
 };
-use super::diagnostics::{attitude_check, noise_rms, zero_load_readings};
-use super::file::{IntervalState, TrialFile, WindReference};
+use super::diagnostics::{alignment, zero_load_readings};
 use super::instruments::{read_anemometer, read_loads, read_mru};
 use super::intervals::Intervals;
-use super::motion::{air_at_anemometer, air_at_cog, deck_motion_at, WindFrame};
-use super::resample::{linear_at, overlap};
+use super::motion::{air_at_anemometer, air_at_cog, deck_motion_at};
+use super::resample::overlap;
 use super::series::TrialSeries;
-use super::summary::{
-    Alignment, FittedUpdraftStats, RosStateStats, RosStats, TrialSummary, Uncertainty,
-};
+use super::ship::wind_frame;
+use super::summary::{FittedUpdraftStats, RosStats, TrialSummary, Uncertainty};
+use super::trial_file::{IntervalState, TrialFile, WindReference};
 use super::uncertainty::{block_length, replicates, standard_error, REPLICATES, SEED};
 use crate::error::HarnessError;
 use crate::io::{write_atomic, write_atomic_with};
@@ -49,13 +49,6 @@ use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
-
-/// The mass fit's residual past this many times the load cells' noise is flagged: something the fit cannot
-/// follow (a clock, a lever arm, an axis) is in the records.
-const RESIDUAL_TO_NOISE_MAX: f64 = 2.0;
-/// A stationary lateral residual past the weight's component at this tilt is flagged: a load cell's offset gives
-/// tens of newtons, a misread MRU mounting m·g·sin(misalignment).
-const LATERAL_TILT_MAX_DEG: f64 = 0.2;
 
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
     let (mut raw, text): (TrialFile, String) = crate::io::read_toml(file)?;
@@ -479,315 +472,4 @@ struct Replicate {
     lateral: [f64; 2],
     /// Per axis, per state: ROS_exp's minimum, mean, time below 0.1 and below 0.
     ros: [[[f64; 4]; 2]; 3],
-}
-
-/// The checked inputs of the wind's frame: the true-wind conversion and the height transfer.
-struct CheckedWindFrame {
-    true_wind: bool,
-    heading_deg: Option<Vec<f64>>,
-    ship_velocity_ne: [f64; 2],
-    heights_m: Option<(f64, f64)>,
-}
-
-impl CheckedWindFrame {
-    fn frame(&self) -> WindFrame<'_> {
-        WindFrame {
-            true_wind: self.true_wind,
-            heading_deg: self.heading_deg.as_deref(),
-            ship_velocity_ne: self.ship_velocity_ne,
-            heights_m: self.heights_m,
-        }
-    }
-}
-
-/// What the anemometer's reference and height need: the bow's heading at the anemometer's samples (from the
-/// MRU's heading channel, or declared), the ship's velocity over ground, the two heights.
-fn wind_frame(
-    raw: &TrialFile,
-    mru: &super::instruments::Mru,
-    wind: &super::instruments::Anemometer,
-    check: &crate::io::Check,
-) -> Result<CheckedWindFrame, HarnessError> {
-    let ship = &raw.ship;
-    let true_wind = raw.anemometer.reference == WindReference::True;
-    let speed = ship
-        .speed_m_s
-        .map(|v| check.in_range("ship.speed_m_s", v, 0.0, 30.0))
-        .transpose()?;
-    let course = ship
-        .course_deg
-        .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
-        .transpose()?;
-    if speed.is_some() != course.is_some() {
-        let key = if speed.is_some() {
-            "ship.course_deg"
-        } else {
-            "ship.speed_m_s"
-        };
-        return Err(check.bad(
-            key,
-            "the ship's velocity needs both speed_m_s and course_deg".into(),
-        ));
-    }
-    if true_wind && speed.is_none() {
-        return Err(check.bad(
-            "anemometer.reference",
-            "a true-wind anemometer needs the ship's velocity over ground to give the wind relative to the ship: \
-             declare [ship] speed_m_s and course_deg (0 and any course for a ship without way on)"
-                .into(),
-        ));
-    }
-    let declared_heading = ship
-        .heading_deg
-        .map(|v| check.in_range("ship.heading_deg", v, -360.0, 360.0))
-        .transpose()?;
-    if declared_heading.is_some() && mru.heading_deg.is_some() {
-        return Err(check.bad(
-            "ship.heading_deg",
-            "the MRU record has a heading_deg channel: the heading is that, not a constant".into(),
-        ));
-    }
-    let moving = speed.is_some_and(|v| v > 0.0);
-    let heading_deg = match (&mru.heading_deg, declared_heading) {
-        (Some(h), _) => Some(linear_at(&mru.t, h, &wind.t)),
-        (None, Some(h)) => Some(vec![h; wind.t.len()]),
-        (None, None) if true_wind || moving => {
-            return Err(check.bad(
-                "ship.heading_deg",
-                "the ship's heading is needed (a true-wind anemometer, or a ship under way) and the MRU record has \
-                 no heading_deg channel: declare [ship] heading_deg"
-                    .into(),
-            ))
-        }
-        (None, None) => None,
-    };
-    let ship_velocity_ne = match (speed, course) {
-        (Some(v), Some(c)) => [v * c.to_radians().cos(), v * c.to_radians().sin()],
-        _ => [0.0, 0.0],
-    };
-    let heights_m = raw
-        .anemometer
-        .height_m
-        .map(|z| {
-            let z = check.in_range("anemometer.height_m", z, 0.5, 500.0)?;
-            let z_cog = z + raw.anemometer.lever_arm_deck_m[2];
-            if !(z_cog >= 0.5) {
-                return Err(check.bad(
-                    "anemometer.height_m",
-                    format!(
-                        "with the lever arm's {} m it puts the CoG at {z_cog} m above the sea (at least 0.5 m)",
-                        raw.anemometer.lever_arm_deck_m[2]
-                    ),
-                ));
-            }
-            Ok((z, z_cog))
-        })
-        .transpose()?;
-    Ok(CheckedWindFrame {
-        true_wind,
-        heading_deg,
-        ship_velocity_ne,
-        heights_m,
-    })
-}
-
-/// The vector mean of the horizontal relative wind (body frame, the 4th of `motion`) over `idx`: its speed (m/s)
-/// and direction from the nose (deg); `None` over no sample.
-fn mean_wind(motion: &[[Vector3<f64>; 4]], idx: &[usize]) -> Option<(f64, f64)> {
-    (!idx.is_empty()).then(|| {
-        let v = idx.iter().map(|&j| motion[j][3]).sum::<Vector3<f64>>() / idx.len() as f64;
-        // v_air_body = U·(cos β, −sin β, ·).
-        (v.x.hypot(v.y), (-v.y).atan2(v.x).to_degrees())
-    })
-}
-
-/// Minimum, mean and maximum of `v`.
-fn min_mean_max(v: &[f64]) -> (f64, f64, f64) {
-    (
-        v.iter().copied().fold(f64::INFINITY, f64::min),
-        v.iter().sum::<f64>() / v.len() as f64,
-        v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-    )
-}
-
-/// The mean and the largest magnitude of `a − b`.
-fn difference(a: &[f64], b: &[f64]) -> (f64, f64) {
-    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
-    (
-        d.iter().sum::<f64>() / d.len() as f64,
-        d.iter().map(|x| x.abs()).fold(0.0, f64::max),
-    )
-}
-
-/// Each sample's share of time: halfway to its neighbours within its segment.
-fn time_weights(samples: &[TrialSample], segments: &[Range<usize>]) -> Vec<f64> {
-    let mut w = vec![0.0; samples.len()];
-    for r in segments {
-        for k in r.clone() {
-            let before = if k > r.start {
-                samples[k].t - samples[k - 1].t
-            } else {
-                0.0
-            };
-            let after = if k + 1 < r.end {
-                samples[k + 1].t - samples[k].t
-            } else {
-                0.0
-            };
-            w[k] = 0.5 * (before + after);
-        }
-    }
-    w
-}
-
-/// The median interval between consecutive samples, s.
-fn median_step(samples: &[TrialSample]) -> f64 {
-    let mut d: Vec<f64> = samples.windows(2).map(|w| w[1].t - w[0].t).collect();
-    d.sort_by(f64::total_cmp);
-    d.get(d.len() / 2).copied().unwrap_or(0.0)
-}
-
-/// The alignment diagnostics: the load noise, the mass fit's residual against it, the MRU offset that fits best
-/// (the MRU's channels re-read within ±2 s of the declared offset, to 0.01 s), the stationary lateral
-/// residual and the attitude check; and what they point at.
-fn alignment(
-    samples: &[TrialSample],
-    segments: &[Range<usize>],
-    still: &[usize],
-    residual_rms: Option<f64>,
-    lateral: &[super::analysis::LateralStats],
-    weight: f64,
-    (mru, r_mru, declared_offset, span): (&super::instruments::Mru, &Vector3<f64>, f64, (f64, f64)),
-) -> Alignment {
-    // The load noise, pooled over the segments' second differences.
-    let (mut sum, mut count) = (0.0, 0usize);
-    for r in segments {
-        let fzt: Vec<f64> = samples[r.clone()]
-            .iter()
-            .map(TrialSample::total_load)
-            .collect();
-        if let Some(rms) = noise_rms(&fzt) {
-            sum += rms * rms * (fzt.len() - 2) as f64;
-            count += fzt.len() - 2;
-        }
-    }
-    let load_noise = (count > 0).then(|| (sum / count as f64).sqrt());
-    let t_still: Vec<f64> = still.iter().map(|&j| samples[j].t).collect();
-    let residual_at = |shift: f64| -> Option<f64> {
-        let motion = deck_motion_at(mru, r_mru, &t_still, shift);
-        let moved: Vec<TrialSample> = still
-            .iter()
-            .zip(&motion)
-            .map(|(&j, m)| TrialSample {
-                a_z: -m.f_cog.z,
-                ..samples[j]
-            })
-            .collect();
-        fit_mass(moved.iter()).map(|f| f.residual_rms_n)
-    };
-    // Coarse (0.1 s) then fine (0.01 s) about the coarse minimum: the residual varies on the deck motion's time
-    // scale, seconds, so a 0.1 s grid brackets its minimum.
-    let least = |shifts: &mut dyn Iterator<Item = f64>| {
-        shifts
-            .filter_map(|shift| residual_at(shift).map(|r| (shift, r)))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-    };
-    let best = (still.len() >= 2)
-        .then(|| least(&mut (-20..=20).map(|k| k as f64 * 0.1)))
-        .flatten()
-        .and_then(|(coarse, _)| least(&mut (-10..=10).map(|k| coarse + k as f64 * 0.01)));
-    let residual_to_noise = residual_rms.zip(load_noise).map(|(r, n)| r / n);
-    let mut warnings = Vec::new();
-    let stationary_lateral = lateral
-        .iter()
-        .find(|l| l.rotors == "stationary")
-        .map(|l| l.residual_mean_n);
-    let attitude = attitude_check(mru, span);
-    if let Some(r) =
-        stationary_lateral.filter(|r| r.abs() > weight * LATERAL_TILT_MAX_DEG.to_radians().sin())
-    {
-        warnings.push(format!(
-            "with the rotors stationary the lateral residual FLAT_exp − FLAT_mod is {r:.0} N, as if the specific \
-             force at the CoG were tilted by {:.2}° about the body x axis (check mru.misalignment_deg, mru.axes, \
-             the load cells' tares and the placement)",
-            (r / weight).asin().to_degrees()
-        ));
-    }
-    if let Some(ratio) = residual_to_noise.filter(|r| *r > RESIDUAL_TO_NOISE_MAX) {
-        warnings.push(format!(
-            "the mass fit's residual is {ratio:.1} times the load cells' noise: the loads and m·a_z do not follow \
-             each other (check the MRU's clock offset, axes, linear channel and lever arm)"
-        ));
-    }
-    if let Some((shift, r)) = best.filter(|(shift, _)| shift.abs() > 0.05) {
-        warnings.push(format!(
-            "the mass fit's residual is least ({r:.1} N) with the MRU's clock offset at {:.2} s, not the declared \
-             {declared_offset} s",
-            declared_offset + shift
-        ));
-    }
-    if let Some(a) = attitude
-        .as_ref()
-        .filter(|a| a.accelerometer_tilt_deg.iter().any(|x| x.abs() > 0.2))
-    {
-        warnings.push(format!(
-            "the accelerometers read gravity turned by roll {:.2}°, pitch {:.2}° from the attitude channels \
-             (check mru.misalignment_deg and mru.axes)",
-            a.accelerometer_tilt_deg[0], a.accelerometer_tilt_deg[1]
-        ));
-    }
-    Alignment {
-        load_noise_rms_n: load_noise,
-        mass_fit_residual_rms_n: residual_rms,
-        residual_to_noise,
-        mru_time_offset_declared_s: declared_offset,
-        mru_time_offset_best_s: best
-            .map(|(shift, _)| ((declared_offset + shift) * 100.0).round() / 100.0),
-        mass_fit_residual_rms_at_best_n: best.map(|(_, r)| r),
-        stationary_lateral_residual_mean_n: stationary_lateral,
-        mru_attitude: attitude,
-        warnings,
-    }
-}
-
-/// ROS_exp `ros` (1 s averages, one per sample) over the samples `idx` of one rotor state, scaled by `scale`, each
-/// sample weighted by `weights` (its share of time); none over no sample. The standard errors are left to the
-/// bootstrap.
-fn state_stats(
-    rotors: &'static str,
-    idx: &[usize],
-    ros: &[f64],
-    weights: &[f64],
-    scale: f64,
-) -> Option<RosStateStats> {
-    if idx.is_empty() {
-        return None;
-    }
-    let total: f64 = idx.iter().map(|&k| weights[k]).sum();
-    let below = |x: f64| {
-        idx.iter()
-            .filter(|&&k| scale * ros[k] < x)
-            .map(|&k| weights[k])
-            .sum::<f64>()
-            / total
-    };
-    Some(RosStateStats {
-        rotors,
-        samples: idx.len(),
-        min: idx
-            .iter()
-            .map(|&k| scale * ros[k])
-            .fold(f64::INFINITY, f64::min),
-        min_se: None,
-        mean: idx
-            .iter()
-            .map(|&k| scale * ros[k] * weights[k])
-            .sum::<f64>()
-            / total,
-        mean_se: None,
-        time_below_0_1: below(0.1),
-        time_below_0_1_se: None,
-        time_below_0: below(0.0),
-        time_below_0_se: None,
-    })
 }

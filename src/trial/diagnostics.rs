@@ -2,8 +2,19 @@
 //! wheel carries nothing, the mass fit's residual against the load cells' own noise, the MRU clock offset that
 //! would fit best, and the accelerometers against the attitude.
 
+use super::analysis::{fit_mass, LateralStats, TrialSample};
 use super::instruments::{Loads, Mru};
+use super::motion::deck_motion_at;
+use nalgebra::Vector3;
 use serde::Serialize;
+use std::ops::Range;
+
+/// The mass fit's residual past this many times the load cells' noise is flagged: something the fit cannot
+/// follow (a clock, a lever arm, an axis) is in the records.
+const RESIDUAL_TO_NOISE_MAX: f64 = 2.0;
+/// A stationary lateral residual past the weight's component at this tilt is flagged: a load cell's offset gives
+/// tens of newtons, a misread MRU mounting m·g·sin(misalignment).
+const LATERAL_TILT_MAX_DEG: f64 = 0.2;
 
 /// A run of a wheel's samples carrying no load (lift-off, or the helicopter off the deck): the cell's reading
 /// there is its zero-load reading, to compare with the declared tare.
@@ -117,4 +128,130 @@ pub fn attitude_check(mru: &Mru, span: (f64, f64)) -> Option<AttitudeCheck> {
             (-mean.x / gravity).asin().to_degrees(),
         ],
     })
+}
+
+/// Whether the records line up as declared: always reported.
+#[derive(Debug, Serialize)]
+pub struct Alignment {
+    /// The sample-to-sample noise of FZT_exp (from second differences), N: what the mass fit's residual would be
+    /// with every channel aligned and every load modelled.
+    pub load_noise_rms_n: Option<f64>,
+    pub mass_fit_residual_rms_n: Option<f64>,
+    pub residual_to_noise: Option<f64>,
+    /// The MRU clock offset declared, and the one within ±2 s of it (0.01 s steps) that minimises the mass fit's
+    /// residual, with that residual.
+    pub mru_time_offset_declared_s: f64,
+    pub mru_time_offset_best_s: Option<f64>,
+    pub mass_fit_residual_rms_at_best_n: Option<f64>,
+    /// The stationary lateral residual FLAT_exp − FLAT_mod, N: a side load with the rotors stationary is a load
+    /// cell's offset, a misread axis or a lever arm.
+    pub stationary_lateral_residual_mean_n: Option<f64>,
+    /// The accelerometers against the attitude channels (absent without them, or when the linear channel is the
+    /// kinematic acceleration, which takes its gravity from the attitude).
+    pub mru_attitude: Option<AttitudeCheck>,
+    /// What the figures above point at, each a sentence; empty when nothing does.
+    pub warnings: Vec<String>,
+}
+
+/// The alignment diagnostics: the load noise, the mass fit's residual against it, the MRU offset that fits best
+/// (the MRU's channels re-read within ±2 s of the declared offset, to 0.01 s), the stationary lateral
+/// residual and the attitude check; and what they point at.
+pub fn alignment(
+    samples: &[TrialSample],
+    segments: &[Range<usize>],
+    still: &[usize],
+    residual_rms: Option<f64>,
+    lateral: &[LateralStats],
+    weight: f64,
+    (mru, r_mru, declared_offset, span): (&Mru, &Vector3<f64>, f64, (f64, f64)),
+) -> Alignment {
+    // The load noise, pooled over the segments' second differences.
+    let (mut sum, mut count) = (0.0, 0usize);
+    for r in segments {
+        let fzt: Vec<f64> = samples[r.clone()]
+            .iter()
+            .map(TrialSample::total_load)
+            .collect();
+        if let Some(rms) = noise_rms(&fzt) {
+            sum += rms * rms * (fzt.len() - 2) as f64;
+            count += fzt.len() - 2;
+        }
+    }
+    let load_noise = (count > 0).then(|| (sum / count as f64).sqrt());
+    let t_still: Vec<f64> = still.iter().map(|&j| samples[j].t).collect();
+    let residual_at = |shift: f64| -> Option<f64> {
+        let motion = deck_motion_at(mru, r_mru, &t_still, shift);
+        let moved: Vec<TrialSample> = still
+            .iter()
+            .zip(&motion)
+            .map(|(&j, m)| TrialSample {
+                a_z: -m.f_cog.z,
+                ..samples[j]
+            })
+            .collect();
+        fit_mass(moved.iter()).map(|f| f.residual_rms_n)
+    };
+    // Coarse (0.1 s) then fine (0.01 s) about the coarse minimum: the residual varies on the deck motion's time
+    // scale, seconds, so a 0.1 s grid brackets its minimum.
+    let least = |shifts: &mut dyn Iterator<Item = f64>| {
+        shifts
+            .filter_map(|shift| residual_at(shift).map(|r| (shift, r)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+    };
+    let best = (still.len() >= 2)
+        .then(|| least(&mut (-20..=20).map(|k| k as f64 * 0.1)))
+        .flatten()
+        .and_then(|(coarse, _)| least(&mut (-10..=10).map(|k| coarse + k as f64 * 0.01)));
+    let residual_to_noise = residual_rms.zip(load_noise).map(|(r, n)| r / n);
+    let mut warnings = Vec::new();
+    let stationary_lateral = lateral
+        .iter()
+        .find(|l| l.rotors == "stationary")
+        .map(|l| l.residual_mean_n);
+    let attitude = attitude_check(mru, span);
+    if let Some(r) =
+        stationary_lateral.filter(|r| r.abs() > weight * LATERAL_TILT_MAX_DEG.to_radians().sin())
+    {
+        warnings.push(format!(
+            "with the rotors stationary the lateral residual FLAT_exp − FLAT_mod is {r:.0} N, as if the specific \
+             force at the CoG were tilted by {:.2}° about the body x axis (check mru.misalignment_deg, mru.axes, \
+             the load cells' tares and the placement)",
+            (r / weight).asin().to_degrees()
+        ));
+    }
+    if let Some(ratio) = residual_to_noise.filter(|r| *r > RESIDUAL_TO_NOISE_MAX) {
+        warnings.push(format!(
+            "the mass fit's residual is {ratio:.1} times the load cells' noise: the loads and m·a_z do not follow \
+             each other (check the MRU's clock offset, axes, linear channel and lever arm)"
+        ));
+    }
+    if let Some((shift, r)) = best.filter(|(shift, _)| shift.abs() > 0.05) {
+        warnings.push(format!(
+            "the mass fit's residual is least ({r:.1} N) with the MRU's clock offset at {:.2} s, not the declared \
+             {declared_offset} s",
+            declared_offset + shift
+        ));
+    }
+    if let Some(a) = attitude
+        .as_ref()
+        .filter(|a| a.accelerometer_tilt_deg.iter().any(|x| x.abs() > 0.2))
+    {
+        warnings.push(format!(
+            "the accelerometers read gravity turned by roll {:.2}°, pitch {:.2}° from the attitude channels \
+             (check mru.misalignment_deg and mru.axes)",
+            a.accelerometer_tilt_deg[0], a.accelerometer_tilt_deg[1]
+        ));
+    }
+    Alignment {
+        load_noise_rms_n: load_noise,
+        mass_fit_residual_rms_n: residual_rms,
+        residual_to_noise,
+        mru_time_offset_declared_s: declared_offset,
+        mru_time_offset_best_s: best
+            .map(|(shift, _)| ((declared_offset + shift) * 100.0).round() / 100.0),
+        mass_fit_residual_rms_at_best_n: best.map(|(_, r)| r),
+        stationary_lateral_residual_mean_n: stationary_lateral,
+        mru_attitude: attitude,
+        warnings,
+    }
 }

@@ -4,7 +4,9 @@
 //! are on the loads' clock (each channel's declared offset added). Every cell is bounded by what its instrument can
 //! read: past it, an error at its file, line and column.
 
-use super::file::{AnemometerFile, DirectionFormatFile, LoadsFile, MruAxes, MruFile, MruLinear};
+use super::trial_file::{
+    AnemometerFile, DirectionFormatFile, LoadsFile, MruAxes, MruFile, MruLinear,
+};
 use crate::error::HarnessError;
 use crate::io::Check;
 use helistab_models::signal::{unwrap_degrees, DirectionFormat};

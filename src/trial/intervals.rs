@@ -2,7 +2,7 @@
 //! analysed only inside a `stationary` or `mpog` interval: run-ups, control exercises and lift-off are declared
 //! `exclude`, and a sample outside every interval is left out too — never counted as rotors-stationary.
 
-use super::file::{IntervalFile, IntervalState};
+use super::trial_file::{IntervalFile, IntervalState};
 use crate::error::HarnessError;
 use crate::io::Check;
 

@@ -150,8 +150,22 @@ fn panel<'b>(
             .step_by(every)
             .map(|(&x, &y)| (x, y))
             .collect();
+        // And a break in time (an excluded period) is a gap: past twice the median step between points.
+        let mut steps: Vec<f64> = points.windows(2).map(|w| w[1].0 - w[0].0).collect();
+        steps.sort_by(f64::total_cmp);
+        let gap = 2.0 * steps.get(steps.len() / 2).copied().unwrap_or(f64::INFINITY);
+        let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for (k, &p) in points.iter().enumerate() {
+            let broken = !p.1.is_finite() || (k > 0 && p.0 - points[k - 1].0 > gap);
+            if broken && !runs.last().is_some_and(Vec::is_empty) {
+                runs.push(Vec::new());
+            }
+            if p.1.is_finite() {
+                runs.last_mut().expect("one run at least").push(p);
+            }
+        }
         let mut first = true;
-        for run in points.split(|p| !p.1.is_finite()).filter(|r| !r.is_empty()) {
+        for run in runs.iter().filter(|r| !r.is_empty()) {
             let series = chart.draw_series(LineSeries::new(run.iter().copied(), color))?;
             if first {
                 series

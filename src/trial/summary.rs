@@ -1,8 +1,8 @@
 //! `trial_summary.json`: every estimate of a trial analysis, each with its standard error, and the diagnostics that
 //! tell whether the records were read as they were written.
 
-use super::analysis::{LateralStats, LiftStats, MassFit};
-use super::diagnostics::{AttitudeCheck, ZeroLoadReading};
+use super::analysis::{LateralStats, LiftStats, MassFit, RosStateStats};
+use super::diagnostics::{Alignment, ZeroLoadReading};
 use serde::Serialize;
 
 #[derive(Debug, Serialize)]
@@ -75,47 +75,6 @@ pub struct FittedUpdraftStats {
     pub mod_max: f64,
     pub mod_minus_exp_mean: f64,
     pub mod_minus_exp_max_abs: f64,
-}
-
-/// ROS_exp over the samples of one rotor state, each statistic with its standard error (block bootstrap; the
-/// minimum's is a lower bound: a replicate holds no value below the record's).
-#[derive(Debug, Clone, Serialize)]
-pub struct RosStateStats {
-    pub rotors: &'static str,
-    pub samples: usize,
-    pub min: f64,
-    pub min_se: Option<f64>,
-    pub mean: f64,
-    pub mean_se: Option<f64>,
-    /// Fractions of the state's time with ROS_exp below 0.1 and below 0 (each sample weighted by the time
-    /// halfway to its neighbours).
-    pub time_below_0_1: f64,
-    pub time_below_0_1_se: Option<f64>,
-    pub time_below_0: f64,
-    pub time_below_0_se: Option<f64>,
-}
-
-/// Whether the records line up as declared: always reported.
-#[derive(Debug, Serialize)]
-pub struct Alignment {
-    /// The sample-to-sample noise of FZT_exp (from second differences), N: what the mass fit's residual would be
-    /// with every channel aligned and every load modelled.
-    pub load_noise_rms_n: Option<f64>,
-    pub mass_fit_residual_rms_n: Option<f64>,
-    pub residual_to_noise: Option<f64>,
-    /// The MRU clock offset declared, and the one within ±2 s of it (0.01 s steps) that minimises the mass fit's
-    /// residual, with that residual.
-    pub mru_time_offset_declared_s: f64,
-    pub mru_time_offset_best_s: Option<f64>,
-    pub mass_fit_residual_rms_at_best_n: Option<f64>,
-    /// The stationary lateral residual FLAT_exp − FLAT_mod, N: a side load with the rotors stationary is a load
-    /// cell's offset, a misread axis or a lever arm.
-    pub stationary_lateral_residual_mean_n: Option<f64>,
-    /// The accelerometers against the attitude channels (absent without them, or when the linear channel is the
-    /// kinematic acceleration, which takes its gravity from the attitude).
-    pub mru_attitude: Option<AttitudeCheck>,
-    /// What the figures above point at, each a sentence; empty when nothing does.
-    pub warnings: Vec<String>,
 }
 
 /// How the standard errors were found.

@@ -1,0 +1,119 @@
+//! What the anemometer's reference and height need from the trial file and the MRU: the bow's true heading at the
+//! anemometer's samples (the MRU's heading channel, or `[ship] heading_deg`), the ship's velocity over ground
+//! (`[ship] speed_m_s`, `course_deg`), and the anemometer's and the CoG's heights above the sea.
+
+use super::instruments::{Anemometer, Mru};
+use super::motion::WindFrame;
+use super::resample::linear_at;
+use super::trial_file::{TrialFile, WindReference};
+use crate::error::HarnessError;
+
+/// The checked inputs of the wind's frame: the true-wind conversion and the height transfer.
+pub struct CheckedWindFrame {
+    true_wind: bool,
+    heading_deg: Option<Vec<f64>>,
+    ship_velocity_ne: [f64; 2],
+    heights_m: Option<(f64, f64)>,
+}
+
+impl CheckedWindFrame {
+    pub fn frame(&self) -> WindFrame<'_> {
+        WindFrame {
+            true_wind: self.true_wind,
+            heading_deg: self.heading_deg.as_deref(),
+            ship_velocity_ne: self.ship_velocity_ne,
+            heights_m: self.heights_m,
+        }
+    }
+}
+
+/// What the anemometer's reference and height need: the bow's heading at the anemometer's samples (from the
+/// MRU's heading channel, or declared), the ship's velocity over ground, the two heights.
+pub(crate) fn wind_frame(
+    raw: &TrialFile,
+    mru: &Mru,
+    wind: &Anemometer,
+    check: &crate::io::Check,
+) -> Result<CheckedWindFrame, HarnessError> {
+    let ship = &raw.ship;
+    let true_wind = raw.anemometer.reference == WindReference::True;
+    let speed = ship
+        .speed_m_s
+        .map(|v| check.in_range("ship.speed_m_s", v, 0.0, 30.0))
+        .transpose()?;
+    let course = ship
+        .course_deg
+        .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
+        .transpose()?;
+    if speed.is_some() != course.is_some() {
+        let key = if speed.is_some() {
+            "ship.course_deg"
+        } else {
+            "ship.speed_m_s"
+        };
+        return Err(check.bad(
+            key,
+            "the ship's velocity needs both speed_m_s and course_deg".into(),
+        ));
+    }
+    if true_wind && speed.is_none() {
+        return Err(check.bad(
+            "anemometer.reference",
+            "a true-wind anemometer needs the ship's velocity over ground to give the wind relative to the ship: \
+             declare [ship] speed_m_s and course_deg (0 and any course for a ship without way on)"
+                .into(),
+        ));
+    }
+    let declared_heading = ship
+        .heading_deg
+        .map(|v| check.in_range("ship.heading_deg", v, -360.0, 360.0))
+        .transpose()?;
+    if declared_heading.is_some() && mru.heading_deg.is_some() {
+        return Err(check.bad(
+            "ship.heading_deg",
+            "the MRU record has a heading_deg channel: the heading is that, not a constant".into(),
+        ));
+    }
+    let moving = speed.is_some_and(|v| v > 0.0);
+    let heading_deg = match (&mru.heading_deg, declared_heading) {
+        (Some(h), _) => Some(linear_at(&mru.t, h, &wind.t)),
+        (None, Some(h)) => Some(vec![h; wind.t.len()]),
+        (None, None) if true_wind || moving => {
+            return Err(check.bad(
+                "ship.heading_deg",
+                "the ship's heading is needed (a true-wind anemometer, or a ship under way) and the MRU record has \
+                 no heading_deg channel: declare [ship] heading_deg"
+                    .into(),
+            ))
+        }
+        (None, None) => None,
+    };
+    let ship_velocity_ne = match (speed, course) {
+        (Some(v), Some(c)) => [v * c.to_radians().cos(), v * c.to_radians().sin()],
+        _ => [0.0, 0.0],
+    };
+    let heights_m = raw
+        .anemometer
+        .height_m
+        .map(|z| {
+            let z = check.in_range("anemometer.height_m", z, 0.5, 500.0)?;
+            let z_cog = z + raw.anemometer.lever_arm_deck_m[2];
+            if !(z_cog >= 0.5) {
+                return Err(check.bad(
+                    "anemometer.height_m",
+                    format!(
+                        "with the lever arm's {} m it puts the CoG at {z_cog} m above the sea (at least 0.5 m)",
+                        raw.anemometer.lever_arm_deck_m[2]
+                    ),
+                ));
+            }
+            Ok((z, z_cog))
+        })
+        .transpose()?;
+    Ok(CheckedWindFrame {
+        true_wind,
+        heading_deg,
+        ship_velocity_ne,
+        heights_m,
+    })
+}

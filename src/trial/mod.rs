@@ -3,11 +3,11 @@
 //! them, the main-rotor lift inferred over MPOG intervals and the updraft angle that makes Eq. (14) match it —
 //! on records as real instruments write them, each estimate with a standard error.
 //!
-//! Data flows: [`trial_file`] (the trial file as written) → [`instruments`] (each record in helistab's conventions), [`intervals`]
-//! (rotor states) and [`ship`] (heading, velocity, heights) → [`motion`] (the deck and the air at the CoG, on the
-//! loads' clock, via [`resample`]) → [`analysis`] (the computations on aligned samples), [`uncertainty`] (block
-//! bootstrap) and [`diagnostics`] (zero-load readings, alignment) → [`summary`] and [`series`], which [`plots`]
-//! draws as SVG and the recording writes to Rerun. [`command`] is `helistab trial`.
+//! Data flows: [`trial_file`] (the trial file as written) → [`instruments`] (each record in helistab's
+//! conventions), [`intervals`] (rotor states) and [`ship`] (heading, velocity, heights) → [`motion`] (the deck and
+//! the air at the CoG, on the loads' clock, via [`resample`]) → [`analysis`] (the computations on aligned samples),
+//! [`uncertainty`] (block bootstrap) and [`diagnostics`] (zero-load readings, alignment) → [`summary`] and
+//! [`series`], which [`plots`] draws as SVG and the recording writes to Rerun. [`command`] is `helistab trial`.
 
 pub mod analysis;
 pub mod command;

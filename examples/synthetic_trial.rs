@@ -75,7 +75,8 @@ fn main() {
     // Marine axes from x aft, y starboard, z up: a half turn about y.
     let marine = |v: Vector3<f64>| Vector3::new(-v.x, v.y, -v.z);
     let (mut lift_sum, mut lift_n, mut mass) = (0.0, 0usize, 0.0);
-    let (mut saa, mut sa) = (0.0, 0.0);
+    // Least-squares sums over the noise-free records: Σa_z², Σ(ΣF + b)·a_z stationary; Σa_z, Σ(ΣF + b) at MPOG.
+    let (mut saa, mut sfa, mut sa_mpog, mut sf_mpog) = (0.0, 0.0, 0.0, 0.0);
     let mut v_air_mpog = Vector3::zeros();
     let mut side_force_equivalent = 0.0;
     let mut aero = None;
@@ -160,10 +161,13 @@ fn main() {
                 );
                 if in_state {
                     let a_z = -point(&Vector3::zeros()).0.z;
+                    let loads: f64 = (0..3).map(|c| w[c].normal + UNDECLARED_BIAS_N[c]).sum();
                     if k == 0 {
                         saa += a_z * a_z;
-                        sa += a_z;
+                        sfa += loads * a_z;
                     } else {
+                        sa_mpog += a_z;
+                        sf_mpog += loads;
                         // The truth at the load samples, the ones the analysis averages over.
                         v_air_mpog += air(&Vector3::zeros());
                         lift_sum += s.air.expect("force models at MPOG").lift * mast_z;
@@ -215,20 +219,23 @@ fn main() {
     ] {
         std::fs::write(out.join(file), text).unwrap();
     }
-    // What the analysis must return from noise-free records: the mass with the undeclared bias seen through the
-    // least-squares fit, m + b·Σa_z/Σa_z²; the updraft the paper's method (Eq. 14 at the mean wind) gives from
-    // the true mean wind and lift.
+    // What the analysis must return from noise-free records: the least-squares mass of the simulated loads with
+    // the undeclared bias (it sees the bias, and the fuselage's vertical drag in the gusting wind, as weight);
+    // the inferred lift m̂·a_z − ΣF over MPOG (the rotor's lift, and that drag again); the updraft the paper's
+    // method (Eq. 14 at the mean wind) gives from the true mean wind and that lift.
+    let mass_fit = sfa / saa;
+    let lift_inferred = (mass_fit * sa_mpog - sf_mpog) / lift_n as f64;
     let lift = lift_sum / lift_n as f64;
     let v = v_air_mpog / lift_n as f64;
     let (u, beta) = (v.x.hypot(v.y), (-v.y).atan2(v.x));
-    let updraft = updraft_for_lift(aero.as_ref().unwrap(), u, beta, lift)
+    let updraft = updraft_for_lift(aero.as_ref().unwrap(), u, beta, lift_inferred)
         .unwrap()
         .to_degrees();
-    let bias: f64 = UNDECLARED_BIAS_N.iter().sum();
     let truth = serde_json::json!({
         "mass_kg": mass,
-        "mass_fit_expected_kg": mass + bias * sa / saa,
+        "mass_fit_expected_kg": mass_fit,
         "mean_lift_normal_n": lift,
+        "lift_expected_n": lift_inferred,
         "updraft_deg": 4.0,
         "updraft_expected_deg": updraft,
         "mpog_wind_m_s": u,

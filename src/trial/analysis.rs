@@ -339,7 +339,8 @@ pub fn model_at(
 }
 
 /// ROS_exp over the samples of one rotor state, each statistic with its standard error (block bootstrap; the
-/// minimum's is a lower bound: a replicate holds no value below the record's).
+/// minimum's is only indicative: the bootstrap of an extreme is unreliable, a replicate holding no value below the
+/// record's).
 #[derive(Debug, Clone, Serialize)]
 pub struct RosStateStats {
     pub rotors: &'static str,

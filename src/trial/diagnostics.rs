@@ -122,10 +122,12 @@ pub fn attitude_check(mru: &Mru, span: (f64, f64)) -> Option<AttitudeCheck> {
         samples: js.len(),
         mean_difference_m_s2: [mean.x, mean.y, mean.z],
         rms_difference_m_s2: (d.iter().map(|v| v.norm_squared()).sum::<f64>() / n).sqrt(),
-        // A small turn δ of gravity (0, 0, −g) moves it by δ × g = (−g·δ_y, g·δ_x, 0); roll is −δ_x, pitch δ_y.
+        // Accelerometers rolled by φ (starboard down) on the attitude's axes read gravity (0, 0, −g) as
+        // (0, g·sin φ, −g·cos φ), and pitched by θ (bow up) as (g·sin θ, 0, −g·cos θ): the mean difference's y and
+        // x are g·sin φ and g·sin θ.
         accelerometer_tilt_deg: [
-            (-mean.y / gravity).asin().to_degrees(),
-            (-mean.x / gravity).asin().to_degrees(),
+            (mean.y / gravity).asin().to_degrees(),
+            (mean.x / gravity).asin().to_degrees(),
         ],
     })
 }
@@ -238,7 +240,8 @@ pub fn alignment(
     {
         warnings.push(format!(
             "the accelerometers read gravity turned by roll {:.2}°, pitch {:.2}° from the attitude channels \
-             (check mru.misalignment_deg and mru.axes)",
+             (check that both come from one unit in the declared axes, and the accelerometers' bias; a wrong \
+             mru.misalignment_deg turns both alike and shows in the stationary lateral residual instead)",
             a.accelerometer_tilt_deg[0], a.accelerometer_tilt_deg[1]
         ));
     }

@@ -47,7 +47,8 @@ fn num(v: &serde_json::Value) -> f64 {
 
 /// The tolerances are four standard errors of each estimate from the noise the generator injected (truth.json),
 /// propagated through the estimator as for independent samples; the expected values are what the method returns on
-/// noise-free records (the mass with the undeclared +50 N seen through the fit, m + b·Σa_z/Σa_z²).
+/// noise-free records (the least-squares mass of the simulated loads with the undeclared +50 N, which also sees the
+/// fuselage's vertical drag as weight; the lift m̂·a_z − ΣF those loads give).
 #[test]
 fn the_synthetic_trial_gives_back_its_truth() {
     let (code, e, out) = edited(|_| {});
@@ -81,7 +82,7 @@ fn the_synthetic_trial_gives_back_its_truth() {
         .hypot(g * sigma_mass)
         .hypot(mass_truth * sigma_az / mru_mpog.sqrt());
     let lift = num(&s["lift"]["mean_n"]);
-    let lift_truth = num(&truth["mean_lift_normal_n"]);
+    let lift_truth = num(&truth["lift_expected_n"]);
     assert!(
         (lift - lift_truth).abs() < 4.0 * sigma_lift,
         "lift {lift} against {lift_truth} ± {}",
@@ -1098,4 +1099,47 @@ fn a_kinematic_acceleration_channel_takes_its_gravity_from_the_attitude() {
         code == 2 && e.contains("mru.linear") && e.contains("roll_deg"),
         "{e}"
     );
+}
+
+/// The accelerometers checked against the attitude: the synthetic record's accelerometer columns turned by 1° of
+/// roll (starboard down, +1° about the marine x forward), then by 1° of pitch (bow up, +1° about y starboard), as if
+/// they sat so on the attitude sensor's axes, must be reported as that roll and that pitch (to the −0.03° the
+/// untouched record shows, measured) and flagged; the mounting declared wrongly turns both alike and is not.
+#[test]
+fn accelerometers_turned_on_the_attitude_are_reported_as_that_roll_and_pitch() {
+    let header =
+        "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,heading_deg";
+    let (d, z) = (1f64.to_radians().sin(), 1f64.to_radians().cos());
+    // The reading in axes turned by R is Rᵀ·f.
+    let roll = |v: &[f64]| {
+        let mut r = v.to_vec();
+        (r[2], r[3]) = (v[2] * z + v[3] * d, -v[2] * d + v[3] * z);
+        r
+    };
+    let pitch = |v: &[f64]| {
+        let mut r = v.to_vec();
+        (r[1], r[3]) = (v[1] * z - v[3] * d, v[1] * d + v[3] * z);
+        r
+    };
+    for (turn, expected) in [
+        (&roll as &dyn Fn(&[f64]) -> Vec<f64>, [1.0, 0.0]),
+        (&pitch, [0.0, 1.0]),
+    ] {
+        let (code, e, out) = edited(|dir| rewrite_rows(dir, "mru.csv", header, turn));
+        assert_eq!(code, 0, "{e}");
+        let a = &summary(&out)["alignment"];
+        let tilt = &a["mru_attitude"]["accelerometer_tilt_deg"];
+        for k in 0..2 {
+            assert!(
+                (num(&tilt[k]) - expected[k]).abs() < 0.05,
+                "{tilt} against {expected:?}"
+            );
+        }
+        assert!(
+            a["warnings"]
+                .to_string()
+                .contains("accelerometers read gravity turned"),
+            "{a}"
+        );
+    }
 }

@@ -16,6 +16,8 @@ pub struct Table {
     pub optional: Vec<Option<Vec<f64>>>,
     /// The file line (1-based) of each data row, for errors about values found later.
     pub lines: Vec<u64>,
+    /// The header's file line (1-based), for errors about its columns found later.
+    pub header_line: u64,
 }
 
 /// Reads `columns` from the CSV file at `path`; the first of them must be strictly increasing. At least
@@ -134,6 +136,7 @@ pub fn parse_table(
         columns: out,
         optional,
         lines,
+        header_line,
     })
 }
 

@@ -126,6 +126,20 @@ pub(crate) fn read_mru(
             bounded(&table, values, path, ATTITUDE_COLUMNS[k], range, what)?;
         }
     }
+    if table.optional[0].is_some() != table.optional[1].is_some() {
+        let (has, lacks) = if table.optional[0].is_some() {
+            ("roll_deg", "pitch_deg")
+        } else {
+            ("pitch_deg", "roll_deg")
+        };
+        return Err(helistab_models::ModelError::Csv {
+            file: path.to_path_buf(),
+            line: table.header_line,
+            column: lacks.into(),
+            message: format!("missing beside {has}: the attitude's gravity needs both"),
+        }
+        .into());
+    }
     let [roll, pitch, yaw] = file.misalignment_deg.unwrap_or([0.0; 3]);
     for (k, v) in [roll, pitch, yaw].into_iter().enumerate() {
         check.in_range(&format!("mru.misalignment_deg[{k}]"), v, -45.0, 45.0)?;

@@ -345,6 +345,17 @@ fn trial_channels_bad_input_names_file_line_and_column() {
         code == 2 && e.contains("wind.csv") && e.contains("w_m_s") && e.contains("missing"),
         "{e}"
     );
+    // Half an attitude: roll without pitch gives no gravity, and is named rather than ignored.
+    let (code, e) = broken(|d| {
+        let text = std::fs::read_to_string(d.join("mru.csv"))
+            .unwrap()
+            .replacen("pitch_deg", "tilt_deg", 1);
+        std::fs::write(d.join("mru.csv"), text).unwrap();
+    });
+    assert!(
+        code == 2 && e.contains("mru.csv") && e.contains("line 1") && e.contains("pitch_deg"),
+        "{e}"
+    );
 }
 
 /// Loads that carry no weight (every cell 0) fit a mass of 0 kg, by which every ROS_exp would divide: an error

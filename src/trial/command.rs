@@ -29,11 +29,11 @@
 //!   either starts.
 
 use super::analysis::{
-    difference, fit_mass, inferred_lift, lateral_force_equivalent, lateral_stats, lift_stats,
-    mean_wind, median_step, min_mean_max, model_at, moving_average_in, ros_exp, state_stats,
-    time_weights, updraft_for_lift, TrialSample,
+    difference, fit_mass, inferred_lift, lateral_force_equivalent, lift_stats, median_step,
+    min_mean_max, model_at, moving_average_in, ros_exp, time_weights, TrialSample,
 };
 use super::diagnostics::{alignment, zero_load_readings};
+use super::estimates::{updraft_over, Analysed, BodyMotion, Replicate};
 use super::instruments::{read_anemometer, read_loads, read_mru};
 use super::intervals::Intervals;
 use super::motion::{air_at_anemometer, air_at_cog, deck_motion_at};
@@ -42,7 +42,7 @@ use super::series::TrialSeries;
 use super::ship::wind_frame;
 use super::summary::{FittedUpdraftStats, RosStats, TrialSummary, Uncertainty};
 use super::trial_file::{IntervalState, TrialFile, WindReference};
-use super::uncertainty::{block_length, replicates, standard_error, REPLICATES, SEED};
+use super::uncertainty::{standard_error, REPLICATES, SEED};
 use crate::error::HarnessError;
 use crate::io::{write_atomic, write_atomic_with};
 use helistab_models::HelicopterModel;
@@ -125,36 +125,14 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let heading = raw.placement.heading_deg.to_radians();
     let q_body_deck =
         nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -heading).inverse();
-    let mut samples = Vec::with_capacity(t_span.len());
-    let mut motion: Vec<[Vector3<f64>; 4]> = Vec::with_capacity(t_span.len());
-    let mut segments: Vec<Range<usize>> = Vec::new();
-    let mut previous: Option<(usize, bool)> = None;
-    for (j, &i) in in_span.iter().enumerate() {
-        let mpog = match intervals.at(loads.t[i]) {
-            Some(IntervalState::Stationary) => false,
-            Some(IntervalState::Mpog) => true,
-            Some(IntervalState::Exclude) | None => continue,
-        };
-        let m = &motion_span[j];
-        // A new segment where the record skips samples or the rotor state changes.
-        if previous != Some((j.wrapping_sub(1), mpog)) {
-            segments.push(samples.len()..samples.len());
-        }
-        previous = Some((j, mpog));
-        segments.last_mut().expect("pushed").end += 1;
-        motion.push([
-            q_body_deck * m.f_cog,
-            q_body_deck * m.w,
-            q_body_deck * m.alpha,
-            q_body_deck * air_span[j],
-        ]);
-        samples.push(TrialSample {
-            t: loads.t[i],
-            loads: [0, 1, 2].map(|k| loads.newtons[k][i]),
-            a_z: -m.f_cog.z,
-            mpog,
-        });
-    }
+    let (samples, motion, segments) = analysed_samples(
+        &loads,
+        &in_span,
+        &intervals,
+        &motion_span,
+        &air_span,
+        &q_body_deck,
+    );
     let n = samples.len();
     if n < 2 {
         return Err(bad(
@@ -200,20 +178,12 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .with_loading(mass, Vector3::zeros())
         .map_err(|e| check.bad("loading.mass_kg", e.to_string()))?;
     let lift = lift_stats(&inferred_lift(turning.iter().map(|&j| &samples[j]), mass));
-    let mean_wind = |idx: &[usize]| mean_wind(&motion, idx);
-    let (mean_u, mean_beta) = mean_wind(&turning).unzip();
-    let updraft_of = |idx: &[usize], lift_mean: f64| {
-        mean_wind(idx).and_then(|(u, beta)| {
-            updraft_for_lift(&aero, u, beta.to_radians(), lift_mean).map(f64::to_degrees)
-        })
-    };
-    let updraft = lift.and_then(|l| updraft_of(&turning, l.mean_n));
+    let updraft = lift.and_then(|l| updraft_over(&aero, &motion, &turning, l.mean_n));
     let g = model.geometry();
     let axes = ["NS", "NP", "PS"];
-    let window = {
-        let dt = (samples[n - 1].t - samples[0].t) / (n as f64 - 1.0);
-        ((1.0 / dt).round() as usize) | 1
-    };
+    // 1 s of samples, from the median step: the span's mean step counts the excluded periods' gaps.
+    let dt_median = median_step(&samples);
+    let window = ((1.0 / dt_median).round() as usize) | 1;
     let average = |v: &[f64]| moving_average_in(v, window, &segments);
     let ros_avg: Vec<Vec<f64>> = (0..3)
         .map(|k| {
@@ -248,7 +218,6 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         }));
     }
     let (flat_exp, flat_mod) = (average(&flat_exp), average(&flat_mod));
-    let flat_residual: Vec<f64> = flat_exp.iter().zip(&flat_mod).map(|(e, m)| e - m).collect();
     let lift_avg = average(&samples.iter().map(|s| s.lift(mass)).collect::<Vec<_>>());
     let mod_avg: Vec<Vec<f64>> = mod_series.iter().map(|s| average(s)).collect();
     let fitted_avg: Vec<Vec<f64>> = fitted_series
@@ -256,80 +225,20 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .filter(|s| !s.is_empty())
         .map(|s| average(s))
         .collect();
-    let weights = time_weights(&samples, &segments);
-    let states = [("stationary", &still), ("mpog", &turning)];
-    let lateral_of =
-        |rotors, idx: &[usize]| lateral_stats(rotors, idx, &flat_exp, &flat_mod, &lift_avg);
-    let ros_state_of = |rotors, idx: &[usize], k: usize, scale: f64| {
-        state_stats(rotors, idx, &ros_avg[k], &weights, scale)
+    let analysed = Analysed {
+        samples: &samples,
+        motion: &motion,
+        states: [still, turning],
+        ros_exp: &ros_avg,
+        flat_exp: &flat_exp,
+        flat_mod: &flat_mod,
+        lift: &lift_avg,
+        weights: time_weights(&samples, &segments),
+        aero: &aero,
     };
-
-    // Standard errors: every estimate again on block-bootstrap replicates of each state's samples. ROS_exp is
-    // ∝ 1/m, so a replicate's ROS statistics are those of the series scaled by m̂/m*.
-    let block = |idx: &[usize], series: &[&[f64]]| -> Option<usize> {
-        (idx.len() >= 2).then(|| {
-            series
-                .iter()
-                .map(|s| block_length(&idx.iter().map(|&j| s[j]).collect::<Vec<_>>()))
-                .max()
-                .unwrap_or(1)
-        })
-    };
-    let mass_residual: Vec<f64> = samples
-        .iter()
-        .map(|s| s.total_load() - mass * s.a_z)
-        .collect();
-    let blocks = [
-        block(
-            &still,
-            &[
-                &mass_residual,
-                &flat_residual,
-                &ros_avg[0],
-                &ros_avg[1],
-                &ros_avg[2],
-            ],
-        ),
-        block(
-            &turning,
-            &[
-                &lift_avg,
-                &flat_residual,
-                &ros_avg[0],
-                &ros_avg[1],
-                &ros_avg[2],
-            ],
-        ),
-    ];
-    let reps = replicates(
-        &[&still, &turning],
-        &[blocks[0].unwrap_or(1), blocks[1].unwrap_or(1)],
-        |drawn| {
-            let m = match &mass_fit {
-                Some(_) => {
-                    fit_mass(drawn[0].iter().map(|&j| &samples[j])).map_or(f64::NAN, |f| f.mass_kg)
-                }
-                None => mass,
-            };
-            let l = lift_stats(&inferred_lift(drawn[1].iter().map(|&j| &samples[j]), m));
-            let per_state = |k: usize, s: usize| {
-                ros_state_of("", &drawn[s], k, mass / m).map_or([f64::NAN; 4], |r| {
-                    [r.min, r.mean, r.time_below_0_1, r.time_below_0]
-                })
-            };
-            Replicate {
-                mass: m,
-                lift_mean: l.map_or(f64::NAN, |l| l.mean_n),
-                lift_fluctuation: l.map_or(f64::NAN, |l| l.fluctuation_2sigma),
-                updraft_deg: l
-                    .and_then(|l| updraft_of(&drawn[1], l.mean_n))
-                    .unwrap_or(f64::NAN),
-                lateral: [0, 1]
-                    .map(|s| lateral_of("", &drawn[s]).map_or(f64::NAN, |l| l.residual_mean_n)),
-                ros: [0, 1, 2].map(|k| [0, 1].map(|s| per_state(k, s))),
-            }
-        },
-    );
+    let (mean_u, mean_beta) = analysed.mean_wind(&analysed.states[1]).unzip();
+    let blocks = analysed.block_lengths(mass);
+    let reps = analysed.replicates(mass_fit.is_some().then_some(mass), mass, blocks);
     let se = |f: &dyn Fn(&Replicate) -> f64| standard_error(reps.iter().map(f));
     let mass_fit = mass_fit.map(|mut fit| {
         fit.std_error_kg = se(&|r| r.mass);
@@ -340,11 +249,9 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         l.fluctuation_2sigma_se = se(&|r| r.lift_fluctuation);
         l
     });
-    let lateral: Vec<_> = states
-        .iter()
-        .enumerate()
-        .filter_map(|(s, (rotors, idx))| {
-            lateral_of(rotors, idx).map(|mut l| {
+    let lateral: Vec<_> = (0..2)
+        .filter_map(|s| {
+            analysed.lateral(s, &analysed.states[s]).map(|mut l| {
                 l.residual_mean_se_n = se(&|r| r.lateral[s]);
                 l
             })
@@ -379,11 +286,9 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
                         mod_minus_exp_max_abs,
                     }
                 }),
-                by_rotor_state: states
-                    .iter()
-                    .enumerate()
-                    .filter_map(|(s, (rotors, idx))| {
-                        let mut st = ros_state_of(rotors, idx, k, 1.0)?;
+                by_rotor_state: (0..2)
+                    .filter_map(|s| {
+                        let mut st = analysed.ros_state(s, &analysed.states[s], k, 1.0)?;
                         st.min_se = se(&|r| r.ros[k][s][0]);
                         st.mean_se = se(&|r| r.ros[k][s][1]);
                         st.time_below_0_1_se = se(&|r| r.ros[k][s][2]);
@@ -394,11 +299,10 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             }
         })
         .collect();
-    let dt_median = median_step(&samples);
     let alignment = alignment(
         &samples,
         &segments,
-        &still,
+        &analysed.states[0],
         mass_fit.as_ref().map(|f| f.residual_rms_n),
         &lateral,
         mass * gravity,
@@ -462,14 +366,45 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     Ok(summary)
 }
 
-/// One bootstrap replicate of the estimates that get a standard error.
-struct Replicate {
-    mass: f64,
-    lift_mean: f64,
-    lift_fluctuation: f64,
-    updraft_deg: f64,
-    /// The lateral residual's mean, stationary and MPOG.
-    lateral: [f64; 2],
-    /// Per axis, per state: ROS_exp's minimum, mean, time below 0.1 and below 0.
-    ros: [[[f64; 4]; 2]; 3],
+/// The samples of the span (`in_span`, indices into `loads`) inside a stationary or MPOG interval, each with the
+/// deck's motion and the air at the CoG in body axes (f, ω, α, v_air), and the segments they fall into: a new one
+/// where the record skips samples or the rotor state changes.
+fn analysed_samples(
+    loads: &super::instruments::Loads,
+    in_span: &[usize],
+    intervals: &Intervals,
+    motion_span: &[super::motion::DeckMotionAt],
+    air_span: &[Vector3<f64>],
+    q_body_deck: &nalgebra::UnitQuaternion<f64>,
+) -> (Vec<TrialSample>, Vec<BodyMotion>, Vec<Range<usize>>) {
+    let mut samples = Vec::with_capacity(in_span.len());
+    let mut motion = Vec::with_capacity(in_span.len());
+    let mut segments: Vec<Range<usize>> = Vec::new();
+    let mut previous: Option<(usize, bool)> = None;
+    for (j, &i) in in_span.iter().enumerate() {
+        let mpog = match intervals.at(loads.t[i]) {
+            Some(IntervalState::Stationary) => false,
+            Some(IntervalState::Mpog) => true,
+            Some(IntervalState::Exclude) | None => continue,
+        };
+        let m = &motion_span[j];
+        if previous != Some((j.wrapping_sub(1), mpog)) {
+            segments.push(samples.len()..samples.len());
+        }
+        previous = Some((j, mpog));
+        segments.last_mut().expect("pushed").end += 1;
+        motion.push([
+            q_body_deck * m.f_cog,
+            q_body_deck * m.w,
+            q_body_deck * m.alpha,
+            q_body_deck * air_span[j],
+        ]);
+        samples.push(TrialSample {
+            t: loads.t[i],
+            loads: [0, 1, 2].map(|k| loads.newtons[k][i]),
+            a_z: -m.f_cog.z,
+            mpog,
+        });
+    }
+    (samples, motion, segments)
 }

@@ -5,13 +5,14 @@
 //!
 //! Data flows: [`trial_file`] (the trial file as written) → [`instruments`] (each record in helistab's
 //! conventions), [`intervals`] (rotor states) and [`ship`] (heading, velocity, heights) → [`motion`] (the deck and
-//! the air at the CoG, on the loads' clock, via [`resample`]) → [`analysis`] (the computations on aligned samples),
+//! the air at the CoG, on the loads' clock, via [`resample`]) → [`analysis`] (the computations on aligned samples) and [`estimates`] (over index sets),
 //! [`uncertainty`] (block bootstrap) and [`diagnostics`] (zero-load readings, alignment) → [`summary`] and
 //! [`series`], which [`plots`] draws as SVG and the recording writes to Rerun. [`command`] is `helistab trial`.
 
 pub mod analysis;
 pub mod command;
 pub mod diagnostics;
+pub mod estimates;
 pub mod instruments;
 pub mod intervals;
 pub mod motion;

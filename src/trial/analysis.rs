@@ -427,11 +427,11 @@ pub fn state_stats(
         return None;
     }
     let total: f64 = idx.iter().map(|&k| weights[k]).sum();
+    // Summed from +0: an empty f64 sum is −0, which would print as "-0.0".
     let below = |x: f64| {
         idx.iter()
             .filter(|&&k| scale * ros[k] < x)
-            .map(|&k| weights[k])
-            .sum::<f64>()
+            .fold(0.0, |sum, &k| sum + weights[k])
             / total
     };
     Some(RosStateStats {

@@ -258,3 +258,51 @@ pub fn alignment(
         warnings,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use helistab_models::GaussianNoise;
+
+    /// White noise of 2 N on a slow swell (10 s period, 48 Hz) is read as 2 N, to the estimate's scatter.
+    #[test]
+    fn the_noise_is_read_from_second_differences() {
+        let mut noise = GaussianNoise::new(1, 0);
+        let x: Vec<f64> = (0..20_000)
+            .map(|k| {
+                5e4 + 3e3 * (k as f64 / 480.0 * std::f64::consts::TAU).sin() + 2.0 * noise.normal()
+            })
+            .collect();
+        let rms = noise_rms(&x).unwrap();
+        assert!((rms - 2.0).abs() < 0.05, "{rms}");
+    }
+
+    /// A wheel lifted for 2 s of a 10 s record reads its cell's tare there: one run, at its times, with the tare as
+    /// the mean reading; the wheels that stay loaded have none, and a 0.5 s lift-off is too short to count.
+    #[test]
+    fn an_unloaded_wheel_reads_its_zero_load_reading() {
+        let t: Vec<f64> = (0..480).map(|k| k as f64 / 48.0).collect();
+        let load = |k: usize, off: bool| if off { 0.0 } else { 8000.0 + k as f64 };
+        let n: Vec<f64> = (0..480)
+            .map(|k| load(k, (96..192).contains(&k) || (300..324).contains(&k)))
+            .collect();
+        let tare = 312.0;
+        let loads = Loads {
+            t,
+            raw: [
+                n.iter().map(|v| v + tare).collect(),
+                vec![2e4; 480],
+                vec![2e4; 480],
+            ],
+            newtons: [n, vec![2e4; 480], vec![2e4; 480]],
+            tare: [0.0; 3],
+            scale: [1.0; 3],
+        };
+        let zero = zero_load_readings(&loads);
+        assert_eq!(zero.len(), 1, "{zero:?}");
+        let z = &zero[0];
+        assert_eq!((z.wheel, z.samples), ("N", 96));
+        assert_eq!((z.start_s, z.end_s), (2.0, 191.0 / 48.0));
+        assert_eq!((z.reading_mean, z.load_mean_n), (tare, 0.0));
+    }
+}

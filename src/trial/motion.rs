@@ -138,3 +138,53 @@ pub fn air_at_cog(
         .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]) - motion[j].w.cross(r))
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn one(speed: f64, from_deg: f64) -> Anemometer {
+        Anemometer {
+            t: vec![0.0],
+            speed_m_s: vec![speed],
+            from_deg: vec![from_deg],
+            w_m_s: vec![0.5],
+            format: "signed",
+        }
+    }
+
+    fn air(wind: &Anemometer, true_wind: bool, heading: f64, ship_ne: [f64; 2]) -> Vector3<f64> {
+        let h = [heading];
+        let frame = WindFrame {
+            true_wind,
+            heading_deg: Some(&h),
+            ship_velocity_ne: ship_ne,
+            heights_m: None,
+        };
+        air_at_anemometer(wind, &frame).0[0]
+    }
+
+    /// The air relative to the deck in deck axes (x aft, y starboard, z up), worked by hand: a wind from the bow
+    /// blows aft, one from starboard to port; a true wind from north on a ship heading north is a wind from the
+    /// bow, one from east on it a wind from starboard, one from north on a ship heading east a wind from port; a
+    /// ship making way in still air meets a head wind of its speed, and it adds to a head wind.
+    #[test]
+    fn the_wind_relative_to_the_deck_is_worked_by_hand() {
+        let close = |v: Vector3<f64>, x: f64, y: f64| {
+            assert!(
+                (v - Vector3::new(x, y, 0.5)).norm() < 1e-12,
+                "{v:?} against ({x}, {y})"
+            )
+        };
+        close(air(&one(10.0, 0.0), false, 0.0, [0.0; 2]), 10.0, 0.0);
+        close(air(&one(10.0, 90.0), false, 0.0, [0.0; 2]), 0.0, -10.0);
+        close(air(&one(10.0, 0.0), true, 0.0, [0.0; 2]), 10.0, 0.0);
+        close(air(&one(10.0, 90.0), true, 0.0, [0.0; 2]), 0.0, -10.0);
+        close(air(&one(10.0, 0.0), true, 90.0, [0.0; 2]), 0.0, 10.0);
+        close(air(&one(0.0, 0.0), true, 0.0, [5.0, 0.0]), 5.0, 0.0);
+        close(air(&one(0.0, 0.0), true, 0.0, [0.0, 5.0]), 0.0, -5.0);
+        close(air(&one(10.0, 0.0), true, 0.0, [5.0, 0.0]), 15.0, 0.0);
+        // Relative to the ship already: its velocity changes nothing without a height to carry the wind to.
+        close(air(&one(10.0, 0.0), false, 0.0, [5.0, 0.0]), 10.0, 0.0);
+    }
+}

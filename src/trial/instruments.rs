@@ -94,27 +94,12 @@ pub(crate) fn read_mru(
     check: &Check,
 ) -> Result<Mru, HarnessError> {
     let table = read_table_with_optional(path, &MRU_COLUMNS, &ATTITUDE_COLUMNS, 4)?;
-    let limits = [
-        (
-            1,
-            -50.0..=50.0,
-            "a linear channel, m/s², in [−50, 50] (5 g)",
-        ),
-        (
-            2,
-            -50.0..=50.0,
-            "a linear channel, m/s², in [−50, 50] (5 g)",
-        ),
-        (
-            3,
-            -50.0..=50.0,
-            "a linear channel, m/s², in [−50, 50] (5 g)",
-        ),
-        (4, -360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
-        (5, -360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
-        (6, -360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
-    ];
-    for (k, range, what) in limits {
+    for k in 1..=6 {
+        let (range, what) = if k <= 3 {
+            (-50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)")
+        } else {
+            (-360.0..=360.0, "an angular rate, °/s, in [−360, 360]")
+        };
         bounded(&table, &table.columns[k], path, MRU_COLUMNS[k], range, what)?;
     }
     for (k, range, what) in [

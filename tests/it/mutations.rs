@@ -163,7 +163,8 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
         if let Some(c @ 0..=2) = code {
             exits[c as usize] += 1;
         }
-        let problem = match code {
+        let table = |f: &str| std::fs::read_to_string(out.join(f)).unwrap_or_default();
+        let non_finite = match code {
             // The calibrations print numbers only: a `null` is a number that went non-finite.
             Some(0) if !has_out && (stdout.contains("null") || stdout.contains("NaN")) => {
                 Some(format!(
@@ -172,29 +173,21 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
                 ))
             }
             // The trial's table is numbers only.
-            Some(0)
-                if command == "trial"
-                    && std::fs::read_to_string(out.join("trial.csv"))
-                        .is_ok_and(|t| t.contains("NaN")) =>
-            {
+            Some(0) if command == "trial" && table("trial.csv").contains("NaN") => {
                 Some("NaN in trial.csv".into())
             }
             // A run's table holds finite numbers only, up to where it stopped.
             Some(0) | Some(1)
                 if command == "run"
-                    && std::fs::read_to_string(out.join("timeseries.csv"))
-                        .is_ok_and(|t| t.contains("NaN") || t.contains("inf")) =>
+                    && (table("timeseries.csv").contains("NaN")
+                        || table("timeseries.csv").contains("inf")) =>
             {
                 Some("a non-finite number in timeseries.csv".into())
             }
-            Some(0) | Some(1) => None,
-            Some(2) if stderr.lines().count() == 1 && stderr.starts_with("error: ") => None,
-            Some(2) => Some(format!("exit 2 without one `error:` line: {stderr:?}")),
-            other => Some(format!(
-                "exit {other:?}: {}",
-                stderr.lines().take(3).collect::<Vec<_>>().join(" / ")
-            )),
+            _ => None,
         };
+        let one_error = |e: &str| e.starts_with("error: ");
+        let problem = verdict(code, &stderr, non_finite, (&one_error, "starting `error:`"));
         let leftovers: Vec<String> = walkdir_tmp(&out);
         if let Some(p) = problem {
             failures.push(format!("{command} {input}, {what}: {p}"));
@@ -205,6 +198,26 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
         let _ = std::fs::remove_dir_all(&out);
     }
     (failures, exits)
+}
+
+/// What is wrong with one mutant's run, if anything: exit 0 or 1 with finite outputs (`non_finite` says what was
+/// not), or exit 2 with one line of stderr that `line` accepts (`expected` says what it wants); anything else (a
+/// panic, a hang, a signal) is wrong.
+fn verdict(
+    code: Option<i32>,
+    stderr: &str,
+    non_finite: Option<String>,
+    (line, expected): (&dyn Fn(&str) -> bool, &str),
+) -> Option<String> {
+    match code {
+        Some(0) | Some(1) => non_finite,
+        Some(2) if stderr.lines().count() == 1 && line(stderr) => None,
+        Some(2) => Some(format!("exit 2 without one line {expected}: {stderr:?}")),
+        other => Some(format!(
+            "exit {other:?}: {}",
+            stderr.lines().take(3).collect::<Vec<_>>().join(" / ")
+        )),
+    }
 }
 
 /// The mutants of a CSV record: each cell of the first and the last data row set to each of VALUES and emptied,
@@ -278,17 +291,14 @@ fn check_trial_csv(csv: &str) -> (Vec<String>, [usize; 3]) {
         }
         let summary = std::fs::read_to_string(out.join("trial_summary.json")).unwrap_or_default();
         let table = std::fs::read_to_string(out.join("trial.csv")).unwrap_or_default();
-        let problem = match code {
+        let non_finite = match code {
             Some(0) if table.contains("NaN") => Some("NaN in trial.csv".to_string()),
             Some(0) if summary.contains("NaN") => Some("NaN in trial_summary.json".to_string()),
-            Some(0) | Some(1) => None,
-            Some(2) if stderr.lines().count() == 1 && stderr.contains(csv) => None,
-            Some(2) => Some(format!("exit 2 without one line naming {csv}: {stderr:?}")),
-            other => Some(format!(
-                "exit {other:?}: {}",
-                stderr.lines().take(3).collect::<Vec<_>>().join(" / ")
-            )),
+            _ => None,
         };
+        let names = |e: &str| e.contains(csv);
+        let expected = format!("naming {csv}");
+        let problem = verdict(code, &stderr, non_finite, (&names, &expected));
         if let Some(p) = problem {
             failures.push(format!("trial, {csv} {what}: {p}"));
         } else if !walkdir_tmp(&out).is_empty() {

@@ -66,8 +66,8 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let intervals = Intervals::checked(std::mem::take(&mut raw.interval), &check)?;
     check.finite("mru.time_offset_s", raw.mru.time_offset_s)?;
     check.finite("anemometer.time_offset_s", raw.anemometer.time_offset_s)?;
-    let r_mru = check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
-    let r_wind = check.deck_point(
+    let r_mru_cog_deck = check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
+    let r_anemometer_cog_deck = check.deck_point(
         "anemometer.lever_arm_deck_m",
         raw.anemometer.lever_arm_deck_m,
     )?;
@@ -117,9 +117,15 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         .filter(|&i| loads.t[i] >= start && loads.t[i] <= end)
         .collect();
     let t_span: Vec<f64> = in_span.iter().map(|&i| loads.t[i]).collect();
-    let motion_span = deck_motion_at(&mru, &r_mru, &t_span, 0.0);
-    let (v_air_anemometer, height_factor) = air_at_anemometer(&wind, &wind_frame.frame());
-    let air_span = air_at_cog(&wind, &v_air_anemometer, &r_wind, &t_span, &motion_span);
+    let motion_span = deck_motion_at(&mru, &r_mru_cog_deck, &t_span, 0.0);
+    let (v_air_anemometer_deck, height_factor) = air_at_anemometer(&wind, &wind_frame.frame());
+    let v_air_cog_deck = air_at_cog(
+        &wind,
+        &v_air_anemometer_deck,
+        &r_anemometer_cog_deck,
+        &t_span,
+        &motion_span,
+    );
 
     // The analysed samples: inside a stationary or MPOG interval. Body frame for the model.
     let heading = raw.placement.heading_deg.to_radians();
@@ -130,7 +136,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         &in_span,
         &intervals,
         &motion_span,
-        &air_span,
+        &v_air_cog_deck,
         &q_body_deck,
     );
     let n = samples.len();
@@ -185,14 +191,12 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let dt_median = median_step(&samples);
     let window = ((1.0 / dt_median).round() as usize) | 1;
     let average = |v: &[f64]| moving_average_in(v, window, &segments);
+    let ros_raw: Vec<[f64; 3]> = samples
+        .iter()
+        .map(|s| ros_exp(g, s.loads, mass, s.a_z).map(|r| r.unwrap_or(f64::NAN)))
+        .collect();
     let ros_avg: Vec<Vec<f64>> = (0..3)
-        .map(|k| {
-            let raw: Vec<f64> = samples
-                .iter()
-                .map(|s| ros_exp(g, s.loads, mass, s.a_z)[k].unwrap_or(f64::NAN))
-                .collect();
-            average(&raw)
-        })
+        .map(|k| average(&ros_raw.iter().map(|r| r[k]).collect::<Vec<_>>()))
         .collect();
     // ROS_mod and FLAT_mod: the analytic model on the measured motion and wind (the lift model without its
     // fluctuation); FLAT_exp from the measured loads. And ROS_mod with the fitted constant updraft in place of the
@@ -238,7 +242,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     };
     let (mean_u, mean_beta) = analysed.mean_wind(&analysed.states[1]).unzip();
     let blocks = analysed.block_lengths(mass);
-    let reps = analysed.replicates(mass_fit.is_some().then_some(mass), mass, blocks);
+    let reps = analysed.replicates(mass_fit.is_some(), mass, blocks);
     let se = |f: &dyn Fn(&Replicate) -> f64| standard_error(reps.iter().map(f));
     let mass_fit = mass_fit.map(|mut fit| {
         fit.std_error_kg = se(&|r| r.mass);
@@ -306,7 +310,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         mass_fit.as_ref().map(|f| f.residual_rms_n),
         &lateral,
         mass * gravity,
-        (&mru, &r_mru, raw.mru.time_offset_s, (start, end)),
+        (&mru, &r_mru_cog_deck, raw.mru.time_offset_s, (start, end)),
     );
     for w in &alignment.warnings {
         eprintln!("warning: {w}");
@@ -374,7 +378,7 @@ fn analysed_samples(
     in_span: &[usize],
     intervals: &Intervals,
     motion_span: &[super::motion::DeckMotionAt],
-    air_span: &[Vector3<f64>],
+    v_air_cog_deck: &[Vector3<f64>],
     q_body_deck: &nalgebra::UnitQuaternion<f64>,
 ) -> (Vec<TrialSample>, Vec<BodyMotion>, Vec<Range<usize>>) {
     let mut samples = Vec::with_capacity(in_span.len());
@@ -394,15 +398,15 @@ fn analysed_samples(
         previous = Some((j, mpog));
         segments.last_mut().expect("pushed").end += 1;
         motion.push([
-            q_body_deck * m.f_cog,
-            q_body_deck * m.w,
-            q_body_deck * m.alpha,
-            q_body_deck * air_span[j],
+            q_body_deck * m.f_cog_deck,
+            q_body_deck * m.w_deck,
+            q_body_deck * m.alpha_deck,
+            q_body_deck * v_air_cog_deck[j],
         ]);
         samples.push(TrialSample {
             t: loads.t[i],
             loads: [0, 1, 2].map(|k| loads.newtons[k][i]),
-            a_z: -m.f_cog.z,
+            a_z: -m.f_cog_deck.z,
             mpog,
         });
     }

@@ -165,7 +165,7 @@ pub fn alignment(
     residual_rms: Option<f64>,
     lateral: &[LateralStats],
     weight: f64,
-    (mru, r_mru, declared_offset, span): (&Mru, &Vector3<f64>, f64, (f64, f64)),
+    (mru, r_mru_cog_deck, declared_offset, span): (&Mru, &Vector3<f64>, f64, (f64, f64)),
 ) -> Alignment {
     // The load noise, pooled over the segments' second differences.
     let (mut sum, mut count) = (0.0, 0usize);
@@ -182,12 +182,12 @@ pub fn alignment(
     let load_noise = (count > 0).then(|| (sum / count as f64).sqrt());
     let t_still: Vec<f64> = still.iter().map(|&j| samples[j].t).collect();
     let residual_at = |shift: f64| -> Option<f64> {
-        let motion = deck_motion_at(mru, r_mru, &t_still, shift);
+        let motion = deck_motion_at(mru, r_mru_cog_deck, &t_still, shift);
         let moved: Vec<TrialSample> = still
             .iter()
             .zip(&motion)
             .map(|(&j, m)| TrialSample {
-                a_z: -m.f_cog.z,
+                a_z: -m.f_cog_deck.z,
                 ..samples[j]
             })
             .collect();

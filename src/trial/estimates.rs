@@ -115,23 +115,18 @@ impl Analysed<'_> {
     }
 
     /// Every estimate on each bootstrap replicate of the states' samples: the mass refitted when it was fitted
-    /// (`fitted`), else held at `mass`. ROS_exp is ∝ 1/m, so a replicate's ROS statistics are those of the series
+    /// (`refit`), else held at `mass`. ROS_exp is ∝ 1/m, so a replicate's ROS statistics are those of the series
     /// scaled by m̂/m*; FLAT_mod is held at the fitted mass.
-    pub fn replicates(
-        &self,
-        fitted: Option<f64>,
-        mass: f64,
-        blocks: [Option<usize>; 2],
-    ) -> Vec<Replicate> {
+    pub fn replicates(&self, refit: bool, mass: f64, blocks: [Option<usize>; 2]) -> Vec<Replicate> {
         let samples = self.samples;
         replicates(
             &[&self.states[0], &self.states[1]],
             &blocks.map(|b| b.unwrap_or(1)),
             |drawn| {
-                let m = match fitted {
-                    Some(_) => fit_mass(drawn[0].iter().map(|&j| &samples[j]))
-                        .map_or(f64::NAN, |f| f.mass_kg),
-                    None => mass,
+                let m = if refit {
+                    fit_mass(drawn[0].iter().map(|&j| &samples[j])).map_or(f64::NAN, |f| f.mass_kg)
+                } else {
+                    mass
                 };
                 let l = lift_stats(&inferred_lift(drawn[1].iter().map(|&j| &samples[j]), m));
                 let per_state = |k: usize, s: usize| {

@@ -71,8 +71,10 @@ pub struct Mru {
     pub t: Vec<f64>,
     /// The apparent gravity g − a at the MRU, deck axes, m/s².
     pub f_deck: Vec<Vector3<f64>>,
-    /// The deck's angular velocity, deck axes, rad/s.
+    /// The deck's angular velocity, deck axes, rad/s, and its angular acceleration (central differences of the
+    /// rate samples), rad/s².
     pub w_deck: Vec<Vector3<f64>>,
+    pub alpha_deck: Vec<Vector3<f64>>,
     /// Gravity in deck axes from the attitude channels, m/s², when the record has `roll_deg` and `pitch_deg`.
     pub g_attitude_deck: Option<Vec<Vector3<f64>>>,
     /// The bow's true heading, degrees clockwise from north, unwrapped, when the record has `heading_deg`.
@@ -94,13 +96,13 @@ pub(crate) fn read_mru(
     check: &Check,
 ) -> Result<Mru, HarnessError> {
     let table = read_table_with_optional(path, &MRU_COLUMNS, &ATTITUDE_COLUMNS, 4)?;
-    for k in 1..=6 {
+    for (k, (name, values)) in MRU_COLUMNS.iter().zip(&table.columns).enumerate().skip(1) {
         let (range, what) = if k <= 3 {
             (-50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)")
         } else {
             (-360.0..=360.0, "an angular rate, °/s, in [−360, 360]")
         };
-        bounded(&table, &table.columns[k], path, MRU_COLUMNS[k], range, what)?;
+        bounded(&table, values, path, name, range, what)?;
     }
     for (k, range, what) in [
         (0, -90.0..=90.0, "a roll angle, °, in [−90, 90]"),
@@ -215,15 +217,24 @@ pub(crate) fn read_mru(
         }
         .into());
     }
+    let t: Vec<f64> = table.columns[0]
+        .iter()
+        .map(|t| t + file.time_offset_s)
+        .collect();
+    let w_deck: Vec<Vector3<f64>> = (0..n)
+        .map(|j| to_deck(row(4, j)).map(f64::to_radians))
+        .collect();
+    let alpha_deck = (0..n)
+        .map(|j| {
+            let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
+            (w_deck[b] - w_deck[a]) / (t[b] - t[a])
+        })
+        .collect();
     Ok(Mru {
-        t: table.columns[0]
-            .iter()
-            .map(|t| t + file.time_offset_s)
-            .collect(),
+        t,
         f_deck,
-        w_deck: (0..n)
-            .map(|j| to_deck(row(4, j)).map(f64::to_radians))
-            .collect(),
+        w_deck,
+        alpha_deck,
         g_attitude_deck,
         heading_deg,
         gravity_from_attitude: file.linear == MruLinear::KinematicAcceleration,

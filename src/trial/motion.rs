@@ -3,52 +3,44 @@
 //!
 //! - The specific force at the CoG is the MRU's less the rigid-body transfer terms: f_G = f_MRU − (α × r +
 //!   ω × (ω × r)), r from the MRU to the CoG, and a_z = −f_G,z. α is the central difference of the MRU's own rate
-//!   samples, interpolated like the other channels.
+//!   samples ([`Mru::alpha_deck`]), interpolated like the other channels.
 //! - The air velocity relative to the deck at the CoG is the anemometer's less the deck's rotation between them,
 //!   v_G = v_A − ω × r (the same wind at both points). A true-wind sensor is turned into the wind relative to the
 //!   ship with the bow's heading and the ship's velocity over ground; with the anemometer's height declared, the
 //!   wind over ground is carried to the CoG's height by the Frøya mean profile (DNV-RP-C205 §2.3.2).
 
 use super::instruments::{Anemometer, Mru};
-use super::resample::linear_at;
+use super::resample::vectors_at;
 use helistab_analytic::point_acceleration;
 use nalgebra::Vector3;
 
-/// The deck's motion at the CoG at one instant, deck axes.
+/// The deck's motion at the CoG at one instant.
 #[derive(Debug, Clone, Copy)]
 pub struct DeckMotionAt {
-    /// The apparent gravity g − a at the CoG, m/s².
-    pub f_cog: Vector3<f64>,
-    /// Angular velocity, rad/s, and acceleration, rad/s².
-    pub w: Vector3<f64>,
-    pub alpha: Vector3<f64>,
+    /// The apparent gravity g − a at the CoG, deck axes, m/s².
+    pub f_cog_deck: Vector3<f64>,
+    /// Angular velocity, rad/s, and acceleration, rad/s², deck axes.
+    pub w_deck: Vector3<f64>,
+    pub alpha_deck: Vector3<f64>,
 }
 
-/// The MRU's channels at the CoG, `r` from the MRU (deck axes, m), at `times` shifted by `shift` s (the times at
-/// which the MRU's clock reads `times` − `shift`; 0 for the declared offset).
-pub fn deck_motion_at(mru: &Mru, r: &Vector3<f64>, times: &[f64], shift: f64) -> Vec<DeckMotionAt> {
-    let n = mru.t.len();
-    let alpha: Vec<Vector3<f64>> = (0..n)
-        .map(|j| {
-            let (a, b) = (j.saturating_sub(1), (j + 1).min(n - 1));
-            (mru.w_deck[b] - mru.w_deck[a]) / (mru.t[b] - mru.t[a]).max(f64::MIN_POSITIVE)
-        })
-        .collect();
+/// The MRU's channels at the CoG, `r_deck` from the MRU (deck axes, m), at `times` shifted by `shift` s (the times
+/// at which the MRU's clock reads `times` − `shift`; 0 for the declared offset).
+pub fn deck_motion_at(
+    mru: &Mru,
+    r_deck: &Vector3<f64>,
+    times: &[f64],
+    shift: f64,
+) -> Vec<DeckMotionAt> {
     let t_mru: Vec<f64> = mru.t.iter().map(|t| t + shift).collect();
-    let at = |v: &[Vector3<f64>]| -> Vec<Vector3<f64>> {
-        let c: Vec<Vec<f64>> = (0..3)
-            .map(|k| linear_at(&t_mru, &v.iter().map(|x| x[k]).collect::<Vec<_>>(), times))
-            .collect();
-        (0..times.len())
-            .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]))
-            .collect()
-    };
-    let (f, w, alpha) = (at(&mru.f_deck), at(&mru.w_deck), at(&alpha));
+    let f = vectors_at(&t_mru, &mru.f_deck, times);
+    let w = vectors_at(&t_mru, &mru.w_deck, times);
+    let alpha = vectors_at(&t_mru, &mru.alpha_deck, times);
     (0..times.len())
         .map(|j| DeckMotionAt {
-            f_cog: f[j] - point_acceleration(&Vector3::zeros(), &w[j], &alpha[j], r),
-            w: w[j],
-            alpha: alpha[j],
+            f_cog_deck: f[j] - point_acceleration(&Vector3::zeros(), &w[j], &alpha[j], r_deck),
+            w_deck: w[j],
+            alpha_deck: alpha[j],
         })
         .collect()
 }
@@ -116,26 +108,20 @@ pub fn air_at_anemometer(wind: &Anemometer, frame: &WindFrame) -> (Vec<Vector3<f
     (v, factor)
 }
 
-/// The air velocity relative to the deck at the CoG (deck axes, m/s) at `times`, from the anemometer's `v_air`
-/// (deck axes, at its samples), `r` from the anemometer to the CoG and the deck's rotation `motion` at `times`.
+/// The air velocity relative to the deck at the CoG (deck axes, m/s) at `times`, from the anemometer's
+/// `v_air_deck` (at its samples), `r_deck` from the anemometer to the CoG and the deck's rotation `motion` at
+/// `times`.
 pub fn air_at_cog(
     wind: &Anemometer,
-    v_air: &[Vector3<f64>],
-    r: &Vector3<f64>,
+    v_air_deck: &[Vector3<f64>],
+    r_deck: &Vector3<f64>,
     times: &[f64],
     motion: &[DeckMotionAt],
 ) -> Vec<Vector3<f64>> {
-    let c: Vec<Vec<f64>> = (0..3)
-        .map(|k| {
-            linear_at(
-                &wind.t,
-                &v_air.iter().map(|x| x[k]).collect::<Vec<_>>(),
-                times,
-            )
-        })
-        .collect();
-    (0..times.len())
-        .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]) - motion[j].w.cross(r))
+    vectors_at(&wind.t, v_air_deck, times)
+        .into_iter()
+        .zip(motion)
+        .map(|(v, m)| v - m.w_deck.cross(r_deck))
         .collect()
 }
 

@@ -3,6 +3,8 @@
 //! reference sample times. Linear, not a spline: a trial record is noisy, and a spline through noise overshoots.
 //! Only the span every channel covers is analysed.
 
+use nalgebra::Vector3;
+
 /// The common span [start, end] of channels given by their (shifted) sample times; `None` if they do not overlap.
 pub fn overlap(channels: &[&[f64]]) -> Option<(f64, f64)> {
     let start = channels
@@ -14,6 +16,17 @@ pub fn overlap(channels: &[&[f64]]) -> Option<(f64, f64)> {
         .map(|t| t[t.len() - 1])
         .fold(f64::INFINITY, f64::min);
     (end > start).then_some((start, end))
+}
+
+/// Vectors `values` (at `times`, increasing) interpolated linearly, component by component, at `at` (each within
+/// [times₀, timesₙ]).
+pub fn vectors_at(times: &[f64], values: &[Vector3<f64>], at: &[f64]) -> Vec<Vector3<f64>> {
+    let c: Vec<Vec<f64>> = (0..3)
+        .map(|k| linear_at(times, &values.iter().map(|x| x[k]).collect::<Vec<_>>(), at))
+        .collect();
+    (0..at.len())
+        .map(|j| Vector3::new(c[0][j], c[1][j], c[2][j]))
+        .collect()
 }
 
 /// `values` (at `times`, increasing) interpolated linearly at `at` (each within [times₀, timesₙ]).

@@ -74,24 +74,6 @@ pub(crate) fn wind_frame(
             "the MRU record has a heading_deg channel: the heading is that, not a constant".into(),
         ));
     }
-    let moving = speed.is_some_and(|v| v > 0.0);
-    let heading_deg = match (&mru.heading_deg, declared_heading) {
-        (Some(h), _) => Some(linear_at(&mru.t, h, &wind.t)),
-        (None, Some(h)) => Some(vec![h; wind.t.len()]),
-        (None, None) if true_wind || moving => {
-            return Err(check.bad(
-                "ship.heading_deg",
-                "the ship's heading is needed (a true-wind anemometer, or a ship under way) and the MRU record has \
-                 no heading_deg channel: declare [ship] heading_deg"
-                    .into(),
-            ))
-        }
-        (None, None) => None,
-    };
-    let ship_velocity_ne = match (speed, course) {
-        (Some(v), Some(c)) => [v * c.to_radians().cos(), v * c.to_radians().sin()],
-        _ => [0.0, 0.0],
-    };
     let heights_m = raw
         .anemometer
         .height_m
@@ -110,6 +92,25 @@ pub(crate) fn wind_frame(
             Ok((z, z_cog))
         })
         .transpose()?;
+    // A relative wind is carried to the CoG's height over ground: then the ship's way turns with its heading.
+    let moving = speed.is_some_and(|v| v > 0.0) && heights_m.is_some();
+    let heading_deg = match (&mru.heading_deg, declared_heading) {
+        (Some(h), _) => Some(linear_at(&mru.t, h, &wind.t)),
+        (None, Some(h)) => Some(vec![h; wind.t.len()]),
+        (None, None) if true_wind || moving => {
+            return Err(check.bad(
+                "ship.heading_deg",
+                "the ship's heading is needed (a true-wind anemometer, or a ship under way whose relative wind is carried to another height) and the MRU record has \
+                 no heading_deg channel: declare [ship] heading_deg"
+                    .into(),
+            ))
+        }
+        (None, None) => None,
+    };
+    let ship_velocity_ne = match (speed, course) {
+        (Some(v), Some(c)) => [v * c.to_radians().cos(), v * c.to_radians().sin()],
+        _ => [0.0, 0.0],
+    };
     Ok(CheckedWindFrame {
         true_wind,
         heading_deg,

@@ -145,8 +145,10 @@ mod tests {
     }
 
     /// The standard error of the mean of an AR(1) series is √(1/(n(1−φ)²)) for large n (the long-run variance
-    /// σ²/(1−φ)²): the bootstrap must find it within 25 % for φ = 0 and φ = 0.9, where the independent-sample
-    /// formula is too small by √((1+φ)/(1−φ)) = 4.4 for φ = 0.9.
+    /// σ²/(1−φ)²): the bootstrap must find it within 15 % for φ = 0 and φ = 0.9, where the independent-sample
+    /// formula is too small by √((1+φ)/(1−φ)) = 4.4 for φ = 0.9. Measured −2 % and −7 % (block 1 and 91): the
+    /// standard error's own scatter over 500 replicates is 3 %, and a block bootstrap under-reads a strongly
+    /// correlated mean by a few per cent (the blocks' joins lose correlation).
     #[test]
     fn the_block_bootstrap_finds_the_standard_error_of_a_correlated_mean() {
         let n = 8000;
@@ -160,7 +162,7 @@ mod tests {
             let se = standard_error(reps.into_iter()).unwrap();
             let truth = 1.0 / ((n as f64).sqrt() * (1.0 - phi));
             assert!(
-                (se / truth - 1.0).abs() < 0.25,
+                (se / truth - 1.0).abs() < 0.15,
                 "φ = {phi}: block {b}, SE {se:.5} against {truth:.5}"
             );
             if phi == 0.0 {

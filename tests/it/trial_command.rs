@@ -140,6 +140,7 @@ fn the_synthetic_trial_gives_back_its_truth() {
             (load - bias).abs() < 4.0 * num(&noise["load_n"]) / n.sqrt(),
             "{z}: against the bias {bias} N"
         );
+        // The run spans the off-deck period: from the span's first samples to the last sample before 10 s.
         assert!(
             num(&z["start_s"]) < 1.0 && (num(&z["end_s"]) - 10.0).abs() < 0.1,
             "{z}"
@@ -707,6 +708,8 @@ fn declared_instrument_conventions_give_the_analysis_of_the_records_in_helistabs
     assert_eq!(code, 0, "{e}");
     let s = summary(&unmounted);
     let moved = num(&s["lateral"][0]["residual_mean_n"]) - num(&a["lateral"][0]["residual_mean_n"]);
+    // Measured −363 N, the m·g·sin 0.4° = 363 N of the roll; 200 N is past any load cell's offset seen through
+    // the roll balance (the undeclared 50 N gives 37 N).
     assert!(
         moved.abs() > 200.0,
         "the stationary lateral residual moved by {moved} N"
@@ -853,6 +856,7 @@ fn samples_outside_every_interval_are_left_out_never_counted_as_stationary() {
         num(&summary(&run_up_counted)["mass_fit"]["mass_kg"]),
     );
     let se = num(&summary(&plain)["mass_fit"]["std_error_kg"]);
+    // Measured 5312.4 → 5265.5 kg, 338 standard errors: the run-up's lift, rising to 9.6 kN, read as lost weight.
     assert!((m1 - m0).abs() > 20.0 * se, "{m0} → {m1} kg (SE {se})");
     let (code, e) = broken(|d| {
         let overlapping = interval(10.0, 140.0, "stationary") + &interval(130.0, 270.0, "mpog");
@@ -883,6 +887,7 @@ fn an_mru_clock_offset_of_the_wrong_sign_is_flagged_with_the_offset_that_fits() 
     });
     assert_eq!(code, 0, "{e}");
     let a = &summary(&flipped)["alignment"];
+    // Measured 10.6 (915 N against 86 N); right, 1.17. 5 and 1.5 sit well apart from both and from the warning's 2.
     assert!(num(&a["residual_to_noise"]) > 5.0, "{a}");
     assert!(
         (num(&a["mru_time_offset_best_s"]) - 0.35).abs() < 0.015,
@@ -958,6 +963,8 @@ fn a_true_wind_anemometer_with_the_ships_velocity_gives_the_relative_analysis() 
             s.as_object_mut().unwrap().remove(k);
         }
     }
+    // The true record is the relative one turned through exact trigonometry and written at full precision: what
+    // differs is rounding, an ulp per cell, far inside 1e-7 of each result.
     let close = |x: f64, y: f64| (x - y).abs() <= 1e-7 * x.abs().max(1.0);
     assert!(same(&a, &b, &close), "{a}\n{b}");
     let (code, e) = broken(|d| {
@@ -1018,7 +1025,9 @@ fn a_declared_anemometer_height_carries_the_wind_by_the_froya_profile() {
     );
     assert!(factor < 0.99, "{factor}");
     let ratio = num(&s["mpog_wind_m_s"]) / num(&summary(&plain)["mpog_wind_m_s"]);
-    assert!((ratio - factor).abs() < 2e-3, "{ratio} against {factor}");
+    // Measured equal to 1e-6: the deck's rotation term ω × r, which the factor does not scale, averages to nearly
+    // nothing over the MPOG samples; 1e-4 of the ratio is 1 mm/s of the 10 m/s mean.
+    assert!((ratio - factor).abs() < 1e-4, "{ratio} against {factor}");
     let (code, e) = broken(|d| {
         edit_toml(d, &|t| {
             t.replacen(
@@ -1037,8 +1046,9 @@ fn a_declared_anemometer_height_carries_the_wind_by_the_froya_profile() {
 /// An MRU whose linear channel is the kinematic acceleration (gravity taken out, 0 at rest) takes gravity from its
 /// attitude channels: the synthetic record's accelerometer readings a − g turned into a by adding gravity in the
 /// unit's marine axes, g·(−sin θ, sin φ·cos θ, cos φ·cos θ) from its own roll φ and pitch θ, give the analysis of the
-/// accelerometer record to the attitude's 0.01° of noise (g·1.7e-4 per sample on the in-plane channels). Without
-/// the attitude channels it is an error naming `mru.linear`.
+/// accelerometer record to rounding: the analysis takes off the gravity of the same (noisy) attitude, through its
+/// own rotations and the mounting, so the marine formula checks them. Without the attitude channels it is an error
+/// naming `mru.linear`.
 #[test]
 fn a_kinematic_acceleration_channel_takes_its_gravity_from_the_attitude() {
     let g = 9.80665;
@@ -1076,27 +1086,17 @@ fn a_kinematic_acceleration_channel_takes_its_gravity_from_the_attitude() {
         b["alignment"]["mru_attitude"].is_null(),
         "no check of the attitude against itself"
     );
-    let se = num(&a["mass_fit"]["std_error_kg"]);
-    let dm = num(&b["mass_fit"]["mass_kg"]) - num(&a["mass_fit"]["mass_kg"]);
-    assert!(dm.abs() < 2.0 * se, "mass moved by {dm} kg (SE {se})");
-    for k in 0..2 {
-        let r = |s: &serde_json::Value| num(&s["lateral"][k]["residual_mean_n"]);
-        assert!(
-            (r(&a) - r(&b)).abs() < 5.0,
-            "lateral {} against {}",
-            r(&a),
-            r(&b)
-        );
-        for axis in 0..3 {
-            let m = |s: &serde_json::Value| num(&s["ros_exp"][axis]["by_rotor_state"][k]["mean"]);
-            assert!(
-                (m(&a) - m(&b)).abs() < 1e-3,
-                "ROS {} against {}",
-                m(&a),
-                m(&b)
-            );
-        }
+    let (mut a, mut b) = (a, b);
+    for s in [&mut a, &mut b] {
+        s["alignment"]
+            .as_object_mut()
+            .unwrap()
+            .remove("mru_attitude");
     }
+    // Each rewritten cell carries the rounding of its conversion (an ulp or so); the fits and averages over 10⁴
+    // samples keep it far inside 1e-7 of each result (measured: the mass within 5e-5 kg, the ROS means within 3e-16).
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-7 * x.abs().max(1.0);
+    assert!(same(&a, &b, &close), "{a}\n{b}");
     let (code, e) = broken(|d| {
         to_kinematic(d);
         rewrite_rows(

@@ -12,6 +12,7 @@
 pub mod calibration;
 pub mod cli;
 pub mod limits;
+pub mod outcome;
 pub mod pipeline;
 pub mod runner;
 pub mod scenario;

@@ -3,6 +3,7 @@
 
 use crate::error::HarnessError;
 use crate::modes::{self, ModeRos};
+use crate::outcome::{Outcome, OutcomeTracker, Verdict};
 use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
 use crate::scenario::Scenario;
 use helistab_analytic::Reactions;
@@ -47,21 +48,19 @@ pub struct Run {
     pub onsets: Vec<OnsetEvent>,
     /// Set when the run stopped early; the steps before it were all handed on.
     pub failure: Option<HarnessError>,
-    /// Time the simulated helicopter capsized (rolled or pitched past its static tipping angle relative to the
-    /// deck), s. The run ends there, [`CAPSIZE_MARGIN_S`] later: the scene collides only the wheels, so what follows
-    /// a roll-over is not physics, and there is nothing quasi-static left to compare.
+    /// Time the simulated helicopter capsized (a lifted wheel, and the CoG past the contact points' axis), s.
     pub capsized_at: Option<f64>,
+    /// What the onsets led to ([`crate::outcome`]).
+    pub outcome: Outcome,
     /// Steps computed.
     pub steps: u64,
-    /// Steps the scenario asks for (`duration_s` / dt).
+    /// Steps the scenario asks for (`duration_s` / dt); a run goes past them to decide an open episode.
     pub planned_steps: u64,
 }
 
-/// How long a run goes on after the capsize event, s (enough to show the roll-over in a recording).
-pub const CAPSIZE_MARGIN_S: f64 = 0.5;
-
-/// Runs the scenario to its end, to the first failure, or to just after a capsize, keeping every sample: for
-/// studies and tests. Outputs are written from [`run_with`], which keeps none.
+/// Runs the scenario to its end (and on to the outcome of an onset), to the first failure, or to just after a
+/// decisive outcome, keeping every sample: for studies and tests. Outputs are written from [`run_with`], which
+/// keeps none.
 pub fn run(scenario: &Scenario, model: &HelicopterModel) -> (Run, Vec<Sample>) {
     let mut samples = Vec::new();
     let run = run_with(scenario, model, &mut |s, _| samples.push(*s));
@@ -78,8 +77,22 @@ pub fn run_with(
     let motion = scenario.deck_motion.as_ref();
     let analytic = QuasiStatic::new(model, scenario);
     let iso_deck_body = scenario.placement.iso_deck_body();
+    let helideck = match scenario.helideck(model) {
+        Ok(h) => h,
+        Err(e) => {
+            return Run {
+                onsets: Vec::new(),
+                failure: Some(e),
+                capsized_at: None,
+                outcome: OutcomeTracker::empty(),
+                steps: 0,
+                planned_steps: 0,
+            }
+        }
+    };
     let mut scene = Scene::new(
         model,
+        &helideck,
         &scenario.placement,
         &motion.state(0.0),
         scenario.mu,
@@ -97,15 +110,31 @@ pub fn run_with(
     )
     .with_unload_average(o.unload_average_steps)
     .with_capsize(model.geometry(), scenario.g_world);
+    let mut tracker = OutcomeTracker::new(
+        model,
+        &helideck,
+        iso_deck_body.rotation,
+        o.liftoff_mm * 1e-3,
+        o.unload_fraction * weight,
+        scenario.after_onset_s,
+        scenario.agreement.settle_s,
+        motion.velocity_jumps(),
+    );
     let mut run = Run {
         onsets: Vec::new(),
         failure: None,
         capsized_at: None,
+        outcome: OutcomeTracker::empty(),
         steps: 0,
         planned_steps: n_steps,
     };
     let mut scratch = Vec::new();
-    for k in 1..=n_steps {
+    let mut stop_at = None;
+    for k in 1.. {
+        // Past the planned end only while an episode is open, and never past the time it was given.
+        if k > n_steps && !tracker.wants_more((k - 1) as f64 * dt) {
+            break;
+        }
         let deck_next = motion.state(k as f64 * dt);
         // The environment's loads at the helicopter's actual state (its real heading and attitude).
         let (iso_world_body, v_cog_world) = scene.body_state();
@@ -136,7 +165,7 @@ pub fn run_with(
             torque_world = iso_world_body.rotation * a.moments_body[0];
         }
         let readout = scene.step(&deck_next, &forces_world, torque_world);
-        let stop = health(&readout).or_else(|| {
+        let stop = health(&readout, !tracker.had_onset()).or_else(|| {
             crate::interrupt::requested().then(|| "interrupted (Ctrl-C or SIGTERM)".to_string())
         });
         if let Some(reason) = stop {
@@ -199,14 +228,15 @@ pub fn run_with(
             break;
         }
         run.steps += 1;
+        if let Verdict::StopAt(t) = tracker.push(&sample, &run.onsets, dt) {
+            stop_at = Some(t);
+        }
         on_step(&sample, &run.onsets);
-        if run
-            .capsized_at
-            .is_some_and(|t| readout.t >= t + CAPSIZE_MARGIN_S)
-        {
+        if stop_at.is_some_and(|t| readout.t >= t - 0.5 * dt) {
             break;
         }
     }
+    run.outcome = tracker.finish(run.steps as f64 * dt);
     run
 }
 
@@ -288,8 +318,9 @@ fn non_finite_output(
         .map(|(what, which, v)| format!("non-finite state: {what} {which} ({v})"))
 }
 
-/// Why the step cannot be trusted, if it cannot.
-fn health(r: &StepReadout) -> Option<String> {
+/// Why the step cannot be trusted, if it cannot. A wheel through the deck is one reason only `before_onset`: after an
+/// onset a wheel may leave the deck's edge and fall.
+fn health(r: &StepReadout, before_onset: bool) -> Option<String> {
     // The first quantity that went non-finite, named.
     let all_finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
     if !all_finite(r.iso_world_body.translation.vector.as_slice()) {
@@ -318,7 +349,12 @@ fn health(r: &StepReadout) -> Option<String> {
             "CoG speed {speed:.1} m/s exceeds {MAX_SPEED_M_S} m/s (blow-up)"
         ));
     }
-    for (w, name) in r.wheels.iter().zip(["N", "P", "S"]) {
+    for (w, name) in r
+        .wheels
+        .iter()
+        .zip(["N", "P", "S"])
+        .filter(|_| before_onset)
+    {
         if w.gap < -MAX_PENETRATION_M {
             return Some(format!(
                 "wheel {name} penetrates the deck by {:.3} m (> {MAX_PENETRATION_M} m)",

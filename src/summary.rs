@@ -19,8 +19,10 @@ pub struct Summary {
     /// false when the run stopped early; `failure` then says where and why.
     pub completed: bool,
     pub failure: Option<String>,
-    /// When the simulated helicopter capsized, s; the run ended shortly after (`runner::CAPSIZE_MARGIN_S`).
+    /// When the simulated helicopter capsized (a wheel lifted and the CoG past the contact points' axis), s.
     pub capsized_at_s: Option<f64>,
+    /// What the onsets led to: tipped over, slid, recovered (`crate::outcome`).
+    pub outcome: crate::outcome::Outcome,
     pub analytic: AnalyticSummary,
     pub sim: SimSummary,
     pub agreement: AgreementSummary,
@@ -170,6 +172,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         completed: run.failure.is_none(),
         failure: run.failure.as_ref().map(|e| e.to_string()),
         capsized_at_s: run.capsized_at,
+        outcome: run.outcome.clone(),
         analytic: AnalyticSummary { zero_crossings },
         sim: SimSummary {
             onsets,
@@ -241,6 +244,36 @@ pub fn table(summary: &Summary) -> String {
                 (false, _) => "NO",
             }
         );
+    }
+    let o = &summary.outcome;
+    match (o.kind, o.onset_t_s) {
+        (Some(kind), Some(t0)) => {
+            let _ = write!(
+                s,
+                "outcome {}{}{} at {:.3} s (onset {:.3} s, {} episode{}): slide {:.3} m, tilt {:.1}°, wheel lift {:.3} m",
+                kind.name(),
+                o.axis.as_ref().map(|a| format!(" about {a}")).unwrap_or_default(),
+                match o.edge {
+                    Some(crate::outcome::Edge::OffDeck) => " off the deck",
+                    Some(crate::outcome::Edge::IntoNet) => " into the net",
+                    None => "",
+                },
+                o.t_s.unwrap_or(f64::NAN),
+                t0,
+                o.episodes,
+                if o.episodes == 1 { "" } else { "s" },
+                o.slide_distance_m,
+                o.max_tilt_rel_deg,
+                o.max_wheel_lift_m,
+            );
+            if let Some(tb) = o.body_contact_t_s {
+                let _ = write!(s, ", airframe on the deck at {tb:.3} s");
+            }
+            let _ = writeln!(s);
+        }
+        _ => {
+            let _ = writeln!(s, "outcome: no onset");
+        }
     }
     for w in &summary.sim.warnings {
         let _ = writeln!(s, "warning: {w}");

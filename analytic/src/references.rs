@@ -486,6 +486,267 @@ pub fn beam_wind_tip_speed_np(
     bisect(|u| beam_wind_moment_np(geometry, mass, g, wind, u), bracket)
 }
 
+// ---------------------------------------------------------------------------------------------------------------
+// Rocking over on rolling wheels: the critical duration of a rectangular pulse of deck acceleration
+// ---------------------------------------------------------------------------------------------------------------
+
+/// A rigid helicopter rocking about one tipping axis while the two wheels on the axis, spheres of radius r, roll
+/// without slipping on a level deck (no sliding, no bounce): the 1-DOF system of [`rocking_critical_pulse_s`].
+///
+/// | field | meaning | unit |
+/// |---|---|---|
+/// | `mass` | m | kg |
+/// | `inertia_axis_cog` | I_e = eᵀ·I_G·e, the inertia about the axis direction e through the CoG | kg·m² |
+/// | `d` | in-plane distance of the CoG from the axis (the line through the two contact points), > 0 | m |
+/// | `h` | CoG height above the deck, > r | m |
+/// | `wheel_radius` | r, ≥ 0 (0: the wheels are points, a rocking block) | m |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RockingBody {
+    pub mass: f64,
+    pub inertia_axis_cog: f64,
+    pub d: f64,
+    pub h: f64,
+    pub wheel_radius: f64,
+}
+
+/// Why [`rocking_critical_pulse_s`] has no critical duration.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum RockingError {
+    /// a ≤ a_s = g·d/h: the deck pulse never lifts the third wheel, however long it lasts.
+    #[error(
+        "a = {accel} m/s² does not exceed the static tipping threshold a_s = g·d/h = {threshold} m/s²: the body \
+         never tips"
+    )]
+    NeverTips { accel: f64, threshold: f64 },
+    /// A parameter is NaN or out of range (m > 0, I_e ≥ 0, d > 0, h > r ≥ 0, g > 0, all finite; a not NaN).
+    #[error("{quantity} = {value} is not physical (need m > 0, I_e ≥ 0, d > 0, h > r ≥ 0, g > 0, finite)")]
+    Invalid { quantity: &'static str, value: f64 },
+    /// The critical release angle's bracket (0, θ_c) held no sign change (it always does for valid input).
+    #[error(transparent)]
+    Bracket(#[from] BracketError),
+}
+
+impl RockingBody {
+    /// The rocking body about `axis`: d = the axis's `d_cog`, h = CGZ, I_e = eᵀ·I_G·e with e the axis's unit
+    /// direction `e_body` and `inertia_cog_body` the inertia tensor about the CoG in body axes (kg·m²).
+    pub fn about(
+        geometry: &Geometry,
+        inertia_cog_body: &Matrix3<f64>,
+        mass: f64,
+        axis: TipAxis,
+        wheel_radius: f64,
+    ) -> Self {
+        let ax = geometry.axis(axis);
+        RockingBody {
+            mass,
+            inertia_axis_cog: ax.e_body.dot(&(inertia_cog_body * ax.e_body)),
+            d: ax.d_cog,
+            h: geometry.cgz(),
+            wheel_radius,
+        }
+    }
+
+    /// The static threshold a_s = g·d/h, m/s²: at θ = 0 the contact line is the instantaneous centre, so the
+    /// third wheel lifts once the inertial load's moment m·a·h about it exceeds the weight's m·g·d.
+    pub fn static_tip_accel(&self, g: f64) -> f64 {
+        g * self.d / self.h
+    }
+
+    /// The static tip-over angle θ_c = atan(d/(h − r)), rad: the CoG over the line through the sphere centres
+    /// (each contact point stays under its sphere's centre, so that is where the weight's moment changes sign).
+    pub fn tip_over_angle(&self) -> f64 {
+        self.d.atan2(self.h - self.wheel_radius)
+    }
+
+    /// The critical release angle θ₁*, rad: a pulse that ends with the body at θ(T) ≥ θ₁* overturns it. The root
+    /// in (0, θ_c) of V_eff(0) − V_eff(θ) − m·g·(z(θ_c) − z(θ)) (see [`rocking_critical_pulse_s`]) by
+    /// bisection; 0 for a = +∞.
+    pub fn critical_release_angle(&self, a: f64, g: f64) -> Result<f64, RockingError> {
+        self.check(a, g)?;
+        if a == f64::INFINITY {
+            return Ok(0.0);
+        }
+        let (d, hp) = (self.d, self.h - self.wheel_radius);
+        let rho_c = d.hypot(hp);
+        let residual = |th: f64| {
+            let z_rel = d * th.sin() + hp * th.cos();
+            th * self.energy_gain_per_theta(a, g, th) - g * (rho_c - z_rel)
+        };
+        Ok(bisect(residual, (0.0, self.tip_over_angle()))?)
+    }
+
+    fn check(&self, a: f64, g: f64) -> Result<(), RockingError> {
+        let finite = [
+            ("m", self.mass),
+            ("I_e", self.inertia_axis_cog),
+            ("d", self.d),
+            ("h", self.h),
+            ("r", self.wheel_radius),
+            ("g", g),
+        ];
+        for (quantity, value) in finite {
+            if !value.is_finite() {
+                return Err(RockingError::Invalid { quantity, value });
+            }
+        }
+        let invalid = |quantity, value| Err(RockingError::Invalid { quantity, value });
+        if !(self.mass > 0.0) {
+            return invalid("m", self.mass);
+        }
+        if !(self.inertia_axis_cog >= 0.0) {
+            return invalid("I_e", self.inertia_axis_cog);
+        }
+        if !(self.d > 0.0) {
+            return invalid("d", self.d);
+        }
+        if !(self.wheel_radius >= 0.0) {
+            return invalid("r", self.wheel_radius);
+        }
+        if !(self.h > self.wheel_radius) {
+            return invalid("h", self.h);
+        }
+        if !(g > 0.0) {
+            return invalid("g", g);
+        }
+        if a.is_nan() {
+            return invalid("a", a);
+        }
+        let threshold = self.static_tip_accel(g);
+        if !(a > threshold) {
+            return Err(RockingError::NeverTips {
+                accel: a,
+                threshold,
+            });
+        }
+        Ok(())
+    }
+
+    /// I(θ)/m = I_e/m + |ρ⊥(θ)|², m², with ρ⊥ from the (rolled-on) contact line to the CoG.
+    fn inertia_per_mass(&self, th: f64) -> f64 {
+        let (d, r, hp) = (self.d, self.wheel_radius, self.h - self.wheel_radius);
+        let (s, c) = th.sin_cos();
+        let x = d * c - hp * s;
+        let z = r + d * s + hp * c;
+        self.inertia_axis_cog / self.mass + x * x + z * z
+    }
+
+    /// (V_eff(0) − V_eff(θ))/(m·θ), m/s², written without cancellation (every term ≥ 0 for a > a_s, θ > 0):
+    ///   a·r·(θ − sin θ) + (a·h − g·d)·sin θ + (g·h' + a·d)·(1 − cos θ),   all over θ.
+    fn energy_gain_per_theta(&self, a: f64, g: f64, th: f64) -> f64 {
+        let (d, r, h) = (self.d, self.wheel_radius, self.h);
+        let hp = h - r;
+        let (sinc, th_minus_sin, one_minus_cos) = if th == 0.0 {
+            (1.0, 0.0, 0.0)
+        } else {
+            let t2 = th * th;
+            // θ − sin θ cancels for small θ: its series to θ⁹ is exact to f64 below 0.1 rad.
+            let tms = if th.abs() < 0.1 {
+                th * t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)))
+            } else {
+                th - th.sin()
+            };
+            let half = (0.5 * th).sin();
+            (th.sin() / th, tms / th, 2.0 * half * half / th)
+        };
+        a * r * th_minus_sin + (a * h - g * d) * sinc + (g * hp + a * d) * one_minus_cos
+    }
+}
+
+/// The critical duration T_c, s, of a rectangular pulse of horizontal deck acceleration of magnitude `a` (m/s²)
+/// that overturns a [`RockingBody`] about its axis: a pulse lasting T ≥ T_c overturns it, a shorter one does not.
+///
+/// **System.** The deck is level, gravity g normal to it. From t = 0 to T the deck accelerates at a in the deck
+/// plane, perpendicular to the axis, towards the lifting wheel, so that the inertial load −m·a (deck frame) pushes
+/// the CoG towards the axis; afterwards it is unaccelerated. The two wheels on the axis are spheres of radius r
+/// that roll without slipping and never leave the deck.
+///
+/// **Kinematics.** In the plane normal to the axis (x along the axis normal n towards the CoG, z up, origin at the
+/// contact line at θ = 0, deck frame), tipping by θ turns the body about the sphere centres, which roll by −r·θ:
+///   x_G = −r·θ + d·cos θ − h'·sin θ,   z_G = r + d·sin θ + h'·cos θ,   h' = h − r.
+/// The contact points are instantaneous centres, so KE = ½·I(θ)·θ̇², I(θ) = I_e + m·|ρ⊥|², with ρ⊥ =
+/// (d·cos θ − h'·sin θ, r + d·sin θ + h'·cos θ) from the contact line to the CoG. The weight's moment about the
+/// contact changes sign at x_G = x_contact, i.e. at θ_c = atan(d/h') ([`RockingBody::tip_over_angle`]).
+///
+/// **Energy.** During the pulse the deck-frame field is conservative, V_eff = m·g·z_G + m·a·x_G, so
+///   ½·I(θ)·θ̇² = ΔV(θ) = V_eff(0) − V_eff(θ) = m·[a·r·(θ − sin θ) + (a·h − g·d)·sin θ + (g·h' + a·d)·(1 − cos θ)],
+/// positive and increasing on (0, θ_c] iff a > a_s = g·d/h. After the pulse V_g = m·g·z_G, which peaks at θ_c,
+/// so the body overturns iff ΔV(θ₁) ≥ m·g·(z_G(θ_c) − z_G(θ₁)), θ₁ = θ(T). The difference of the two sides grows
+/// with θ₁ (its derivative is m·a·z_rel > 0, z_rel = ρ⊥_z), so there is one critical θ₁* in (0, θ_c)
+/// ([`RockingBody::critical_release_angle`]), and
+///   T_c = ∫₀^θ₁* dθ/θ̇ = ∫₀^√θ₁* √(2·I(u²)/(ΔV(u²)/u²)) du   (θ = u², removing the 1/√θ singularity),
+/// evaluated by adaptive Gauss–Legendre quadrature to ~1e-12 relative. ΔV/θ → m·(a·h − g·d) at θ = 0, so T_c
+/// grows like ln(1/(a − a_s)) as a → a_s⁺, and T_c ≈ √(2·(I(0)/m)·g·(|ρ_c| − h'))/(a·h) → 0 as a → ∞ (0 at a = +∞).
+///
+/// Errors: [`RockingError::NeverTips`] for a ≤ a_s, [`RockingError::Invalid`] for an unphysical parameter.
+/// Housner's (1963) small-angle rocking-block formula, T_H = ln(a/(a − a_s))/p, is 14–21 % short of this on the
+/// reference type at 1.3–4 × a_s (θ_c ≈ 31–33° is not small), so it is not this reference.
+pub fn rocking_critical_pulse_s(body: &RockingBody, a: f64, g: f64) -> Result<f64, RockingError> {
+    let theta_1 = body.critical_release_angle(a, g)?;
+    if theta_1 == 0.0 {
+        return Ok(0.0);
+    }
+    let integrand = |u: f64| {
+        let th = u * u;
+        (2.0 * body.inertia_per_mass(th) / body.energy_gain_per_theta(a, g, th)).sqrt()
+    };
+    Ok(integrate_adaptive(&integrand, 0.0, theta_1.sqrt(), 1e-13))
+}
+
+/// The nodes and weights of n-point Gauss–Legendre quadrature on [−1, 1], by Newton's method on P_n.
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let nf = n as f64;
+    (1..=n)
+        .map(|i| {
+            let mut x = (std::f64::consts::PI * (i as f64 - 0.25) / (nf + 0.5)).cos();
+            let mut dp = 1.0;
+            for _ in 0..100 {
+                // P_n(x) and P_n'(x) by the three-term recurrence.
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let kf = k as f64;
+                    (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
+                }
+                dp = nf * (x * p1 - p0) / (x * x - 1.0);
+                let step = p1 / dp;
+                x -= step;
+                if step.abs() <= 1e-16 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
+}
+
+/// ∫ f over [lo, hi] by adaptive 12-point Gauss–Legendre: a panel is accepted when it agrees with the sum of its
+/// halves to its share of `rel_tol` times the whole integral, or to roundoff.
+fn integrate_adaptive(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, rel_tol: f64) -> f64 {
+    let rule = gauss_legendre(12);
+    let panel = |a: f64, b: f64| {
+        let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+        h * rule.iter().map(|(x, w)| w * f(c + h * x)).sum::<f64>()
+    };
+    fn refine(
+        panel: &impl Fn(f64, f64) -> f64,
+        (a, b): (f64, f64),
+        whole: f64,
+        tol: f64,
+        depth: u32,
+    ) -> f64 {
+        let m = 0.5 * (a + b);
+        let (left, right) = (panel(a, m), panel(m, b));
+        // The floor stops the refinement at roundoff, where a tall narrow peak (a → a_s⁺) would outrun `tol`.
+        let floor = 32.0 * f64::EPSILON * (left.abs() + right.abs());
+        if depth == 0 || (left + right - whole).abs() <= tol.max(floor) {
+            return left + right;
+        }
+        refine(panel, (a, m), left, 0.5 * tol, depth - 1)
+            + refine(panel, (m, b), right, 0.5 * tol, depth - 1)
+    }
+    let whole = panel(lo, hi);
+    refine(&panel, (lo, hi), whole, rel_tol * whole.abs(), 60)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

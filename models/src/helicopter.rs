@@ -54,12 +54,16 @@ pub struct HelicopterModel {
     pub inertia_cog_body: Matrix3<f64>,
     pub wheels: [WheelDef; 3],
     pub visuals: Vec<VisualBox>,
+    /// The airframe's collision shapes (not the wheels), body frame.
+    pub body_colliders: Vec<crate::collision::BodyCollider>,
     /// The URDF's named massless frames (see [`RotorFrames`]), body frame.
     pub frames: RotorFrames,
     /// The aerodynamic model, when the type has a parameters file.
     pub aero: Option<crate::forces::AeroModel>,
     /// Oleo struts N, P, S, when the parameters file gives them (otherwise the wheels are rigid).
     pub oleos: Option<[crate::oleo::Oleo; 3]>,
+    /// The type's D-value (overall length with the rotors turning), m, when the parameters file gives it.
+    pub d_value_m: Option<f64>,
     geometry: Geometry,
 }
 
@@ -111,11 +115,21 @@ impl HelicopterModel {
             inertia_cog_body,
             wheels,
             visuals,
+            body_colliders: Vec::new(),
             frames,
             aero: None,
             oleos: None,
+            d_value_m: None,
             geometry,
         }
+    }
+
+    pub(crate) fn with_body_colliders(
+        mut self,
+        body_colliders: Vec<crate::collision::BodyCollider>,
+    ) -> Self {
+        self.body_colliders = body_colliders;
+        self
     }
 
     /// The analytic geometry (wheel contact points and CoG).
@@ -165,6 +179,13 @@ impl HelicopterModel {
             p_cop_body: self.frames.p_cop_body.map(turn),
             p_tail_rotor_body: self.frames.p_tail_rotor_body.map(turn),
         };
+        let q = nalgebra::UnitQuaternion::from_rotation_matrix(&r);
+        for c in &mut out.body_colliders {
+            c.iso_body_shape = nalgebra::Isometry3::from_parts(
+                turn(c.iso_body_shape.translation.vector).into(),
+                q * c.iso_body_shape.rotation,
+            );
+        }
         if let Some(a) = &mut out.aero {
             a.p_cop_body = turn(a.p_cop_body);
             a.p_hub_body = turn(a.p_hub_body);

@@ -18,9 +18,11 @@ pub mod signal;
 pub mod wind;
 
 mod attitude;
+mod collision;
 mod csv_table;
 mod error;
 mod helicopter;
+mod helideck;
 mod oleo;
 mod params_file;
 mod placement;
@@ -32,6 +34,7 @@ mod urdf_loader;
 pub mod toml_lines;
 
 pub use attitude::DeckAttitude;
+pub use collision::{BodyCollider, ShapeDef};
 pub use csv_table::{parse_table, read_table, read_table_with_optional, write_table, Table};
 pub use deck_motion::{
     AngleProfile, DeckMotion, DeckState, SingleAxisRotation, SixDof, VesselMotion,
@@ -39,6 +42,7 @@ pub use deck_motion::{
 pub use error::ModelError;
 pub use forces::{AeroLoads, AeroModel, RotorState};
 pub use helicopter::{parallel_axis, HelicopterModel, RotorFrames, VisualBox, WheelDef};
+pub use helideck::{DeckRegion, Helideck, HelideckShape, CIRCLE_SEGMENTS, NET_LIP_HEIGHT_M};
 pub use oleo::Oleo;
 pub use placement::Placement;
 pub use spectra::{jonswap, Froya, GaussianNoise};

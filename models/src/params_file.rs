@@ -17,6 +17,8 @@ use std::path::Path;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ParamsFile {
+    /// The type's D-value (overall length with the rotors turning, CAP 437), m: the default helideck size.
+    d_value_m: Option<f64>,
     drag: DragFile,
     lift_mpog: LiftFile,
     rotor: RotorFile,
@@ -87,6 +89,13 @@ pub(crate) fn attach(path: &Path, model: &mut HelicopterModel) -> Result<(), Mod
             Err(bad(key, format!("must be finite (got {v})")))
         }
     };
+    if let Some(d) = raw.d_value_m {
+        // A helicopter's overall length: from a few metres to the largest rotorcraft's 40.
+        if !(d.is_finite() && (3.0..=60.0).contains(&d)) {
+            return Err(bad("d_value_m", format!("must be in [3, 60] m (got {d})")));
+        }
+        model.d_value_m = Some(d);
+    }
     let a_side = non_negative("drag.a_side_m2", raw.drag.a_side_m2)?;
     if a_side == 0.0 {
         return Err(bad("drag.a_side_m2", "must be > 0 (got 0)".into()));

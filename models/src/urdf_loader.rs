@@ -14,9 +14,14 @@
 //!    lie in one horizontal plane (within 1 mm), the deck. The nose wheel N is the one farthest forward; of the
 //!    other two, the port wheel P is the one on the left (+y_urdf), the starboard wheel S the other.
 //!
+//! 5. **The airframe's collision geometry** is every other `<collision>` (box, cylinder, sphere, or a closed STL
+//!    mesh taken as its convex hull): what meets the deck when the helicopter rolls over. Force-model frames have
+//!    none (rule of [`crate::RotorFrames`]).
+//!
 //! urdf-rs 0.10 silently accepts joints to missing links and drops unknown elements, so the structure is checked
 //! here: every error names the file, the element and the value.
 
+use crate::collision::{BodyCollider, ShapeDef};
 use crate::error::ModelError;
 use crate::helicopter::{HelicopterModel, VisualBox, WheelDef};
 use helistab_analytic::{Geometry, Wheel};
@@ -354,6 +359,9 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
         }
     }
 
+    let wheel_links = [nose.link, port.link, starboard.link];
+    let body_colliders = body_colliders(path, robot, &wheel_links, &iso_root_link, &to_body)?;
+
     let mut visuals = Vec::new();
     for v in &fuselage.visual {
         if let urdf_rs::Geometry::Box { size } = &v.geometry {
@@ -375,7 +383,109 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
         visuals,
         frames,
         geometry,
-    ))
+    )
+    .with_body_colliders(body_colliders))
+}
+
+/// Every `<collision>` of every link but the wheels, in the body frame (rule 5 of the module's header).
+fn body_colliders(
+    path: &Path,
+    robot: &urdf_rs::Robot,
+    wheel_links: &[&str; 3],
+    iso_root_link: &HashMap<&str, Isometry3<f64>>,
+    to_body: &dyn Fn(Vector3<f64>) -> Vector3<f64>,
+) -> Result<Vec<BodyCollider>, ModelError> {
+    let q_body_urdf = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI);
+    let mut out = Vec::new();
+    for link in robot
+        .links
+        .iter()
+        .filter(|l| !wheel_links.contains(&l.name.as_str()))
+    {
+        for (k, c) in link.collision.iter().enumerate() {
+            let element = format!("link \"{}\" <collision> {}", link.name, k + 1);
+            let dimension = |what: &str, v: f64| {
+                // 1 mm to 100 m: a part of a helicopter.
+                if v.is_finite() && (1e-3..=100.0).contains(&v) {
+                    Ok(v)
+                } else {
+                    Err(ModelError::invalid(
+                        path,
+                        format!("{element} <{what}>"),
+                        format!("must be in [0.001, 100] m (got {v})"),
+                    ))
+                }
+            };
+            let shape = match &c.geometry {
+                urdf_rs::Geometry::Box { size } => {
+                    let [x, y, z] = size.0;
+                    ShapeDef::Box {
+                        half_extents: Vector3::new(
+                            dimension("box size", x)?,
+                            dimension("box size", y)?,
+                            dimension("box size", z)?,
+                        ) / 2.0,
+                    }
+                }
+                urdf_rs::Geometry::Cylinder { radius, length } => ShapeDef::Cylinder {
+                    radius: dimension("cylinder radius", *radius)?,
+                    half_length: dimension("cylinder length", *length)? / 2.0,
+                },
+                urdf_rs::Geometry::Sphere { radius } => ShapeDef::Sphere {
+                    radius: dimension("sphere radius", *radius)?,
+                },
+                urdf_rs::Geometry::Mesh { filename, scale } => {
+                    let file = mesh_path(path, &element, filename)?;
+                    let scale = scale.as_ref().map_or([1.0; 3], |s| s.0);
+                    if scale.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+                        return Err(ModelError::invalid(
+                            path,
+                            format!("{element} <mesh scale>"),
+                            format!("must be finite and > 0 (got {scale:?})"),
+                        ));
+                    }
+                    ShapeDef::Hull {
+                        points: crate::collision::read_mesh_hull(path, &element, &file, scale)?,
+                    }
+                }
+                urdf_rs::Geometry::Capsule { .. } => {
+                    return Err(ModelError::invalid(
+                        path,
+                        element,
+                        "<capsule> is not part of the URDF standard (use a cylinder or a mesh)",
+                    ))
+                }
+            };
+            let iso_root = iso_root_link[link.name.as_str()] * pose_to_iso(&c.origin);
+            out.push(BodyCollider {
+                link: link.name.clone(),
+                shape,
+                iso_body_shape: Isometry3::from_parts(
+                    Translation3::from(to_body(iso_root.translation.vector)),
+                    q_body_urdf * iso_root.rotation,
+                ),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// A mesh's file: relative to the URDF's folder, or absolute (`file://` accepted); `package://` needs a ROS
+/// package path that helistab does not have.
+fn mesh_path(urdf: &Path, element: &str, filename: &str) -> Result<std::path::PathBuf, ModelError> {
+    if filename.starts_with("package://") {
+        return Err(ModelError::invalid(
+            urdf,
+            format!("{element} <mesh filename>"),
+            format!("\"{filename}\": package:// paths are not resolved; give the mesh relative to the URDF"),
+        ));
+    }
+    let file = Path::new(filename.strip_prefix("file://").unwrap_or(filename));
+    Ok(if file.is_absolute() {
+        file.to_path_buf()
+    } else {
+        urdf.parent().unwrap_or(Path::new(".")).join(file)
+    })
 }
 
 fn is_positive_definite(m: &Matrix3<f64>) -> bool {

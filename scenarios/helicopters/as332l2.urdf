@@ -13,7 +13,8 @@
     tail-rotor hub 9.1 m aft of the main hub (length 18.7 m rotors turning minus the 16.2 m rotor's radius 8.1 m
       and the 3.05 m tail rotor's radius): ESTIMATE; 2.3 m above the CoG: ILLUSTRATIVE;
     centre of pressure 0.6 m aft of the CoG, 2.0 m above the deck: ILLUSTRATIVE.
-    fuselage box (display only): 15.0 x 2.4 x 2.4 m.
+    airframe collision and display shapes (ILLUSTRATIVE clearances): cabin 7.2 m long, 2.4 m wide, 1.0 m above the deck; nose 1.4 m wide, 1.2 m up; tail boom 0.7 m wide, 1.85 m up; rotor head a 1.4 m disc at the hub;
+      a roll about N-P or N-S meets the deck at 41.5 deg (static tip-over 38.3 deg); a pitch about P-S puts the tail boom on the deck at 11.7 deg.
   Frame: REP-103, x forward, y left, z up, origin on the deck directly below the CoG, helicopter level.
   Wheels are the links whose collision geometry is only spheres; their lowest points are the contact points.
   Massless frames for the force models (as332l2.toml): main_rotor_hub (its z axis the mast, tilted forward),
@@ -26,10 +27,34 @@
       <mass value="9300"/>
       <inertia ixx="15700" ixy="0" ixz="0" iyy="62900" iyz="0" izz="58100"/>
     </inertial>
-    <visual>
-      <origin xyz="0.4 0 2.0" rpy="0 0 0"/>
-      <geometry><box size="15.0 2.4 2.4"/></geometry>
+    <visual name="cabin">
+      <origin xyz="1.3 0 2.0" rpy="0 0 0"/>
+      <geometry><box size="7.2 2.4 2.0"/></geometry>
     </visual>
+    <collision name="cabin">
+      <origin xyz="1.3 0 2.0" rpy="0 0 0"/>
+      <geometry><box size="7.2 2.4 2.0"/></geometry>
+    </collision>
+    <visual name="nose">
+      <origin xyz="5.6 0 1.9" rpy="0 0 0"/>
+      <geometry><box size="1.6 1.4 1.4"/></geometry>
+    </visual>
+    <collision name="nose">
+      <origin xyz="5.6 0 1.9" rpy="0 0 0"/>
+      <geometry><box size="1.6 1.4 1.4"/></geometry>
+    </collision>
+    <visual name="tail_boom">
+      <origin xyz="-5.5 0 2.3" rpy="0 0 0"/>
+      <geometry><box size="8.6 0.7 0.9"/></geometry>
+    </visual>
+    <collision name="tail_boom">
+      <origin xyz="-5.5 0 2.3" rpy="0 0 0"/>
+      <geometry><box size="8.6 0.7 0.9"/></geometry>
+    </collision>
+    <collision name="rotor_head">
+      <origin xyz="0 0 4.4" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.7" length="0.4"/></geometry>
+    </collision>
   </link>
   <link name="nose_wheel">
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.35"/></geometry></collision>

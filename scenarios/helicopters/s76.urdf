@@ -13,7 +13,8 @@
     tail-rotor hub 8.08 m aft of the main hub (overall length 16.0 m rotors turning, minus the 13.41 m rotor's
       radius 6.705 m and the 2.44 m tail rotor's radius): ESTIMATE; 2.2 m above the CoG: ILLUSTRATIVE;
     centre of pressure 0.5 m aft of the CoG, 1.6 m above the deck: ILLUSTRATIVE.
-    fuselage box (display only): 13.2 x 2.0 x 2.0 m.
+    airframe collision and display shapes (ILLUSTRATIVE clearances): cabin 5.5 m long, 1.9 m wide, 0.9 m above the deck; nose 1.1 m wide, 1.1 m up; tail boom 0.6 m wide, 1.5 m up; rotor head a 1.2 m disc at the hub;
+      a roll about N-P or N-S meets the deck at 50.7 deg (static tip-over 40.0 deg); a pitch about P-S puts the tail boom on the deck at 10.6 deg.
   Frame: REP-103, x forward, y left, z up, origin on the deck directly below the CoG, helicopter level.
   Wheels are the links whose collision geometry is only spheres; their lowest points are the contact points.
   Massless frames for the force models (s76.toml): main_rotor_hub (its z axis the mast, tilted forward),
@@ -26,10 +27,34 @@
       <mass value="5307"/>
       <inertia ixx="6400" ixy="0" ixz="0" iyy="28000" iyz="0" izz="25700"/>
     </inertial>
-    <visual>
-      <origin xyz="0.3 0 1.6" rpy="0 0 0"/>
-      <geometry><box size="13.2 2.0 2.0"/></geometry>
+    <visual name="cabin">
+      <origin xyz="1.25 0 1.7" rpy="0 0 0"/>
+      <geometry><box size="5.5 1.9 1.6"/></geometry>
     </visual>
+    <collision name="cabin">
+      <origin xyz="1.25 0 1.7" rpy="0 0 0"/>
+      <geometry><box size="5.5 1.9 1.6"/></geometry>
+    </collision>
+    <visual name="nose">
+      <origin xyz="5.2 0 1.65" rpy="0 0 0"/>
+      <geometry><box size="2.4 1.1 1.1"/></geometry>
+    </visual>
+    <collision name="nose">
+      <origin xyz="5.2 0 1.65" rpy="0 0 0"/>
+      <geometry><box size="2.4 1.1 1.1"/></geometry>
+    </collision>
+    <visual name="tail_boom">
+      <origin xyz="-5.0 0 1.9" rpy="0 0 0"/>
+      <geometry><box size="7.6 0.6 0.8"/></geometry>
+    </visual>
+    <collision name="tail_boom">
+      <origin xyz="-5.0 0 1.9" rpy="0 0 0"/>
+      <geometry><box size="7.6 0.6 0.8"/></geometry>
+    </collision>
+    <collision name="rotor_head">
+      <origin xyz="0 0 4.0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.6" length="0.4"/></geometry>
+    </collision>
   </link>
   <link name="nose_wheel">
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><sphere radius="0.3"/></geometry></collision>

@@ -37,6 +37,7 @@ fn step(c: &mut Criterion) {
         let g = Vector3::new(0.0, 0.0, -STANDARD_GRAVITY);
         let mut scene = Scene::new(
             &model,
+            &helistab_models::Helideck::circle(22.0, nalgebra::Vector2::new(4.0, 0.0)),
             &Placement::default(),
             &deck.state(0.0),
             0.65,

@@ -42,6 +42,9 @@ pub struct StepReadout {
     pub w_body_world: Vector3<f64>,
     /// N, P, S.
     pub wheels: [WheelReading; 3],
+    /// Magnitude of the deck's contact force on the airframe's shapes (not the wheels), averaged over the step,
+    /// N: > 0 once the fuselage, the tail boom or the rotor head is on the deck.
+    pub body_contact_n: f64,
 }
 
 impl StepReadout {

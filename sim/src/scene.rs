@@ -24,13 +24,17 @@ use crate::convert::{
 use crate::deck_frame::DeckFrameField;
 use crate::readout::{StepReadout, WheelReading};
 use crate::settings::SolverSettings;
-use helistab_models::{DeckState, HelicopterModel, Placement};
-use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
+use helistab_models::{
+    BodyCollider, DeckState, HelicopterModel, Helideck, HelideckShape, Placement, ShapeDef,
+};
+use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector2, Vector3};
 use rapier3d_f64::prelude::*;
 use rapier3d_f64::utils::OrthonormalBasis;
 
-/// Half extents of the deck box, m. Its top face is the deck surface.
-const DECK_HALF_EXTENTS_M: [f64; 3] = [30.0, 30.0, 0.5];
+/// Half the thickness of the deck's colliders, m. Their top faces are the deck surface.
+const DECK_HALF_THICKNESS_M: f64 = 0.5;
+/// Width of the safety net's lip, m.
+const NET_LIP_WIDTH_M: f64 = 0.1;
 
 /// A force applied at a point, world frame (N at m).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,8 +59,11 @@ pub struct Scene {
     ccd_solver: CCDSolver,
     heli: RigidBodyHandle,
     deck: RigidBodyHandle,
-    deck_collider: ColliderHandle,
+    /// The deck's top and its safety net's pieces.
+    deck_colliders: Vec<ColliderHandle>,
     wheel_colliders: [ColliderHandle; 3],
+    /// The airframe's shapes (not the wheels).
+    body_colliders: Vec<ColliderHandle>,
     /// The body each wheel's sphere belongs to (the fuselage, or the wheel's own body on an oleo strut) and the
     /// sphere's centre in that body's frame.
     wheel_bodies: [RigidBodyHandle; 3],
@@ -85,6 +92,7 @@ impl Scene {
     /// initial velocity is the deck's at its CoG), friction coefficient `mu`, gravity `g_world`.
     pub fn new(
         model: &HelicopterModel,
+        helideck: &Helideck,
         placement: &Placement,
         deck0: &DeckState,
         mu: f64,
@@ -128,16 +136,18 @@ impl Scene {
         } else {
             RigidBodyBuilder::kinematic_position_based().pose(iso_to_rapier(&iso_frame_deck0))
         });
-        let [hx, hy, hz] = DECK_HALF_EXTENTS_M;
-        let deck_collider = colliders.insert_with_parent(
-            ColliderBuilder::cuboid(hx, hy, hz)
-                .translation(Vector::new(0.0, 0.0, -hz))
-                .friction(mu)
+        let deck_material = |b: ColliderBuilder| {
+            b.friction(mu)
                 .friction_combine_rule(CoefficientCombineRule::Min)
-                .restitution(0.0),
-            deck,
-            &mut bodies,
-        );
+                .restitution(0.0)
+        };
+        let mut deck_pieces = deck_shapes(helideck).into_iter();
+        // The deck's top first and the net's pieces after the helicopter's colliders: rapier's solver meets the
+        // contacts in the order of the colliders, and the wheels' on the deck top come first, as on a deck
+        // without a net (the sliding onsets depend on that order: docs/rapier-findings.md).
+        let top = deck_pieces.next().expect("a deck has a top");
+        let mut deck_colliders =
+            vec![colliders.insert_with_parent(deck_material(top), deck, &mut bodies)];
 
         let iso_frame_body = iso_frame_deck0 * placement.iso_deck_body();
         let p_cog_frame = iso_frame_body * Point3::from(model.p_cog_body);
@@ -168,7 +178,7 @@ impl Scene {
         let mut riders = vec![(heli, mass, inertia_cog)];
         let mut impulse_joints = ImpulseJointSet::new();
         let mut multibody_joints = MultibodyJointSet::new();
-        let mut wheel_colliders = [deck_collider; 3];
+        let mut wheel_colliders = [deck_colliders[0]; 3];
         let mut wheel_bodies = [heli; 3];
         let mut wheel_centres_local = [Vector3::zeros(); 3];
         let mut wheel_radii = [0.0; 3];
@@ -229,6 +239,30 @@ impl Scene {
                 }
             }
         }
+        // The airframe's shapes ride on the fuselage body (on an oleo type too: they are above the struts); they
+        // carry no mass (the body has the type's).
+        let body_colliders = model
+            .body_colliders
+            .iter()
+            .map(|c| {
+                colliders.insert_with_parent(
+                    airframe_shape(c)
+                        .density(0.0)
+                        .friction(mu)
+                        .friction_combine_rule(CoefficientCombineRule::Min)
+                        .restitution(0.0),
+                    heli,
+                    &mut bodies,
+                )
+            })
+            .collect();
+        for piece in deck_pieces {
+            deck_colliders.push(colliders.insert_with_parent(
+                deck_material(piece),
+                deck,
+                &mut bodies,
+            ));
+        }
         let mut scene = Scene {
             params,
             // In the deck frame gravity turns with the deck: it is part of each body's field load.
@@ -249,8 +283,9 @@ impl Scene {
             ccd_solver: CCDSolver::new(),
             heli,
             deck,
-            deck_collider,
+            deck_colliders,
             wheel_colliders,
+            body_colliders,
             wheel_bodies,
             wheel_centres_local,
             wheel_radii,
@@ -276,7 +311,8 @@ impl Scene {
         for h in self
             .wheel_colliders
             .iter()
-            .chain(std::iter::once(&self.deck_collider))
+            .chain(&self.deck_colliders)
+            .chain(&self.body_colliders)
         {
             self.colliders[*h].set_friction(mu);
         }
@@ -399,29 +435,36 @@ impl Scene {
         centre_deck.coords - Vector3::new(0.0, 0.0, self.wheel_radii[i])
     }
 
-    /// Total contact force of the deck on wheel `i` over the last step, rapier's frame, N.
-    fn wheel_contact_force_frame(&self, i: usize) -> Vector3<f64> {
-        let wheel = self.wheel_colliders[i];
-        let Some(pair) = self.narrow_phase.contact_pair(wheel, self.deck_collider) else {
-            return Vector3::zeros();
-        };
-        // The impulse acts on body 2 along +normal and on body 1 along −normal (normal points from 1 to 2).
-        let wheel_is_1 = pair.collider1 == wheel;
-        let mut impulse_on_wheel = Vector::ZERO;
-        for manifold in pair.solver_manifolds() {
-            let normal = manifold.data.normal;
-            let d1 = -normal;
-            let t1 = d1.orthonormal_vector();
-            let t2 = d1.cross(t1);
-            for sc in &manifold.data.solver_contacts {
-                let pt = &manifold.points[sc.contact_indices()[0] as usize];
-                let on_body1 = -normal * pt.data.impulse
-                    + t1 * pt.data.tangent_impulse.x
-                    + t2 * pt.data.tangent_impulse.y;
-                impulse_on_wheel += if wheel_is_1 { on_body1 } else { -on_body1 };
+    /// Total contact force of the deck (its top and its net) on collider `c` over the last step, rapier's
+    /// frame, N.
+    fn deck_contact_force_frame(&self, c: ColliderHandle) -> Vector3<f64> {
+        let mut impulse_on_c = Vector::ZERO;
+        for &deck in &self.deck_colliders {
+            let Some(pair) = self.narrow_phase.contact_pair(c, deck) else {
+                continue;
+            };
+            // The impulse acts on body 2 along +normal and on body 1 along −normal (normal points from 1 to 2).
+            let c_is_1 = pair.collider1 == c;
+            for manifold in pair.solver_manifolds() {
+                let normal = manifold.data.normal;
+                let d1 = -normal;
+                let t1 = d1.orthonormal_vector();
+                let t2 = d1.cross(t1);
+                for sc in &manifold.data.solver_contacts {
+                    let pt = &manifold.points[sc.contact_indices()[0] as usize];
+                    let on_body1 = -normal * pt.data.impulse
+                        + t1 * pt.data.tangent_impulse.x
+                        + t2 * pt.data.tangent_impulse.y;
+                    impulse_on_c += if c_is_1 { on_body1 } else { -on_body1 };
+                }
             }
         }
-        vec_from_rapier(impulse_on_wheel) / self.params.dt
+        vec_from_rapier(impulse_on_c) / self.params.dt
+    }
+
+    /// Total contact force of the deck on wheel `i` over the last step, rapier's frame, N.
+    fn wheel_contact_force_frame(&self, i: usize) -> Vector3<f64> {
+        self.deck_contact_force_frame(self.wheel_colliders[i])
     }
 
     fn readout(&self, t_start: f64) -> StepReadout {
@@ -444,6 +487,11 @@ impl Scene {
             };
         }
         let (iso_world_body, v_cog_world, w_body_world) = self.heli_state_world();
+        let body_contact_n = self
+            .body_colliders
+            .iter()
+            .map(|&c| self.deck_contact_force_frame(c).norm())
+            .sum();
         StepReadout {
             step: self.step,
             t: self.t,
@@ -453,6 +501,7 @@ impl Scene {
             v_cog_world,
             w_body_world,
             wheels,
+            body_contact_n,
         }
     }
 
@@ -489,4 +538,83 @@ impl Scene {
     pub fn p_cog_world(&self) -> Point3<f64> {
         self.iso_world_frame() * point_from_rapier(self.bodies[self.heli].center_of_mass())
     }
+}
+
+/// The rapier shape of an airframe collider, placed on the fuselage body (rapier's cylinders are along y, URDF's
+/// along z).
+fn airframe_shape(c: &BodyCollider) -> ColliderBuilder {
+    let y_to_z = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+    let (builder, iso) = match &c.shape {
+        ShapeDef::Box { half_extents: h } => {
+            (ColliderBuilder::cuboid(h.x, h.y, h.z), c.iso_body_shape)
+        }
+        ShapeDef::Cylinder {
+            radius,
+            half_length,
+        } => (
+            ColliderBuilder::cylinder(*half_length, *radius),
+            c.iso_body_shape * Isometry3::from_parts(Vector3::zeros().into(), y_to_z),
+        ),
+        ShapeDef::Sphere { radius } => (ColliderBuilder::ball(*radius), c.iso_body_shape),
+        ShapeDef::Hull { points } => {
+            let pts: Vec<Vector> = points.iter().map(|p| vec_to_rapier(&p.coords)).collect();
+            // The loader checked that the points span a volume, so a hull exists.
+            let hull =
+                ColliderBuilder::convex_hull(&pts).unwrap_or_else(|| ColliderBuilder::ball(1e-3));
+            (hull, c.iso_body_shape)
+        }
+    };
+    builder.position(iso_to_rapier(&iso))
+}
+
+/// The deck's colliders, deck frame: its top (a prism of its shape whose top face is z = 0) and, with a net, the
+/// net's ledge (flush with the deck, out to the net's width) and the lip at its outer edge, in segments that tile
+/// the ring between mitred outlines.
+fn deck_shapes(h: &Helideck) -> Vec<ColliderBuilder> {
+    let hz = DECK_HALF_THICKNESS_M;
+    let (cx, cy) = (h.centre_deck.x, h.centre_deck.y);
+    let prism = |inner: &[Vector2<f64>], outer: &[Vector2<f64>], z_lo: f64, z_hi: f64| {
+        let mut pts = Vec::new();
+        for p in inner.iter().chain(outer) {
+            pts.push(Vector::new(p.x, p.y, z_lo));
+            pts.push(Vector::new(p.x, p.y, z_hi));
+        }
+        ColliderBuilder::convex_hull(&pts)
+    };
+    let mut out = vec![match h.shape {
+        HelideckShape::Circle => ColliderBuilder::cylinder(hz, h.apothem()).position(
+            iso_to_rapier(&Isometry3::from_parts(
+                Vector3::new(cx, cy, -hz).into(),
+                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
+            )),
+        ),
+        HelideckShape::Square => ColliderBuilder::cuboid(h.apothem(), h.apothem(), hz)
+            .translation(Vector::new(cx, cy, -hz)),
+        HelideckShape::Octagon => {
+            prism(&h.outline(0.0), &[], -2.0 * hz, 0.0).expect("an octagon has a hull")
+        }
+    }];
+    if let Some(w) = h.net_width_m {
+        let rings = [
+            (h.outline(0.0), h.outline(w), -2.0 * hz, 0.0),
+            (
+                h.outline(w - NET_LIP_WIDTH_M),
+                h.outline(w),
+                -2.0 * hz,
+                helistab_models::NET_LIP_HEIGHT_M,
+            ),
+        ];
+        for (inner, outer, z_lo, z_hi) in &rings {
+            let n = inner.len();
+            for k in 0..n {
+                let j = (k + 1) % n;
+                if let Some(piece) =
+                    prism(&[inner[k], inner[j]], &[outer[k], outer[j]], *z_lo, *z_hi)
+                {
+                    out.push(piece);
+                }
+            }
+        }
+    }
+    out
 }

@@ -52,6 +52,7 @@ fn run(
 ) -> Vec<StepReadout> {
     let mut scene = Scene::new(
         model,
+        &helistab_models::Helideck::circle(22.0, nalgebra::Vector2::new(4.0, 0.0)),
         &Placement::default(),
         &motion.state(0.0),
         mu,

@@ -29,6 +29,7 @@ fn still_run(model: &HelicopterModel, settings: SolverSettings, seconds: f64) ->
     let g = Vector3::new(0.0, 0.0, -STANDARD_GRAVITY);
     let mut scene = Scene::new(
         model,
+        &helistab_models::Helideck::circle(22.0, nalgebra::Vector2::new(4.0, 0.0)),
         &Placement::default(),
         &deck.state(0.0),
         0.65,

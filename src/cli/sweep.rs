@@ -105,9 +105,13 @@ fn default_out(name: &str) -> PathBuf {
 fn report(o: &SweepOutcome) {
     let r = &o.report;
     println!(
-        "sweep {}: {} of {} points; {} completed ({} passed, {} failed their tolerances), {} stopped early",
-        r.sweep, r.finished, r.points, r.completed, r.passed, r.failed, r.errors
+        "sweep {}: {} of {} points; {} completed ({} passed, {} failed their tolerances), {} counted, {} stopped \
+         early without a verdict",
+        r.sweep, r.finished, r.points, r.completed, r.passed, r.failed, r.counted, r.errors
     );
+    for e in &r.error_points {
+        println!("  point {}: {}", e.index, e.failure);
+    }
     for (name, s) in &r.metrics {
         println!(
             "  {name}: min {:.4e}  median {:.4e}  max {:.4e}  ({} points)",
@@ -118,6 +122,14 @@ fn report(o: &SweepOutcome) {
         for (side, q) in p {
             println!(
                 "  P(onset) {side}: {:.3} [{:.3}, {:.3}] ({} of {})",
+                q.p, q.low, q.high, q.onsets, q.n
+            );
+        }
+    }
+    if let Some(p) = &r.outcome_probability {
+        for (what, q) in p.iter().filter(|(_, q)| q.onsets > 0) {
+            println!(
+                "  P({what}): {:.3} [{:.3}, {:.3}] ({} of {})",
                 q.p, q.low, q.high, q.onsets, q.n
             );
         }

@@ -33,13 +33,14 @@ impl<'a> RunRecorder<'a> {
         model: &HelicopterModel,
     ) -> Result<Self, HarnessError> {
         let aero = scenario.environment.loads(model);
+        let helideck = scenario.helideck(model)?;
         let rec = Recording::create(
             path,
             &format!("helistab-{}", scenario.name),
             &scenario.name,
             super::layout::run(aero),
         )?;
-        if let Err(e) = log_statics(&rec, scenario, model, aero) {
+        if let Err(e) = log_statics(&rec, scenario, model, &helideck, aero) {
             let error = write_error(path, &e);
             let _ = rec.close(Ok(()));
             return Err(error);
@@ -112,6 +113,7 @@ fn log_statics(
     rec: &Recording,
     scenario: &Scenario,
     model: &HelicopterModel,
+    helideck: &helistab_models::Helideck,
     aero: bool,
 ) -> RecResult {
     rec.properties(
@@ -133,7 +135,7 @@ fn log_statics(
             scenario.text
         )),
     )?;
-    super::scene::log_static(rec, scenario, model, aero)?;
+    super::scene::log_static(rec, model, helideck, aero)?;
     for mode in Mode::ALL {
         style_lines(
             rec,

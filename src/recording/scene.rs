@@ -6,9 +6,11 @@ use super::stream::{f32x3, quat, RecResult, Recording};
 use crate::runner::Sample;
 use crate::scenario::Scenario;
 use helistab_analytic::Fidelity;
-use helistab_models::HelicopterModel;
+use helistab_models::{HelicopterModel, Helideck};
 use nalgebra::{Isometry3, Point3, Vector3};
-use rerun::archetypes::{Arrows3D, Boxes3D, Ellipsoids3D, Points3D, TextDocument, Transform3D};
+use rerun::archetypes::{
+    Arrows3D, Boxes3D, Ellipsoids3D, LineStrips3D, Mesh3D, Points3D, TextDocument, Transform3D,
+};
 use rerun::components::FillMode;
 
 /// Arrow length per newton of wheel reaction, m/N (10 kN ↔ 1 m).
@@ -17,22 +19,39 @@ const ARROW_M_PER_N: f64 = 1e-4;
 /// The scene's static geometry, in the frames of their parents, and the styles of its markers.
 pub(super) fn log_static(
     rec: &Recording,
-    scenario: &Scenario,
     model: &HelicopterModel,
+    helideck: &Helideck,
     aero: bool,
 ) -> RecResult {
-    // The helideck centred under the helicopter's CoG, square, `helideck_m` across.
-    let half = (scenario.helideck_m / 2.0) as f32;
-    let p_centre_deck = scenario.placement.iso_deck_body() * Point3::from(model.p_cog_body);
+    // The helideck as simulated: its shape as a fan of triangles on the deck surface, its edge, and the safety
+    // net's outer edge.
+    let outline = helideck.outline(0.0);
+    let c = helideck.centre_deck;
+    let positions: Vec<[f32; 3]> = std::iter::once([c.x as f32, c.y as f32, 0.0])
+        .chain(outline.iter().map(|p| [p.x as f32, p.y as f32, 0.0]))
+        .collect();
+    let n = outline.len() as u32;
     rec.log_static(
         "world/deck/surface",
-        &Boxes3D::from_centers_and_half_sizes(
-            [[p_centre_deck.x as f32, p_centre_deck.y as f32, -0.05]],
-            [[half, half, 0.05]],
-        )
-        // Translucent: the helicopter stays in sight from under a steeply tilted deck.
-        .with_colors([rerun::Color::from_unmultiplied_rgba(90, 90, 100, 110)])
-        .with_fill_mode(FillMode::Solid),
+        &Mesh3D::new(positions)
+            .with_triangle_indices((0..n).map(|k| [0, 1 + k, 1 + (k + 1) % n]))
+            // Translucent: the helicopter stays in sight from under a steeply tilted deck.
+            .with_albedo_factor(rerun::datatypes::Rgba32::from_unmultiplied_rgba(
+                90, 90, 100, 110,
+            )),
+    )?;
+    let closed = |pts: Vec<nalgebra::Vector2<f64>>| {
+        let mut v: Vec<[f32; 3]> = pts.iter().map(|p| [p.x as f32, p.y as f32, 0.0]).collect();
+        v.push(v[0]);
+        v
+    };
+    let mut strips = vec![closed(outline)];
+    if let Some(w) = helideck.net_width_m {
+        strips.push(closed(helideck.outline(w)));
+    }
+    rec.log_static(
+        "world/deck/edge",
+        &LineStrips3D::new(strips).with_colors([rerun::Color::from_rgb(240, 240, 240)]),
     )?;
     if !model.visuals.is_empty() {
         rec.log_static(

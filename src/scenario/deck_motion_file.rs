@@ -5,7 +5,7 @@ use crate::io::Check;
 use helistab_models::deck_motion::mru_replay::load_mru_csv;
 use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
 use helistab_models::deck_motion::{Dof6, WithYaw};
-use helistab_models::signal::{Drift, Harmonic, Harmonics, Signal, Zero};
+use helistab_models::signal::{Drift, Harmonic, Harmonics, Pulse, Signal, Zero};
 use helistab_models::{AngleProfile, DeckMotion, SingleAxisRotation, SixDof, VesselMotion};
 use nalgebra::{Unit, Vector3};
 use serde::Deserialize;
@@ -75,6 +75,31 @@ pub enum DeckMotionFile {
     MruCsv(MruCsvFile),
     /// A JONSWAP sea state through a vessel response table (CSV), seeded.
     SeaState(SeaStateFile),
+    /// A pulse of horizontal acceleration of the level deck (the rocking-body test).
+    Pulse(PulseFile),
+}
+
+/// A pulse of horizontal acceleration: `amplitude_m_s2` from `start_s` for `duration_s` (its integral over the
+/// amplitude), in the deck-plane direction `direction_deg`, each edge blended over `edge_s`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PulseFile {
+    pub amplitude_m_s2: f64,
+    pub duration_s: f64,
+    /// Default 1 s: the contacts settle first.
+    #[serde(default = "default_pulse_start_s")]
+    pub start_s: f64,
+    /// The deck's acceleration direction, degrees from starboard (+y) towards aft (+x), as a tilt ramp's: 0
+    /// accelerates the deck to starboard, which loads the helicopter to port (tipping it about N–P).
+    #[serde(default)]
+    pub direction_deg: f64,
+    /// Time each edge blends in or out, s (default 0: rectangular).
+    #[serde(default)]
+    pub edge_s: f64,
+}
+
+fn default_pulse_start_s() -> f64 {
+    1.0
 }
 
 /// Still for `hold_s`, then tilting at `rate_deg_s` until `max_deg`, about an axis through `pivot_deck_m`.
@@ -263,6 +288,7 @@ impl DeckMotionFile {
             "vessel" => VesselFile::deserialize(de).map(drop),
             "mru_csv" => MruCsvFile::deserialize(de).map(drop),
             "sea_state" => SeaStateFile::deserialize(de).map(drop),
+            "pulse" => PulseFile::deserialize(de).map(drop),
             _ => return None,
         })
     }
@@ -413,6 +439,53 @@ impl DeckMotionFile {
                     Box::new(VesselMotion {
                         p_centre_deck: c.deck_point("deck_motion.centre_deck_m", centre_deck_m)?,
                         dof: with_drift(c, Box::new(sea.vessel_motion(&table)), &yaw_drift)?,
+                        jumps: Vec::new(),
+                    }),
+                    None,
+                )
+            }
+            DeckMotionFile::Pulse(PulseFile {
+                amplitude_m_s2,
+                duration_s,
+                start_s,
+                direction_deg,
+                edge_s,
+            }) => {
+                // 10 g: far past any deck, and past any tipping threshold.
+                let a = c.in_range("deck_motion.amplitude_m_s2", amplitude_m_s2, -100.0, 100.0)?;
+                let duration_s = c.positive("deck_motion.duration_s", duration_s)?;
+                let start_s = c.non_negative("deck_motion.start_s", start_s)?;
+                let edge_s = c.non_negative("deck_motion.edge_s", edge_s)?;
+                if edge_s > duration_s {
+                    return Err(c.bad(
+                        "deck_motion.edge_s",
+                        format!("must not exceed duration_s = {duration_s} s (got {edge_s})"),
+                    ));
+                }
+                let theta = c
+                    .finite("deck_motion.direction_deg", direction_deg)?
+                    .to_radians();
+                let pulse = |k: f64| -> Box<dyn Signal> {
+                    Box::new(Pulse {
+                        amplitude: a * k,
+                        start_s,
+                        duration_s,
+                        edge_s,
+                    })
+                };
+                // Deck x aft, y starboard; surge is forward (−x), sway starboard (+y).
+                let dof = SixDof {
+                    surge: pulse(-theta.sin()),
+                    sway: pulse(theta.cos()),
+                    heave: Box::new(Zero),
+                    roll: Box::new(Zero),
+                    pitch: Box::new(Zero),
+                    yaw: Box::new(Zero),
+                };
+                (
+                    Box::new(VesselMotion {
+                        p_centre_deck: Vector3::zeros(),
+                        dof: Box::new(dof),
                         jumps: Vec::new(),
                     }),
                     None,

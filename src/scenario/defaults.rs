@@ -16,6 +16,13 @@ pub(crate) fn seed() -> u64 {
     1
 }
 
+/// The helideck's D-value when neither the scenario nor the type gives one, m (CAP 437's largest common class).
+pub(crate) const D_VALUE_M: f64 = 22.0;
+
+/// Time an episode has to be decided after its onset, s (`docs/studies.md`, "onset to outcome": a pulse just short
+/// of the overturning boundary recovers only several seconds after its onset).
+pub(crate) const AFTER_ONSET_S: f64 = 8.0;
+
 /// Bounds that keep a run within the machine (each a documented limit of `docs/scenario-format.md`): past them a
 /// file is refused, not run until memory or patience runs out.
 pub(crate) mod limits {
@@ -34,4 +41,6 @@ pub(crate) mod limits {
     pub const DECK_RATE_DEG_S: f64 = 90.0;
     /// A vessel's linear harmonic amplitude (surge, sway, heave), m: ships move by metres, not hundreds of them.
     pub const DECK_DISPLACEMENT_M: f64 = 100.0;
+    /// Time after an onset to decide its outcome, s: ten minutes settles anything a helicopter does on a deck.
+    pub const AFTER_ONSET_S: f64 = 600.0;
 }

@@ -19,9 +19,9 @@ pub use wind_file::WindFile;
 use crate::error::HarnessError;
 pub(crate) use crate::io::Check;
 use helistab_models::Placement;
-use helistab_models::{DeckMotion, HelicopterModel};
+use helistab_models::{DeckMotion, HelicopterModel, Helideck, HelideckShape};
 use helistab_sim::SolverSettings;
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -60,21 +60,58 @@ pub struct ScenarioFile {
     #[serde(default)]
     pub loading: LoadingFile,
     #[serde(default)]
-    pub recording: RecordingFile,
+    pub helideck: HelideckFile,
+    #[serde(default)]
+    pub outcome: OutcomeFile,
 }
 
-/// `[recording]`: how the recording draws the scene.
+/// `[helideck]`: the deck as a body (CAP 437 sizes it by the D-value).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct RecordingFile {
-    /// The helideck drawn under the helicopter, m across (default 22: a D-value of about 20 m, CAP 437). The
-    /// simulation's deck is larger; this is only what the viewer shows.
-    pub helideck_m: f64,
+pub struct HelideckFile {
+    /// `circle`, `octagon` or `square` (default `circle`).
+    pub shape: HelideckShapeFile,
+    /// The D-value the deck is sized for, m. Default: the type's (`d_value_m` of its parameters file), or 22.
+    pub d_value_m: Option<f64>,
+    /// The TD/PM circle's centre (the deck's centre), deck frame (x aft, y starboard), m. Default: under the CoG.
+    #[serde(deserialize_with = "crate::io::exact_option")]
+    pub tdpm_centre_deck_m: Option<[f64; 2]>,
+    /// Width of the perimeter safety net, m (default 1.5; 0: none).
+    pub net_width_m: f64,
 }
 
-impl Default for RecordingFile {
+impl Default for HelideckFile {
     fn default() -> Self {
-        RecordingFile { helideck_m: 22.0 }
+        HelideckFile {
+            shape: HelideckShapeFile::Circle,
+            d_value_m: None,
+            tdpm_centre_deck_m: None,
+            net_width_m: 1.5,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HelideckShapeFile {
+    Circle,
+    Octagon,
+    Square,
+}
+
+/// `[outcome]`: how long a run goes on after an onset to see what it leads to (`crate::outcome`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OutcomeFile {
+    /// Time an episode has to be decided after its onset, s.
+    pub after_onset_s: f64,
+}
+
+impl Default for OutcomeFile {
+    fn default() -> Self {
+        OutcomeFile {
+            after_onset_s: defaults::AFTER_ONSET_S,
+        }
     }
 }
 
@@ -229,8 +266,10 @@ pub struct Scenario {
     /// The run's mass, kg (None: the URDF's), and its CoG shift from the URDF's, body frame, m.
     pub mass: Option<f64>,
     pub dp_cog_body: Vector3<f64>,
-    /// The helideck the recording draws, m across.
-    pub helideck_m: f64,
+    /// The helideck as written (resolved against the type by [`Scenario::helideck`]).
+    pub helideck: HelideckFile,
+    /// Time an episode has to be decided after its onset, s.
+    pub after_onset_s: f64,
     pub helicopter_params: Option<PathBuf>,
     /// The wind, the rotors and the air.
     pub environment: crate::environment::Environment,
@@ -334,7 +373,20 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         .map(|m| positive("loading.mass_kg", m))
         .transpose()?;
     let dp_cog_body = c.point("loading.cg_shift_body_m", raw.loading.cg_shift_body_m)?;
-    let helideck_m = c.in_range("recording.helideck_m", raw.recording.helideck_m, 1.0, 200.0)?;
+    let after_onset_s = c.in_range(
+        "outcome.after_onset_s",
+        raw.outcome.after_onset_s,
+        0.0,
+        defaults::limits::AFTER_ONSET_S,
+    )?;
+    if let Some(d) = raw.helideck.d_value_m {
+        c.in_range("helideck.d_value_m", d, 3.0, 200.0)?;
+    }
+    if let Some(p) = raw.helideck.tdpm_centre_deck_m {
+        c.finite("helideck.tdpm_centre_deck_m", p[0])?;
+        c.finite("helideck.tdpm_centre_deck_m", p[1])?;
+    }
+    c.in_range("helideck.net_width_m", raw.helideck.net_width_m, 0.0, 10.0)?;
     let rotors = raw.rotors.build(&c)?;
     let wind = match raw.wind {
         None => None,
@@ -386,7 +438,8 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         oleos: raw.undercarriage.oleos,
         mass,
         dp_cog_body,
-        helideck_m,
+        helideck: raw.helideck,
+        after_onset_s,
         helicopter_params,
         environment: crate::environment::Environment {
             air_density,
@@ -420,8 +473,65 @@ impl Scenario {
                 .with_loading(mass, self.dp_cog_body)
                 .map_err(|e| c.bad(key, e.to_string()))?;
         }
-        model
+        let model = model
             .with_fuselage_roll(self.fuselage_roll)
-            .map_err(|e| c.bad("placement.fuselage_roll_deg", e.to_string()))
+            .map_err(|e| c.bad("placement.fuselage_roll_deg", e.to_string()))?;
+        // A deck the helicopter does not fit on is refused here, before any run.
+        self.helideck(&model)?;
+        Ok(model)
+    }
+
+    /// The helideck under `model`: the file's `[helideck]` with its defaults resolved against the type, every wheel
+    /// on it.
+    pub fn helideck(&self, model: &HelicopterModel) -> Result<Helideck, HarnessError> {
+        let c = Check {
+            file: &self.file,
+            text: &self.text,
+        };
+        let h = &self.helideck;
+        let iso_deck_body = self.placement.iso_deck_body();
+        let p_cog_deck = iso_deck_body * nalgebra::Point3::from(model.p_cog_body);
+        let deck = Helideck {
+            shape: match h.shape {
+                HelideckShapeFile::Circle => HelideckShape::Circle,
+                HelideckShapeFile::Octagon => HelideckShape::Octagon,
+                HelideckShapeFile::Square => HelideckShape::Square,
+            },
+            d_value_m: h
+                .d_value_m
+                .or(model.d_value_m)
+                .unwrap_or(defaults::D_VALUE_M),
+            centre_deck: h
+                .tdpm_centre_deck_m
+                .map_or(Vector2::new(p_cog_deck.x, p_cog_deck.y), Vector2::from),
+            net_width_m: (h.net_width_m > 0.0).then_some(h.net_width_m),
+        };
+        for w in &model.wheels {
+            let p = iso_deck_body * nalgebra::Point3::from(w.p_contact_body);
+            let inside = deck.edge_distance(&Vector2::new(p.x, p.y));
+            if inside < w.radius {
+                let key = if h.d_value_m.is_some() || h.tdpm_centre_deck_m.is_none() {
+                    "helideck.d_value_m"
+                } else {
+                    "helideck.tdpm_centre_deck_m"
+                };
+                return Err(c.bad(
+                    key,
+                    format!(
+                        "the {} {} m deck (centre [{:.2}, {:.2}] m) does not hold the helicopter: wheel {} stands at \
+                         [{:.2}, {:.2}] m, {:.2} m from its edge",
+                        deck.shape.name(),
+                        deck.d_value_m,
+                        deck.centre_deck.x,
+                        deck.centre_deck.y,
+                        w.wheel.name(),
+                        p.x,
+                        p.y,
+                        inside
+                    ),
+                ));
+            }
+        }
+        Ok(deck)
     }
 }

@@ -18,7 +18,7 @@ const NO_VALUE: RGBColor = RGBColor(225, 225, 225);
 const SIM: RGBColor = RGBColor(40, 110, 220);
 
 pub fn write_all(dir: &Path, sweep: &Sweep, records: &[PointRecord]) -> Result<(), HarnessError> {
-    let done: Vec<&PointRecord> = records.iter().filter(|r| r.completed).collect();
+    let done: Vec<&PointRecord> = records.iter().filter(|r| r.has_verdict()).collect();
     if done.is_empty() {
         return Ok(());
     }

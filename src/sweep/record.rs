@@ -21,6 +21,8 @@ pub struct PointRecord {
     /// true when the run completed and every compared mode met the base scenario's tolerances.
     pub pass: bool,
     pub capsized_at_s: Option<f64>,
+    /// What the onsets led to (as `summary.json`'s `outcome`).
+    pub outcome: crate::outcome::Outcome,
     /// The analytic models' first zero crossing per mode.
     pub analytic: Vec<ZeroCrossingJson>,
     pub sim: SimRecord,
@@ -81,6 +83,7 @@ impl PointRecord {
             failure: summary.failure,
             pass: summary.completed && summary.agreement.pass,
             capsized_at_s: summary.capsized_at_s,
+            outcome: summary.outcome,
             analytic: summary.analytic.zero_crossings,
             sim: SimRecord {
                 zero_crossings: summary.sim.zero_crossings,
@@ -90,6 +93,12 @@ impl PointRecord {
             envelope: None,
             wall_s,
         }
+    }
+
+    /// Whether the point has a verdict: its run reached its end, or had a settled simulated onset before it stopped
+    /// (what stopped it afterwards does not undo the onset).
+    pub fn has_verdict(&self) -> bool {
+        self.completed || self.outcome.onset_t_s.is_some() || !self.sim.zero_crossings.is_empty()
     }
 
     /// The first onset time of the simulation (`model` None) or of an analytic model, within the run.

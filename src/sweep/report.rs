@@ -29,12 +29,20 @@ pub struct SweepReport {
     pub passed: usize,
     /// Completed runs in which some mode did not.
     pub failed: usize,
-    /// Runs that stopped early (non-finite state, …): results of the sweep's machinery, not of the physics.
+    /// Runs that stopped early before any verdict (non-finite state before an onset, …): results of the sweep's
+    /// machinery, not of the physics; each listed in `error_points`.
     pub errors: usize,
+    pub error_points: Vec<ErrorPoint>,
+    /// Points counted: every finished point with a verdict (it completed, or had an onset before it stopped).
+    pub counted: usize,
     pub metrics: BTreeMap<String, Spread>,
-    /// Sampled designs: the probability of an onset within the scenario's duration, per side.
+    /// Sampled designs: the probability of an onset within the scenario's duration, per side, over the counted
+    /// points.
     pub onset_probability: Option<BTreeMap<String, Proportion>>,
-    /// Per analytic model: the onset verdicts of the simulation against the model's, over the completed points.
+    /// Sampled designs: the probability of each simulated outcome (`tipped_over`, `slid`, `off_deck`, `into_net`,
+    /// `recovered`, `undecided`) over the counted points.
+    pub outcome_probability: Option<BTreeMap<String, Proportion>>,
+    /// Per analytic model: the onset verdicts of the simulation against the model's, over the counted points.
     pub confusion: BTreeMap<String, Confusion>,
     /// Per analytic model: sim − model first onset time, s, where both have one.
     pub onset_dt_s: BTreeMap<String, Option<Spread>>,
@@ -50,8 +58,16 @@ pub struct Spread {
     pub std: f64,
 }
 
+/// A point that failed before any verdict.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ErrorPoint {
+    pub index: usize,
+    pub failure: String,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Proportion {
+    /// Points where it happened (named for the onset counts it was first made for).
     pub onsets: usize,
     pub n: usize,
     pub p: f64,
@@ -124,8 +140,18 @@ pub fn wilson(k: usize, n: usize) -> Proportion {
 }
 
 pub fn build(sweep: &Sweep, records: &[PointRecord]) -> SweepReport {
-    let completed: Vec<&PointRecord> = records.iter().filter(|r| r.completed).collect();
-    let passed = completed.iter().filter(|r| r.pass).count();
+    let finished_runs: Vec<&PointRecord> = records.iter().filter(|r| r.completed).collect();
+    let passed = finished_runs.iter().filter(|r| r.pass).count();
+    // Every point with a verdict counts, including a run stopped after its onset.
+    let completed: Vec<&PointRecord> = records.iter().filter(|r| r.has_verdict()).collect();
+    let error_points = records
+        .iter()
+        .filter(|r| !r.has_verdict())
+        .map(|r| ErrorPoint {
+            index: r.index,
+            failure: r.failure.clone().unwrap_or_default(),
+        })
+        .collect();
     let metrics = sweep
         .metrics
         .iter()
@@ -134,6 +160,23 @@ pub fn build(sweep: &Sweep, records: &[PointRecord]) -> SweepReport {
             spread(&values).map(|s| (m.name.clone(), s))
         })
         .collect();
+    use crate::outcome::{Edge, OutcomeKind};
+    let count = |f: &dyn Fn(&PointRecord) -> bool| {
+        wilson(completed.iter().filter(|r| f(r)).count(), completed.len())
+    };
+    let kind = |k: OutcomeKind| move |r: &PointRecord| r.outcome.kind == Some(k);
+    let edge = |e: Edge| move |r: &PointRecord| r.outcome.edge == Some(e);
+    let outcome_probability: BTreeMap<String, Proportion> = [
+        ("tipped_over", count(&kind(OutcomeKind::TippedOver))),
+        ("slid", count(&kind(OutcomeKind::Slid))),
+        ("off_deck", count(&edge(Edge::OffDeck))),
+        ("into_net", count(&edge(Edge::IntoNet))),
+        ("recovered", count(&kind(OutcomeKind::Recovered))),
+        ("undecided", count(&kind(OutcomeKind::Undecided))),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
     let mut confusion = BTreeMap::new();
     let mut onset_dt_s = BTreeMap::new();
     let mut onset_probability = BTreeMap::new();
@@ -173,12 +216,15 @@ pub fn build(sweep: &Sweep, records: &[PointRecord]) -> SweepReport {
         design: sweep.design.name(),
         points: sweep.point_count(),
         finished: records.len(),
-        completed: completed.len(),
+        completed: finished_runs.len(),
         passed,
-        failed: completed.len() - passed,
+        failed: finished_runs.len() - passed,
         errors: records.len() - completed.len(),
+        error_points,
+        counted: completed.len(),
         metrics,
         onset_probability: sweep.design.is_sampled().then_some(onset_probability),
+        outcome_probability: sweep.design.is_sampled().then_some(outcome_probability),
         confusion,
         onset_dt_s,
     }
@@ -205,7 +251,18 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
     let mut header: Vec<String> = vec!["index".into()];
     let keys: Vec<&str> = sweep.parameters.iter().flat_map(|p| p.keys()).collect();
     header.extend(keys.iter().map(|k| k.to_string()));
-    header.extend(["completed", "pass", "capsized_at_s", "onset_t.sim"].map(String::from));
+    header.extend(
+        [
+            "completed",
+            "pass",
+            "capsized_at_s",
+            "outcome",
+            "outcome_edge",
+            "outcome_t_s",
+            "onset_t.sim",
+        ]
+        .map(String::from),
+    );
     header.extend(Fidelity::ALL.map(|f| format!("onset_t.{}", f.name())));
     for m in &models {
         for mode in Mode::ALL {
@@ -248,6 +305,19 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
             row.push(r.completed.to_string());
             row.push(r.pass.to_string());
             row.push(num(r.capsized_at_s));
+            row.push(
+                r.outcome
+                    .kind
+                    .map(|k| k.name())
+                    .unwrap_or_default()
+                    .to_string(),
+            );
+            row.push(match r.outcome.edge {
+                Some(crate::outcome::Edge::OffDeck) => "off_deck".into(),
+                Some(crate::outcome::Edge::IntoNet) => "into_net".into(),
+                None => String::new(),
+            });
+            row.push(num(r.outcome.t_s));
             row.push(num(r.onset_t(None)));
             row.extend(Fidelity::ALL.map(|f| num(r.onset_t(Some(f.name())))));
             for m in &models {

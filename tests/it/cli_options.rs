@@ -219,7 +219,18 @@ fn check_table(scenario: &str) -> Vec<TableRow> {
             ["tip_NS", "tip_NP", "tip_PS", "slide_pivot", "slide_exact"]
         );
     }
-    // After the rows: a line per solver warning, then where the outputs are.
+    // After the rows: the outcome, a line per solver warning, then where the outputs are.
+    let o = &s["outcome"];
+    let outcome = lines[next];
+    match o["kind"].as_str() {
+        Some(kind) => assert!(
+            outcome.starts_with(&format!("outcome {kind}"))
+                && outcome.contains(&format!("at {:.3} s", o["t_s"].as_f64().unwrap())),
+            "{outcome} vs {o}"
+        ),
+        None => assert_eq!(outcome, "outcome: no onset"),
+    }
+    next += 1;
     let warnings = s["sim"]["warnings"].as_array().unwrap();
     let tail = &lines[next..];
     assert_eq!(tail.len(), warnings.len() + 1, "{stdout}");

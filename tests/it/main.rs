@@ -14,6 +14,7 @@ mod loading;
 mod mutations;
 mod pivot_slide;
 mod recording_readback;
+mod rocking_pulse;
 mod ros_command;
 mod scenarios;
 mod sweep;

@@ -459,7 +459,7 @@ fn beam_wind_ramp_tips_to_port_at_the_hand_derived_wind_speed() {
 
 /// A run hands every step to its observer once and in order, with the onsets detected so far (each a prefix of
 /// the run's own list, the last the whole of it), also when it stops before its planned end: this one stops 0.5 s
-/// after its capsize.
+/// after it has tipped over.
 #[test]
 fn a_run_that_stops_early_hands_out_every_step_once_in_order() {
     let scenario =
@@ -584,7 +584,8 @@ fn gusts_dip_below_zero_without_a_roll_over() {
 
 /// The "with a roll-over" (gusts_rollover.toml: the same gusts 2 m/s stronger): the rigid-body N–P ROS
 /// crosses zero, the sim's onset meets it within the file's onset_time_s, and then, in this order, a wheel lifts
-/// off, the helicopter slides as it rolls, and it capsizes once; the run ends CAPSIZE_MARGIN_S later.
+/// off, the helicopter slides as it rolls, it capsizes once and then tips over; the run ends OUTCOME_MARGIN_S
+/// after that.
 #[test]
 fn gusts_rollover_capsizes() {
     let s = run("gusts_rollover");
@@ -598,12 +599,25 @@ fn gusts_rollover_capsizes() {
     assert_eq!(capsize.len(), 1, "{:?}", s.sim.onsets);
     let t_capsize = capsize[0].t;
     assert_eq!(s.capsized_at_s, Some(t_capsize));
-    // The last step is the first at or after capsize + the margin, within a step (and rounding) of it.
-    let end = s.steps as f64 * dt;
-    let margin = helistab::runner::CAPSIZE_MARGIN_S;
+    // It tips over about N–P after the capsize (the CoG past the contact points comes before the CoG past the
+    // sphere centres), and the last step is the outcome's plus the margin, within a step (and rounding) of it.
+    let o = &s.outcome;
+    assert_eq!(
+        o.kind,
+        Some(helistab::outcome::OutcomeKind::TippedOver),
+        "{o:?}"
+    );
+    assert_eq!(o.axis.as_deref(), Some("NP"));
+    let t_out = o.t_s.unwrap();
     assert!(
-        (0.0..=dt * (1.0 + 1e-6)).contains(&(end - (t_capsize + margin))),
-        "ends at {end} s, capsized at {t_capsize} s"
+        t_out > t_capsize,
+        "tipped over at {t_out} s, capsized at {t_capsize} s"
+    );
+    let end = s.steps as f64 * dt;
+    let margin = helistab::outcome::OUTCOME_MARGIN_S;
+    assert!(
+        (-0.5 * dt..=dt * (1.0 + 1e-6)).contains(&(end - (t_out + margin))),
+        "ends at {end} s, tipped over at {t_out} s"
     );
     let z = crossing(&s.analytic.zero_crossings, "tip_NP", "rigid_body");
     let sim = crossing(&s.sim.zero_crossings, "tip_NP", "sim");

@@ -347,3 +347,54 @@ fn a_recorded_point_writes_its_full_outputs_and_a_verified_recording() {
         "only the points asked for"
     );
 }
+
+/// Every finished point counts: a 6-point Monte Carlo of the tilt ramp over μ ∈ [0.3, 0.7], where each point
+/// reaches an onset (it slides below μ ≈ tan 31.4° and tips above it) and goes on to its outcome. Runs that had
+/// stopped at "a wheel penetrates the deck" after their onset were left out of P(onset), which read 1 of 4 where
+/// every realisation had one.
+#[test]
+fn a_monte_carlo_counts_every_point_that_reached_a_verdict() {
+    let tmp = tempfile::tempdir().unwrap();
+    let base = repo("scenarios/reference/tilt_ramp_tip.toml");
+    let file = tmp.path().join("mu.toml");
+    std::fs::write(
+        &file,
+        format!(
+            r#"base = "{}"
+[design]
+kind = "monte_carlo"
+n = 6
+seed = 3
+[[parameter]]
+key = "mu"
+distribution = {{ kind = "uniform", low = 0.3, high = 0.7 }}
+"#,
+            base.display()
+        ),
+    )
+    .unwrap();
+    let out = tmp.path().join("out");
+    run_ok(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--jobs",
+        "2",
+    ]);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(report["errors"], 0, "{}", report["error_points"]);
+    assert_eq!(report["counted"], 6);
+    let p = &report["onset_probability"]["sim"];
+    assert_eq!(
+        (p["onsets"].as_u64(), p["n"].as_u64()),
+        (Some(6), Some(6)),
+        "{p}"
+    );
+    // Each point ends in an outcome: it slid (low μ) or tipped over (high μ), and both happen in this draw.
+    let o = &report["outcome_probability"];
+    let n = |k: &str| o[k]["onsets"].as_u64().unwrap();
+    assert_eq!(n("tipped_over") + n("slid"), 6, "{o}");
+    assert!(n("tipped_over") > 0 && n("slid") > 0, "{o}");
+}

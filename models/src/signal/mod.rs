@@ -6,11 +6,13 @@
 mod angles;
 mod drift;
 mod harmonics;
+mod pulse;
 mod spline;
 
 pub use angles::{unwrap_degrees, DirectionFormat};
 pub use drift::Drift;
 pub use harmonics::{Harmonic, Harmonics};
+pub use pulse::Pulse;
 pub use spline::CubicSpline;
 
 /// A signal's value, rate and second derivative at one instant (units of the signal, per s, per s²).

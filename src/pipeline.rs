@@ -130,6 +130,7 @@ pub fn run_loaded(
                 recorder.finish(RunEnd {
                     comparison: &comparison,
                     failure: failure.as_deref(),
+                    outcome: &run.outcome,
                 })
             }
             Err(_) => recorder.close(),

@@ -228,8 +228,12 @@ pub fn run_with(
             break;
         }
         run.steps += 1;
+        let had_onset = tracker.had_onset();
         if let Verdict::StopAt(t) = tracker.push(&sample, &run.onsets, dt) {
             stop_at = Some(t);
+        }
+        if !had_onset && tracker.had_onset() {
+            scene.enable_outcome_geometry();
         }
         on_step(&sample, &run.onsets);
         if stop_at.is_some_and(|t| readout.t >= t - 0.5 * dt) {

@@ -14,6 +14,9 @@
 //! - Friction: both colliders carry μ with the `Min` combine rule, so the μ that acts is exactly the scenario's.
 //!   During the first `frictionless_settle_steps` steps μ is 0, so that the normal impulses are warm before
 //!   friction acts (see [`SolverSettings`]); slip is measured from the end of those steps.
+//! - The deck is a body of its shape (`Helideck`: circle, octagon or square, with a safety net), and the
+//!   helicopter carries its airframe's collision shapes; the net and the airframe take part only after the first
+//!   onset ([`Scene::enable_outcome_geometry`]).
 //! - External forces are reset every step (rapier keeps them across steps otherwise) and applied at their world
 //!   points.
 
@@ -142,9 +145,10 @@ impl Scene {
                 .restitution(0.0)
         };
         let mut deck_pieces = deck_shapes(helideck).into_iter();
-        // The deck's top first and the net's pieces after the helicopter's colliders: rapier's solver meets the
-        // contacts in the order of the colliders, and the wheels' on the deck top come first, as on a deck
-        // without a net (the sliding onsets depend on that order: docs/rapier-findings.md).
+        // The net's pieces and the airframe's shapes join the scene only once the harness says an onset has come
+        // ([`Scene::enable_outcome_geometry`]): before it the helicopter stands on its wheels, and the mere presence
+        // of other collider pairs changes the order in which rapier's solver meets the wheels' contacts, and with it
+        // how the statically indeterminate friction is shared among them (docs/rapier-findings.md).
         let top = deck_pieces.next().expect("a deck has a top");
         let mut deck_colliders =
             vec![colliders.insert_with_parent(deck_material(top), deck, &mut bodies)];
@@ -247,6 +251,7 @@ impl Scene {
             .map(|c| {
                 colliders.insert_with_parent(
                     airframe_shape(c)
+                        .enabled(false)
                         .density(0.0)
                         .friction(mu)
                         .friction_combine_rule(CoefficientCombineRule::Min)
@@ -258,7 +263,7 @@ impl Scene {
             .collect();
         for piece in deck_pieces {
             deck_colliders.push(colliders.insert_with_parent(
-                deck_material(piece),
+                deck_material(piece).enabled(false),
                 deck,
                 &mut bodies,
             ));
@@ -315,6 +320,14 @@ impl Scene {
             .chain(&self.body_colliders)
         {
             self.colliders[*h].set_friction(mu);
+        }
+    }
+
+    /// Brings the safety net's pieces and the airframe's shapes into the scene (see [`Scene::new`]): once an
+    /// onset has come, a wheel may slide into the net and the fuselage may meet the deck.
+    pub fn enable_outcome_geometry(&mut self) {
+        for h in self.deck_colliders[1..].iter().chain(&self.body_colliders) {
+            self.colliders[*h].set_enabled(true);
         }
     }
 

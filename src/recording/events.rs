@@ -50,6 +50,7 @@ impl<T> Rows<T> {
 pub struct RunEnd<'a> {
     pub comparison: &'a Comparison,
     pub failure: Option<&'a str>,
+    pub outcome: &'a crate::outcome::Outcome,
 }
 
 /// A run's events as the recording shows them: text log entries, and a marker in the 3D view at the wheel of each
@@ -100,6 +101,39 @@ impl Events {
                 t,
                 step as i64,
                 (f.to_string(), TextLogLevel::from(TextLogLevel::ERROR)),
+            );
+        }
+        let o = end.outcome;
+        if let (Some(kind), Some(t)) = (o.kind, o.t_s) {
+            events.log.push(
+                t,
+                (t / scenario.solver.dt).round() as i64,
+                (
+                    format!(
+                        "outcome: {}{}{} at t = {t:.4} s (onset at {:.4} s), slide {:.3} m, tilt {:.1}°",
+                        kind.name(),
+                        o.axis.as_ref().map(|a| format!(" about {a}")).unwrap_or_default(),
+                        match o.edge {
+                            Some(crate::outcome::Edge::OffDeck) => " off the deck",
+                            Some(crate::outcome::Edge::IntoNet) => " into the net",
+                            None => "",
+                        },
+                        o.onset_t_s.unwrap_or(f64::NAN),
+                        o.slide_distance_m,
+                        o.max_tilt_rel_deg,
+                    ),
+                    TextLogLevel::from(TextLogLevel::WARN),
+                ),
+            );
+        }
+        if let Some(t) = o.body_contact_t_s {
+            events.log.push(
+                t,
+                (t / scenario.solver.dt).round() as i64,
+                (
+                    format!("the airframe touches the deck at t = {t:.4} s"),
+                    TextLogLevel::from(TextLogLevel::WARN),
+                ),
             );
         }
         for z in &cmp.zero_crossings {

@@ -24,7 +24,12 @@ pub struct RunRecorder<'a> {
     aero: bool,
     /// The last step logged: its end time, s, and its number (where a run that stopped early is marked).
     last: Option<(f64, u64)>,
+    /// Each wheel's contact points on the deck (deck frame) since the first slip.
+    slide_path: [Vec<[f32; 3]>; 3],
 }
+
+/// A wheel's slip past which the slide path is drawn, m (the onset detector's default slip).
+const SLIP_PATH_FROM_M: f64 = 1e-3;
 
 impl<'a> RunRecorder<'a> {
     pub fn open(
@@ -50,6 +55,7 @@ impl<'a> RunRecorder<'a> {
             scenario,
             aero,
             last: None,
+            slide_path: Default::default(),
         })
     }
 
@@ -58,6 +64,18 @@ impl<'a> RunRecorder<'a> {
         log_steps(&self.rec, self.scenario, &batch, self.aero)
             .map_err(|e| write_error(self.rec.path(), &e))?;
         self.last = batch.last().or(self.last);
+        // The slide path: each wheel's contact point on the deck at the scene's steps once any wheel has slipped.
+        for s in batch.scene() {
+            if s.sim
+                .wheels
+                .iter()
+                .any(|w| w.slip_deck.norm() > SLIP_PATH_FROM_M)
+            {
+                for (path, w) in self.slide_path.iter_mut().zip(&s.sim.wheels) {
+                    path.push(super::stream::f32x3(&w.p_contact_deck));
+                }
+            }
+        }
         Ok(())
     }
 
@@ -67,7 +85,23 @@ impl<'a> RunRecorder<'a> {
         let result = result_properties(&end);
         let comparison = end.comparison;
         let events = Events::of(self.scenario, self.last, end);
+        let path = self
+            .slide_path
+            .iter()
+            .filter(|p| p.len() > 1)
+            .cloned()
+            .collect::<Vec<_>>();
         let logged = log_events(&self.rec, &events)
+            .and_then(|()| {
+                if path.is_empty() {
+                    return Ok(());
+                }
+                self.rec.log_static(
+                    "world/deck/slide_path",
+                    &rerun::archetypes::LineStrips3D::new(path)
+                        .with_colors([rerun::Color::from_rgb(230, 40, 40)]),
+                )
+            })
             .and_then(|()| super::markers::log(&self.rec, self.scenario, comparison))
             .and_then(|()| self.rec.properties("result", &result));
         self.rec.close(logged)

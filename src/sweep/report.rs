@@ -42,6 +42,8 @@ pub struct SweepReport {
     /// Sampled designs: the probability of each simulated outcome (`tipped_over`, `slid`, `off_deck`, `into_net`,
     /// `recovered`, `undecided`) over the counted points.
     pub outcome_probability: Option<BTreeMap<String, Proportion>>,
+    /// What the simulated onsets led to, against how far and how long the quasi-static ROS went below zero.
+    pub onset_to_outcome: OnsetToOutcome,
     /// Per analytic model: the onset verdicts of the simulation against the model's, over the counted points.
     pub confusion: BTreeMap<String, Confusion>,
     /// Per analytic model: sim − model first onset time, s, where both have one.
@@ -56,6 +58,110 @@ pub struct Spread {
     pub max: f64,
     pub mean: f64,
     pub std: f64,
+}
+
+/// Over the counted points with a simulated onset: how often it became a failure, by the impulse of negative
+/// quasi-static ROS (∫ −ROS dt of the rigid-body model, the largest over the modes), and the smallest impulse that
+/// tipped a helicopter over — how conservative the ROS = 0 criterion is.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OnsetToOutcome {
+    pub onsets: usize,
+    /// P(tipped_over | onset), P(slid | onset), P(recovered | onset), with 95 % Wilson intervals.
+    pub tipped_over: Proportion,
+    pub slid: Proportion,
+    pub recovered: Proportion,
+    /// The same per bin of the negative-ROS impulse, s: [0, 0.01), [0.01, 0.03), [0.03, 0.1), [0.1, 0.3),
+    /// [0.3, 1), [1, ∞).
+    pub by_impulse: Vec<ImpulseBin>,
+    /// The point with the smallest impulse that tipped over, and the one with the largest that did not fail
+    /// (recovered), with the time its ROS spent below 0.
+    pub smallest_tipping: Option<PointImpulse>,
+    pub largest_recovered: Option<PointImpulse>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ImpulseBin {
+    pub low: f64,
+    pub high: f64,
+    pub onsets: usize,
+    pub tipped_over: usize,
+    pub slid: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PointImpulse {
+    pub index: usize,
+    pub negative_ros_impulse_s: f64,
+    pub negative_ros_s: f64,
+    pub mode: String,
+}
+
+/// A point's largest negative-ROS impulse over the modes, its mode, and that mode's time below zero.
+fn worst_impulse(r: &PointRecord) -> (f64, String, f64) {
+    let o = &r.outcome;
+    o.negative_ros_impulse
+        .iter()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(m, v)| (*v, m.clone(), o.negative_ros_s.get(m).copied().unwrap_or(0.0)))
+        .unwrap_or((0.0, String::new(), 0.0))
+}
+
+/// Bin edges of the negative-ROS impulse, s.
+const IMPULSE_EDGES: [f64; 7] = [0.0, 0.01, 0.03, 0.1, 0.3, 1.0, f64::INFINITY];
+
+fn onset_to_outcome(counted: &[&PointRecord]) -> OnsetToOutcome {
+    use crate::outcome::OutcomeKind;
+    let with_onset: Vec<&PointRecord> = counted
+        .iter()
+        .copied()
+        .filter(|r| r.outcome.onset_t_s.is_some())
+        .collect();
+    let n = with_onset.len();
+    let is = |r: &PointRecord, k: OutcomeKind| r.outcome.kind == Some(k);
+    let share = |k: OutcomeKind| wilson(with_onset.iter().filter(|r| is(r, k)).count(), n);
+    let by_impulse = IMPULSE_EDGES
+        .windows(2)
+        .map(|e| {
+            let inside: Vec<_> = with_onset
+                .iter()
+                .filter(|r| (e[0]..e[1]).contains(&worst_impulse(r).0))
+                .collect();
+            ImpulseBin {
+                low: e[0],
+                high: e[1],
+                onsets: inside.len(),
+                tipped_over: inside.iter().filter(|r| is(r, OutcomeKind::TippedOver)).count(),
+                slid: inside.iter().filter(|r| is(r, OutcomeKind::Slid)).count(),
+            }
+        })
+        .collect();
+    let point = |r: &PointRecord| {
+        let (v, mode, t) = worst_impulse(r);
+        PointImpulse {
+            index: r.index,
+            negative_ros_impulse_s: v,
+            negative_ros_s: t,
+            mode,
+        }
+    };
+    let by_value = |a: &&&PointRecord, b: &&&PointRecord| worst_impulse(a).0.total_cmp(&worst_impulse(b).0);
+    OnsetToOutcome {
+        onsets: n,
+        tipped_over: share(OutcomeKind::TippedOver),
+        slid: share(OutcomeKind::Slid),
+        recovered: share(OutcomeKind::Recovered),
+        by_impulse,
+        smallest_tipping: with_onset
+            .iter()
+            .filter(|r| is(r, OutcomeKind::TippedOver))
+            .min_by(by_value)
+            .map(|r| point(r)),
+        largest_recovered: with_onset
+            .iter()
+            .filter(|r| is(r, OutcomeKind::Recovered))
+            .max_by(by_value)
+            .map(|r| point(r)),
+    }
 }
 
 /// A point that failed before any verdict.
@@ -225,6 +331,7 @@ pub fn build(sweep: &Sweep, records: &[PointRecord]) -> SweepReport {
         metrics,
         onset_probability: sweep.design.is_sampled().then_some(onset_probability),
         outcome_probability: sweep.design.is_sampled().then_some(outcome_probability),
+        onset_to_outcome: onset_to_outcome(&completed),
         confusion,
         onset_dt_s,
     }

@@ -213,8 +213,8 @@ fn the_trial_recording_holds_every_sample_with_the_csv_values() {
 }
 
 /// The events of a run in its recording: a marker per simulated onset on `world/deck/onsets`, whose row at each onset
-/// holds every onset so far with its label, and one text log (`events`), in time order, with an entry per onset and
-/// per analytic zero crossing, at the steps summary.json gives.
+/// holds every onset so far with its label, and one text log (`events`), in time order, with an entry per onset, the
+/// outcome, the airframe's touch and per analytic zero crossing, at the steps summary.json gives.
 #[test]
 fn the_events_are_the_summarys_onsets_and_crossings() {
     let out = helistab(&["run", "scenarios/reference/dynamic_roll.toml"]);
@@ -257,9 +257,23 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
         log.windows(2).all(|w| w[0].1 <= w[1].1),
         "in time order: {log:?}"
     );
-    let (sim, analytic): (Vec<_>, Vec<_>) = log
+    let (sim, rest): (Vec<_>, Vec<_>) = log
         .into_iter()
         .partition(|(_, _, row)| row[0].starts_with("sim "));
+    // The outcome (this run tips over) and the airframe's first touch, each once, as summary.json says.
+    let (outcome, analytic): (Vec<_>, Vec<_>) = rest
+        .into_iter()
+        .partition(|(_, _, row)| !row[0].starts_with("analytic "));
+    let o = &summary["outcome"];
+    let said = |prefix: String| outcome.iter().filter(|(_, _, r)| r[0].starts_with(&prefix)).count();
+    assert_eq!(
+        said(format!("outcome: {} ", o["kind"].as_str().unwrap())),
+        1,
+        "{outcome:?} vs {o}"
+    );
+    let touched = o["body_contact_t_s"].as_f64().map_or(0, |_| 1);
+    assert_eq!(said("the airframe touches the deck".into()), touched, "{outcome:?}");
+    assert_eq!(outcome.len(), 1 + touched, "{outcome:?}");
     // Each onset once, at its step (the log is in time order, and an unload's interpolated time can put it before
     // an onset of the step before: matched by step and text, not by position).
     assert_eq!(sim.len(), onsets.len());

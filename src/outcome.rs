@@ -64,6 +64,15 @@ pub enum Edge {
     OffDeck,
 }
 
+impl Edge {
+    pub fn name(self) -> &'static str {
+        match self {
+            Edge::IntoNet => "into_net",
+            Edge::OffDeck => "off_deck",
+        }
+    }
+}
+
 /// The outcome of a run (`summary.json`'s `outcome`; schema in `docs/outputs.md`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Outcome {
@@ -98,6 +107,30 @@ pub struct Outcome {
     pub negative_ros_impulse: std::collections::BTreeMap<String, f64>,
 }
 
+impl Outcome {
+    /// One line for people: `tipped_over about NP at 20.804 s (onset 3.299 s, 3 episodes): slide 0.024 m, tilt 73.9°,
+    /// wheel lift 2.413 m`; None without an onset.
+    pub fn describe(&self) -> Option<String> {
+        let (kind, t0) = (self.kind?, self.onset_t_s?);
+        let episodes = self.episodes;
+        Some(format!(
+            "{}{}{} at {:.3} s (onset {t0:.3} s, {episodes} episode{}): slide {:.3} m, tilt {:.1}°, wheel lift {:.3} m",
+            kind.name(),
+            self.axis.as_ref().map(|a| format!(" about {a}")).unwrap_or_default(),
+            match self.edge {
+                Some(Edge::OffDeck) => " off the deck",
+                Some(Edge::IntoNet) => " into the net",
+                None => "",
+            },
+            self.t_s.unwrap_or(t0),
+            if episodes == 1 { "" } else { "s" },
+            self.slide_distance_m,
+            self.max_tilt_rel_deg,
+            self.max_wheel_lift_m,
+        ))
+    }
+}
+
 /// Per tipping axis: its direction in the body frame, signed so that a positive turn lifts its lifting wheel, and
 /// its tip-over angle.
 struct AxisWatch {
@@ -121,15 +154,25 @@ pub enum Verdict {
     StopAt(f64),
 }
 
+/// The thresholds an episode is judged by (the scenario's `[onset]` and `[outcome]`, and its settling window).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpisodeRules {
+    /// A wheel is off the deck past this gap, m.
+    pub liftoff_gap_m: f64,
+    /// A wheel has unloaded at this normal force, N.
+    pub unload_n: f64,
+    /// Time an episode has to be decided, s.
+    pub after_onset_s: f64,
+    /// An onset within this time after the start or a jump of the deck's velocity is the contacts ringing, s.
+    pub settle_s: f64,
+}
+
 /// Follows a run sample by sample.
 pub struct OutcomeTracker<'a> {
     helideck: &'a Helideck,
     axes: Vec<AxisWatch>,
     q_deck_body0: UnitQuaternion<f64>,
-    liftoff_gap_m: f64,
-    unload_n: f64,
-    after_onset_s: f64,
-    settle_s: f64,
+    rules: EpisodeRules,
     transients: Vec<f64>,
     onsets_seen: usize,
     /// The open episode's onset time.
@@ -145,16 +188,13 @@ pub struct OutcomeTracker<'a> {
 }
 
 impl<'a> OutcomeTracker<'a> {
-    /// `transients`: the deck's velocity jumps; an onset within `settle_s` after one of them (or the start) is the
-    /// contacts ringing, not an episode.
+    /// The helicopter `model` standing on `helideck` with its body turned by `q_deck_body0` relative to the deck;
+    /// `transients`: the deck's velocity jumps (each starts a settling window, as the start does).
     pub fn new(
         model: &HelicopterModel,
         helideck: &'a Helideck,
         q_deck_body0: UnitQuaternion<f64>,
-        liftoff_gap_m: f64,
-        unload_n: f64,
-        after_onset_s: f64,
-        settle_s: f64,
+        rules: EpisodeRules,
         transients: Vec<f64>,
     ) -> Self {
         let geometry = model.geometry();
@@ -178,10 +218,7 @@ impl<'a> OutcomeTracker<'a> {
             helideck,
             axes,
             q_deck_body0,
-            liftoff_gap_m,
-            unload_n,
-            after_onset_s,
-            settle_s,
+            rules,
             transients,
             onsets_seen: 0,
             episode: None,
@@ -224,7 +261,7 @@ impl<'a> OutcomeTracker<'a> {
         self.transients
             .iter()
             .chain(std::iter::once(&0.0))
-            .all(|&tj| !(t >= tj && t < tj + self.settle_s))
+            .all(|&tj| !(t >= tj && t < tj + self.rules.settle_s))
     }
 
     /// Whether a settled onset has happened.
@@ -234,7 +271,10 @@ impl<'a> OutcomeTracker<'a> {
 
     /// Whether the run must go on past its planned end at time `t`: an episode is open.
     pub fn wants_more(&self, t: f64) -> bool {
-        self.stop_at.is_none() && self.episode.is_some_and(|t0| t < t0 + self.after_onset_s)
+        self.stop_at.is_none()
+            && self
+                .episode
+                .is_some_and(|t0| t < t0 + self.rules.after_onset_s)
     }
 
     /// Takes the next sample and the onsets detected up to its step; says whether the run should stop.
@@ -268,7 +308,7 @@ impl<'a> OutcomeTracker<'a> {
         o.yaw_deg = x_rel.y.atan2(x_rel.x).to_degrees();
         let contacts = r.wheels.map(|w| w.p_contact_deck);
         let iso_deck_body = r.iso_deck_body();
-        let on = r.wheels.map(|w| w.gap < self.liftoff_gap_m);
+        let on = r.wheels.map(|w| w.gap < self.rules.liftoff_gap_m);
         for w in &r.wheels {
             o.max_wheel_lift_m = o.max_wheel_lift_m.max(w.gap);
         }
@@ -320,7 +360,7 @@ impl<'a> OutcomeTracker<'a> {
         // Tipped over: about an axis whose lifting wheel is off, past its tip-over angle.
         let rotvec = q_rel.scaled_axis();
         for a in &self.axes {
-            let lifted = r.wheels[a.axis.lifting_wheel().index()].gap > self.liftoff_gap_m;
+            let lifted = r.wheels[a.axis.lifting_wheel().index()].gap > self.rules.liftoff_gap_m;
             if lifted && rotvec.dot(&a.e_body) > a.tip_over {
                 return self.decide(OutcomeKind::TippedOver, t, Some(a.axis.name()), None, true);
             }
@@ -346,8 +386,8 @@ impl<'a> OutcomeTracker<'a> {
         // Back on the deck as the onset detector re-arms: loaded past twice the unload threshold, gap under half the
         // lift-off gap.
         let on_deck = r.wheels.iter().all(|w| {
-            w.gap < 0.5 * self.liftoff_gap_m
-                && w.normal > 2.0 * self.unload_n.max(0.0)
+            w.gap < 0.5 * self.rules.liftoff_gap_m
+                && w.normal > 2.0 * self.rules.unload_n.max(0.0)
                 && w.normal > 0.0
         });
         if on_deck && tilt < RECOVERED_TILT_DEG.to_radians() && fastest < STILL_M_S {
@@ -363,7 +403,7 @@ impl<'a> OutcomeTracker<'a> {
         } else {
             self.recovering_since = None;
         }
-        if t >= t0 + self.after_onset_s {
+        if t >= t0 + self.rules.after_onset_s {
             let kind = if slid {
                 OutcomeKind::Slid
             } else {

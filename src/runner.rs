@@ -3,7 +3,7 @@
 
 use crate::error::HarnessError;
 use crate::modes::{self, ModeRos};
-use crate::outcome::{Outcome, OutcomeTracker, Verdict};
+use crate::outcome::{EpisodeRules, Outcome, OutcomeTracker, Verdict};
 use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
 use crate::scenario::Scenario;
 use helistab_analytic::Reactions;
@@ -114,10 +114,12 @@ pub fn run_with(
         model,
         &helideck,
         iso_deck_body.rotation,
-        o.liftoff_mm * 1e-3,
-        o.unload_fraction * weight,
-        scenario.after_onset_s,
-        scenario.agreement.settle_s,
+        EpisodeRules {
+            liftoff_gap_m: o.liftoff_mm * 1e-3,
+            unload_n: o.unload_fraction * weight,
+            after_onset_s: scenario.after_onset_s,
+            settle_s: scenario.agreement.settle_s,
+        },
         motion.velocity_jumps(),
     );
     let mut run = Run {

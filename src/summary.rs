@@ -246,32 +246,15 @@ pub fn table(summary: &Summary) -> String {
         );
     }
     let o = &summary.outcome;
-    match (o.kind, o.onset_t_s) {
-        (Some(kind), Some(t0)) => {
-            let _ = write!(
-                s,
-                "outcome {}{}{} at {:.3} s (onset {:.3} s, {} episode{}): slide {:.3} m, tilt {:.1}°, wheel lift {:.3} m",
-                kind.name(),
-                o.axis.as_ref().map(|a| format!(" about {a}")).unwrap_or_default(),
-                match o.edge {
-                    Some(crate::outcome::Edge::OffDeck) => " off the deck",
-                    Some(crate::outcome::Edge::IntoNet) => " into the net",
-                    None => "",
-                },
-                o.t_s.unwrap_or(f64::NAN),
-                t0,
-                o.episodes,
-                if o.episodes == 1 { "" } else { "s" },
-                o.slide_distance_m,
-                o.max_tilt_rel_deg,
-                o.max_wheel_lift_m,
-            );
+    match o.describe() {
+        Some(line) => {
+            let _ = write!(s, "outcome {line}");
             if let Some(tb) = o.body_contact_t_s {
                 let _ = write!(s, ", airframe on the deck at {tb:.3} s");
             }
             let _ = writeln!(s);
         }
-        _ => {
+        None => {
             let _ = writeln!(s, "outcome: no onset");
         }
     }

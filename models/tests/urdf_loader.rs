@@ -414,3 +414,126 @@ fn fuselage_roll_turns_the_cog_and_the_mast_about_the_centreline() {
         epsilon = 1e-12
     );
 }
+
+/// The smallest tilt (rad) about the line through the sphere centres of the axis wheels `a`, `b` at which any of the
+/// airframe's shapes meets the deck, lifting the third wheel: each support point (a box's corners, a cylinder's
+/// sampled rims, a sphere's centre less its radius) turned about that line while the spheres roll, its height
+/// r + z·cos θ + s·sin θ, s its in-plane distance from the line towards the lifting wheel. Written from the support
+/// points alone.
+fn first_body_touch(m: &HelicopterModel, a: Wheel, b: Wheel, lifting: Wheel) -> f64 {
+    let r = m.wheel(a).radius;
+    let (pa, pb) = (m.wheel(a).p_centre_body(), m.wheel(b).p_centre_body());
+    let e = (pb - pa).normalize();
+    let to_lift = m.wheel(lifting).p_centre_body() - pa;
+    let mut n = to_lift - e * to_lift.dot(&e);
+    n.z = 0.0;
+    let n = n.normalize();
+    let mut first = std::f64::consts::FRAC_PI_2;
+    for c in &m.body_colliders {
+        let (points, radius) = c.support_points_body();
+        for p in points {
+            let (s, z) = ((p - pa).dot(&n), p.z - pa.z);
+            // The smallest θ in (0, π/2] with r + z·cos θ + s·sin θ − radius ≤ 0.
+            let mut theta = 0.0;
+            while theta < first {
+                if r + z * theta.cos() + s * theta.sin() - radius <= 0.0 {
+                    first = theta;
+                    break;
+                }
+                theta += 1e-4;
+            }
+        }
+    }
+    first
+}
+
+/// The shipped types' airframe shapes come from their URDFs' `<collision>` elements (cabin, nose, tail boom, rotor
+/// head) and clear the deck in a roll about N–P or N–S until past the static tip-over angle (the CoG over the sphere
+/// centres' line, atan(d/(h − r))), so that a body contact never decides a tip-over; as the URDF headers say.
+#[test]
+fn the_shipped_airframes_clear_the_deck_beyond_their_tip_over_angles() {
+    for (name, header_deg) in [("reference", 40.1), ("s76", 50.7), ("as332l2", 41.5)] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("../scenarios/helicopters/{name}.urdf"));
+        let m = load_urdf(&path).unwrap();
+        assert_eq!(m.body_colliders.len(), 4, "{name}");
+        for (a, b, lifting) in [
+            (Wheel::N, Wheel::P, Wheel::S),
+            (Wheel::N, Wheel::S, Wheel::P),
+        ] {
+            let touch = first_body_touch(&m, a, b, lifting).to_degrees();
+            let ax = m.geometry().axis(if lifting == Wheel::S {
+                helistab_analytic::TipAxis::NP
+            } else {
+                helistab_analytic::TipAxis::NS
+            });
+            let tip = (ax.d_cog / (m.geometry().cgz() - m.wheel(a).radius))
+                .atan()
+                .to_degrees();
+            assert!(
+                touch > tip + 3.0,
+                "{name}: a shape touches at {touch:.1}°, tip-over {tip:.1}°"
+            );
+            // The header's figure, to its 0.1°.
+            assert!(
+                (touch - header_deg).abs() < 0.1,
+                "{name}: {touch:.2}° against the header's {header_deg}°"
+            );
+        }
+    }
+}
+
+/// A `<mesh>` collision is read from a closed STL (relative to the URDF) as the hull of its vertices, scaled; an STL
+/// with a hole is refused at its element.
+#[test]
+fn a_closed_stl_mesh_becomes_a_hull_and_an_open_one_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let faces = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+    let v = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ];
+    let stl = |faces: &[[usize; 3]]| {
+        let mut s = String::from("solid t\n");
+        for f in faces {
+            s += "facet normal 0 0 0\nouter loop\n";
+            for &i in f {
+                s += &format!("vertex {} {} {}\n", v[i][0], v[i][1], v[i][2]);
+            }
+            s += "endloop\nendfacet\n";
+        }
+        s + "endsolid t\n"
+    };
+    std::fs::write(dir.path().join("closed.stl"), stl(&faces)).unwrap();
+    std::fs::write(dir.path().join("open.stl"), stl(&faces[..3])).unwrap();
+    let with_mesh = |file: &str| {
+        reference_text().replace(
+            "</robot>",
+            &format!(
+                r#"<link name="fin"><collision><geometry><mesh filename="{file}" scale="2 2 2"/></geometry></collision></link>
+<joint name="fin_joint" type="fixed"><parent link="fuselage"/><child link="fin"/><origin xyz="-9 0 2"/></joint></robot>"#
+            ),
+        )
+    };
+    let path = dir.path().join("fin.urdf");
+    std::fs::write(&path, with_mesh("closed.stl")).unwrap();
+    let m = load_urdf(&path).unwrap();
+    let fin = m.body_colliders.iter().find(|c| c.link == "fin").unwrap();
+    let helistab_models::ShapeDef::Hull { points } = &fin.shape else {
+        panic!("{fin:?}")
+    };
+    assert_eq!(points.len(), 4);
+    assert!(points
+        .iter()
+        .any(|p| (p.coords - Vector3::new(0.0, 0.0, 2.0)).norm() < 1e-12));
+    std::fs::write(&path, with_mesh("open.stl")).unwrap();
+    let err = load_urdf(&path).unwrap_err().to_string();
+    assert!(
+        err.contains("fin.urdf")
+            && err.contains("link \"fin\" <collision> 1")
+            && err.contains("not closed"),
+        "{err}"
+    );
+}

@@ -104,24 +104,12 @@ impl Events {
             );
         }
         let o = end.outcome;
-        if let (Some(kind), Some(t)) = (o.kind, o.t_s) {
+        if let (Some(line), Some(t)) = (o.describe(), o.t_s) {
             events.log.push(
                 t,
                 (t / scenario.solver.dt).round() as i64,
                 (
-                    format!(
-                        "outcome: {}{}{} at t = {t:.4} s (onset at {:.4} s), slide {:.3} m, tilt {:.1}°",
-                        kind.name(),
-                        o.axis.as_ref().map(|a| format!(" about {a}")).unwrap_or_default(),
-                        match o.edge {
-                            Some(crate::outcome::Edge::OffDeck) => " off the deck",
-                            Some(crate::outcome::Edge::IntoNet) => " into the net",
-                            None => "",
-                        },
-                        o.onset_t_s.unwrap_or(f64::NAN),
-                        o.slide_distance_m,
-                        o.max_tilt_rel_deg,
-                    ),
+                    format!("outcome: {line}"),
                     TextLogLevel::from(TextLogLevel::WARN),
                 ),
             );

@@ -506,6 +506,8 @@ impl Scenario {
                 .map_or(Vector2::new(p_cog_deck.x, p_cog_deck.y), Vector2::from),
             net_width_m: (h.net_width_m > 0.0).then_some(h.net_width_m),
         };
+        // To the centimetre the message prints, without a "-0.00".
+        let tidy = |x: f64| (x * 100.0).round() / 100.0 + 0.0;
         for w in &model.wheels {
             let p = iso_deck_body * nalgebra::Point3::from(w.p_contact_body);
             let inside = deck.edge_distance(&Vector2::new(p.x, p.y));
@@ -518,16 +520,17 @@ impl Scenario {
                 return Err(c.bad(
                     key,
                     format!(
-                        "the {} {} m deck (centre [{:.2}, {:.2}] m) does not hold the helicopter: wheel {} stands at \
-                         [{:.2}, {:.2}] m, {:.2} m from its edge",
+                        "the helideck ({}, D = {} m, centre [{:.2}, {:.2}] m) does not hold the helicopter: wheel {} \
+                         stands at [{:.2}, {:.2}] m, {:.2} m inside its edge (at least its radius, {} m, is needed)",
                         deck.shape.name(),
                         deck.d_value_m,
-                        deck.centre_deck.x,
-                        deck.centre_deck.y,
+                        tidy(deck.centre_deck.x),
+                        tidy(deck.centre_deck.y),
                         w.wheel.name(),
-                        p.x,
-                        p.y,
-                        inside
+                        tidy(p.x),
+                        tidy(p.y),
+                        inside,
+                        w.radius
                     ),
                 ));
             }

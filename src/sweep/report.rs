@@ -102,7 +102,13 @@ fn worst_impulse(r: &PointRecord) -> (f64, String, f64) {
     o.negative_ros_impulse
         .iter()
         .max_by(|a, b| a.1.total_cmp(b.1))
-        .map(|(m, v)| (*v, m.clone(), o.negative_ros_s.get(m).copied().unwrap_or(0.0)))
+        .map(|(m, v)| {
+            (
+                *v,
+                m.clone(),
+                o.negative_ros_s.get(m).copied().unwrap_or(0.0),
+            )
+        })
         .unwrap_or((0.0, String::new(), 0.0))
 }
 
@@ -130,7 +136,10 @@ fn onset_to_outcome(counted: &[&PointRecord]) -> OnsetToOutcome {
                 low: e[0],
                 high: e[1],
                 onsets: inside.len(),
-                tipped_over: inside.iter().filter(|r| is(r, OutcomeKind::TippedOver)).count(),
+                tipped_over: inside
+                    .iter()
+                    .filter(|r| is(r, OutcomeKind::TippedOver))
+                    .count(),
                 slid: inside.iter().filter(|r| is(r, OutcomeKind::Slid)).count(),
             }
         })
@@ -144,7 +153,8 @@ fn onset_to_outcome(counted: &[&PointRecord]) -> OnsetToOutcome {
             mode,
         }
     };
-    let by_value = |a: &&&PointRecord, b: &&&PointRecord| worst_impulse(a).0.total_cmp(&worst_impulse(b).0);
+    let by_value =
+        |a: &&&PointRecord, b: &&&PointRecord| worst_impulse(a).0.total_cmp(&worst_impulse(b).0);
     OnsetToOutcome {
         onsets: n,
         tipped_over: share(OutcomeKind::TippedOver),
@@ -419,11 +429,13 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                     .unwrap_or_default()
                     .to_string(),
             );
-            row.push(match r.outcome.edge {
-                Some(crate::outcome::Edge::OffDeck) => "off_deck".into(),
-                Some(crate::outcome::Edge::IntoNet) => "into_net".into(),
-                None => String::new(),
-            });
+            row.push(
+                r.outcome
+                    .edge
+                    .map(|e| e.name())
+                    .unwrap_or_default()
+                    .to_string(),
+            );
             row.push(num(r.outcome.t_s));
             row.push(num(r.onset_t(None)));
             row.extend(Fidelity::ALL.map(|f| num(r.onset_t(Some(f.name())))));

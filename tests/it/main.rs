@@ -7,6 +7,7 @@ mod calibration;
 mod cli_bad_input;
 mod cli_options;
 mod convergence;
+mod deck_edge;
 mod foundation;
 mod interrupt;
 mod limits;

@@ -265,14 +265,23 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
         .into_iter()
         .partition(|(_, _, row)| !row[0].starts_with("analytic "));
     let o = &summary["outcome"];
-    let said = |prefix: String| outcome.iter().filter(|(_, _, r)| r[0].starts_with(&prefix)).count();
+    let said = |prefix: String| {
+        outcome
+            .iter()
+            .filter(|(_, _, r)| r[0].starts_with(&prefix))
+            .count()
+    };
     assert_eq!(
         said(format!("outcome: {} ", o["kind"].as_str().unwrap())),
         1,
         "{outcome:?} vs {o}"
     );
     let touched = o["body_contact_t_s"].as_f64().map_or(0, |_| 1);
-    assert_eq!(said("the airframe touches the deck".into()), touched, "{outcome:?}");
+    assert_eq!(
+        said("the airframe touches the deck".into()),
+        touched,
+        "{outcome:?}"
+    );
     assert_eq!(outcome.len(), 1 + touched, "{outcome:?}");
     // Each onset once, at its step (the log is in time order, and an unload's interpolated time can put it before
     // an onset of the step before: matched by step and text, not by position).

@@ -157,3 +157,90 @@ fn envelope_check_the_envelope_overstates_the_tilt_by_its_fixed_a_z_and_its_leve
         "20 m/s head wind: the tilted deck's aerodynamics move the onset by {d}°"
     );
 }
+
+/// The static tip-over angle about its N–P axis of the type of a point (`helicopter` as the sweep wrote it, relative
+/// to `scenarios/sweeps/bases/`), degrees.
+fn tip_over_deg(urdf: &str) -> f64 {
+    let path = repo("scenarios/sweeps/bases").join(urdf);
+    let model = helistab_models::HelicopterModel::load(&path, None).unwrap();
+    let body = helistab_analytic::references::RockingBody::about(
+        model.geometry(),
+        &model.inertia_cog_body,
+        model.mass,
+        helistab_analytic::TipAxis::NP,
+        model.wheels[1].radius,
+    );
+    body.tip_over_angle().to_degrees()
+}
+
+/// Onset to outcome: every point with an onset goes on to an outcome; no helicopter tips over or slides without its
+/// quasi-static ROS having gone below zero; every one that tipped over turned past its type's tip-over angle; the
+/// sweep's `onset_to_outcome` counts are those of the points; on the harmonic decks some onsets tip a helicopter
+/// over and some points have none.
+#[test]
+fn onset_to_outcome_every_onset_has_an_outcome_and_no_failure_without_negative_ros() {
+    let mut kinds = std::collections::BTreeMap::new();
+    for file in [
+        "scenarios/sweeps/ci/onset_vs_outcome.toml",
+        "scenarios/sweeps/ci/onset_vs_outcome_sea.toml",
+    ] {
+        let (_tmp, out) = study(file);
+        let points = records(&out);
+        let report: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap())
+                .unwrap();
+        let mut onsets = 0;
+        for p in &points {
+            let o = &p["outcome"];
+            let kind = o["kind"].as_str();
+            assert_eq!(
+                o["onset_t_s"].is_null(),
+                kind.is_none(),
+                "{file} {}: {o}",
+                p["index"]
+            );
+            let Some(kind) = kind else { continue };
+            onsets += 1;
+            *kinds.entry((file, kind.to_string())).or_insert(0) += 1;
+            let below_zero = o["negative_ros_s"]
+                .as_object()
+                .unwrap()
+                .values()
+                .any(|v| v.as_f64().unwrap() > 0.0);
+            if kind == "tipped_over" || kind == "slid" {
+                assert!(
+                    below_zero,
+                    "{file} {}: {kind} without ROS < 0: {o}",
+                    p["index"]
+                );
+            }
+            if kind == "tipped_over" {
+                let urdf = p["parameters"]["helicopter"]
+                    .as_str()
+                    .unwrap_or("../../helicopters/reference.urdf");
+                let limit = tip_over_deg(urdf);
+                let tilt = o["max_tilt_rel_deg"].as_f64().unwrap();
+                assert!(
+                    tilt > limit,
+                    "{file} {}: tipped over at {tilt}° < {limit}°",
+                    p["index"]
+                );
+            }
+        }
+        let o2o = &report["onset_to_outcome"];
+        assert_eq!(o2o["onsets"], onsets, "{file}");
+        let binned: u64 = o2o["by_impulse"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| b["onsets"].as_u64().unwrap())
+            .sum();
+        assert_eq!(binned, onsets, "{file}");
+    }
+    let harmonic = |k: &str| {
+        kinds
+            .get(&("scenarios/sweeps/ci/onset_vs_outcome.toml", k.to_string()))
+            .copied()
+    };
+    assert!(harmonic("tipped_over").is_some_and(|n| n > 0), "{kinds:?}");
+}

@@ -11,6 +11,7 @@
 // The stages of the flow, each with the types its users see.
 pub mod calibration;
 pub mod cli;
+pub mod hms;
 pub mod limits;
 pub mod outcome;
 pub mod pipeline;

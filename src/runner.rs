@@ -3,6 +3,7 @@
 
 use crate::error::HarnessError;
 use crate::modes::{self, ModeRos};
+use crate::hms::deck::{DeckHms, HmsSummary};
 use crate::outcome::{EpisodeRules, Outcome, OutcomeTracker, Verdict};
 use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
 use crate::scenario::Scenario;
@@ -52,6 +53,8 @@ pub struct Run {
     pub capsized_at: Option<f64>,
     /// What the onsets led to ([`crate::outcome`]).
     pub outcome: Outcome,
+    /// The deck's HMS quantities over the run ([`crate::hms::deck`]).
+    pub hms: Option<HmsSummary>,
     /// Steps computed.
     pub steps: u64,
     /// Steps the scenario asks for (`duration_s` / dt); a run goes past them to decide an open episode.
@@ -85,6 +88,7 @@ pub fn run_with(
                 failure: Some(e),
                 capsized_at: None,
                 outcome: OutcomeTracker::empty(),
+                hms: None,
                 steps: 0,
                 planned_steps: 0,
             }
@@ -127,9 +131,18 @@ pub fn run_with(
         failure: None,
         capsized_at: None,
         outcome: OutcomeTracker::empty(),
+        hms: None,
         steps: 0,
         planned_steps: n_steps,
     };
+    let p_hdc_deck = Vector3::new(helideck.centre_deck.x, helideck.centre_deck.y, 0.0);
+    let mut deck_hms = DeckHms::new(
+        motion,
+        p_hdc_deck,
+        scenario.g_world,
+        scenario.duration_s,
+        scenario.environment.wind.is_some(),
+    );
     let mut scratch = Vec::new();
     let mut stop_at = None;
     for k in 1.. {
@@ -237,12 +250,14 @@ pub fn run_with(
         if !had_onset && tracker.had_onset() {
             scene.enable_outcome_geometry();
         }
+        deck_hms.push(readout.t, air.map(|a| a.speed));
         on_step(&sample, &run.onsets);
         if stop_at.is_some_and(|t| readout.t >= t - 0.5 * dt) {
             break;
         }
     }
     run.outcome = tracker.finish(run.steps as f64 * dt);
+    run.hms = Some(deck_hms.finish());
     run
 }
 

@@ -23,6 +23,9 @@ pub struct Summary {
     pub capsized_at_s: Option<f64>,
     /// What the onsets led to: tipped over, slid, recovered (`crate::outcome`).
     pub outcome: crate::outcome::Outcome,
+    /// The deck's HMS quantities (MSI, WSI, SHR, …) over the run (`crate::hms::deck`); none for a run that never
+    /// started.
+    pub hms: Option<crate::hms::deck::HmsSummary>,
     pub analytic: AnalyticSummary,
     pub sim: SimSummary,
     pub agreement: AgreementSummary,
@@ -173,6 +176,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         failure: run.failure.as_ref().map(|e| e.to_string()),
         capsized_at_s: run.capsized_at,
         outcome: run.outcome.clone(),
+        hms: run.hms.clone(),
         analytic: AnalyticSummary { zero_crossings },
         sim: SimSummary {
             onsets,

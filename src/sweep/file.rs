@@ -134,6 +134,10 @@ pub enum MetricField {
     /// The `limits` envelope's critical tilt at the point, and the simulated onset tilt's difference from it.
     EnvelopeTilt,
     EnvelopeDTilt,
+    /// The deck's HMS quantities over the run (`summary.json`'s `hms`): MSI, WSI (%), SHR (m/s).
+    HmsMsi,
+    HmsWsi,
+    HmsShr,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -182,6 +186,21 @@ impl Metric {
             ["envelope", ..] => {
                 return Err("is `envelope.critical_tilt_deg` or `envelope.dtilt_deg`".into())
             }
+            ["hms", q] => {
+                let field = match *q {
+                    "msi" => MetricField::HmsMsi,
+                    "wsi_pct" => MetricField::HmsWsi,
+                    "shr_m_s" => MetricField::HmsShr,
+                    _ => return Err("is `hms.msi`, `hms.wsi_pct` or `hms.shr_m_s`".into()),
+                };
+                return Ok(Metric {
+                    name: name.to_string(),
+                    field,
+                    model: None,
+                    mode: None,
+                });
+            }
+            ["hms", ..] => return Err("is `hms.msi`, `hms.wsi_pct` or `hms.shr_m_s`".into()),
             _ => {}
         }
         let field = match parts[0] {
@@ -191,7 +210,7 @@ impl Metric {
             "onset_t" => MetricField::OnsetT,
             other => {
                 return Err(format!(
-                    "unknown metric `{other}` (onset_dt_s, onset_dangle_deg, ros_max_abs_diff, onset_t, envelope)"
+                    "unknown metric `{other}` (onset_dt_s, onset_dangle_deg, ros_max_abs_diff, onset_t, envelope, hms)"
                 ))
             }
         };
@@ -225,7 +244,9 @@ impl Metric {
             MetricField::OnsetDangle | MetricField::EnvelopeTilt | MetricField::EnvelopeDTilt => {
                 "°"
             }
-            MetricField::RosMaxAbsDiff => "–",
+            MetricField::RosMaxAbsDiff | MetricField::HmsMsi => "–",
+            MetricField::HmsWsi => "%",
+            MetricField::HmsShr => "m/s",
         }
     }
 }

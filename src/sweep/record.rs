@@ -23,6 +23,8 @@ pub struct PointRecord {
     pub capsized_at_s: Option<f64>,
     /// What the onsets led to (as `summary.json`'s `outcome`).
     pub outcome: crate::outcome::Outcome,
+    /// The deck's HMS quantities (as `summary.json`'s `hms`).
+    pub hms: Option<crate::hms::deck::HmsSummary>,
     /// The analytic models' first zero crossing per mode.
     pub analytic: Vec<ZeroCrossingJson>,
     pub sim: SimRecord,
@@ -84,6 +86,7 @@ impl PointRecord {
             pass: summary.completed && summary.agreement.pass,
             capsized_at_s: summary.capsized_at_s,
             outcome: summary.outcome,
+            hms: summary.hms,
             analytic: summary.analytic.zero_crossings,
             sim: SimRecord {
                 zero_crossings: summary.sim.zero_crossings,
@@ -120,6 +123,9 @@ impl PointRecord {
             MetricField::OnsetT => return self.onset_t(model),
             MetricField::EnvelopeTilt => return self.envelope.as_ref()?.critical_tilt_deg,
             MetricField::EnvelopeDTilt => return self.envelope.as_ref()?.dtilt_deg,
+            MetricField::HmsMsi => return self.hms.as_ref()?.msi,
+            MetricField::HmsWsi => return self.hms.as_ref()?.wsi_pct,
+            MetricField::HmsShr => return self.hms.as_ref()?.shr_m_s,
             _ => {}
         }
         let modes = self.agreement.get(model?)?;
@@ -127,9 +133,12 @@ impl PointRecord {
             MetricField::OnsetDt => r.onset_dt_s,
             MetricField::OnsetDangle => r.onset_dangle_deg,
             MetricField::RosMaxAbsDiff => Some(r.ros_max_abs_diff),
-            MetricField::OnsetT | MetricField::EnvelopeTilt | MetricField::EnvelopeDTilt => {
-                unreachable!("handled above")
-            }
+            MetricField::OnsetT
+            | MetricField::EnvelopeTilt
+            | MetricField::EnvelopeDTilt
+            | MetricField::HmsMsi
+            | MetricField::HmsWsi
+            | MetricField::HmsShr => unreachable!("handled above"),
         };
         match (m.mode, m.field) {
             (Some(mode), _) => read(modes.get(mode.name())?),

@@ -2,8 +2,8 @@
 //! the step's averaged contact forces belong to (the step midpoint), so the two are compared like for like.
 
 use crate::error::HarnessError;
-use crate::modes::{self, ModeRos};
 use crate::hms::deck::{DeckHms, HmsSummary};
+use crate::modes::{self, ModeRos};
 use crate::outcome::{EpisodeRules, Outcome, OutcomeTracker, Verdict};
 use crate::quasi_static::{QuasiStatic, QuasiStaticSample};
 use crate::scenario::Scenario;

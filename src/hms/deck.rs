@@ -80,7 +80,8 @@ impl<'a> DeckHms<'a> {
             let q = d.iso_world_deck.rotation;
             let p_world = d.iso_world_deck * Point3::from(self.p_hdc_deck);
             let r = p_world.coords - d.iso_world_deck.translation.vector;
-            let a_world = point_acceleration(&d.a_o_world, &d.w_deck_world, &d.alpha_deck_world, &r);
+            let a_world =
+                point_acceleration(&d.a_o_world, &d.w_deck_world, &d.alpha_deck_world, &r);
             let v_world = d.v_o_world + d.w_deck_world.cross(&r);
             let f_deck = q.inverse_transform_vector(&(self.g_world - a_world));
             let att = d.attitude();
@@ -107,7 +108,12 @@ impl<'a> DeckHms<'a> {
         let s = self.monitor.settings();
         let r = self.last;
         HmsSummary {
-            windows: if self.whole_run { "whole_run" } else { "standard" }.into(),
+            windows: if self.whole_run {
+                "whole_run"
+            } else {
+                "standard"
+            }
+            .into(),
             motion_window_s: s.motion_window_s,
             wind_window_s: s.wind_window_s,
             msi: r.and_then(|r| r.msi),

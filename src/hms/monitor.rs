@@ -199,7 +199,9 @@ impl HmsMonitor {
         }
         let wind_ok = self.wind10.coverage() >= WIND_VALID;
         let short_ok = self.wind2.coverage() >= WIND_VALID;
-        let shr = valid(&self.heave_rate, motion_ok).and_then(|w| w.rms()).map(|rms| round1(2.0 * rms));
+        let shr = valid(&self.heave_rate, motion_ok)
+            .and_then(|w| w.rms())
+            .map(|rms| round1(2.0 * rms));
         if let Some(shr) = shr {
             self.shr_2min.push(t, shr);
             self.shr_10min.push(t, shr);
@@ -222,12 +224,21 @@ impl HmsMonitor {
             wsi_pct: wsi,
             shr_m_s: shr,
             inclination_max_deg: valid(&self.incl, motion_ok).and_then(TrailingWindow::max),
-            roll_stbd_max_deg: valid(&self.roll, motion_ok).and_then(TrailingWindow::max).map(|v| v.max(0.0)),
-            roll_port_max_deg: valid(&self.roll, motion_ok).and_then(TrailingWindow::min).map(|v| (-v).max(0.0)),
-            pitch_up_max_deg: valid(&self.pitch, motion_ok).and_then(TrailingWindow::max).map(|v| v.max(0.0)),
-            pitch_down_max_deg: valid(&self.pitch, motion_ok).and_then(TrailingWindow::min).map(|v| (-v).max(0.0)),
+            roll_stbd_max_deg: valid(&self.roll, motion_ok)
+                .and_then(TrailingWindow::max)
+                .map(|v| v.max(0.0)),
+            roll_port_max_deg: valid(&self.roll, motion_ok)
+                .and_then(TrailingWindow::min)
+                .map(|v| (-v).max(0.0)),
+            pitch_up_max_deg: valid(&self.pitch, motion_ok)
+                .and_then(TrailingWindow::max)
+                .map(|v| v.max(0.0)),
+            pitch_down_max_deg: valid(&self.pitch, motion_ok)
+                .and_then(TrailingWindow::min)
+                .map(|v| (-v).max(0.0)),
             heave_max_m: heave_max,
-            heave_peak_trough_m: valid(&self.heave, motion_ok).and_then(|w| Some(w.max()? - w.min()?)),
+            heave_peak_trough_m: valid(&self.heave, motion_ok)
+                .and_then(|w| Some(w.max()? - w.min()?)),
             wind_mean_2min_kt: valid(&self.wind2, short_ok).and_then(TrailingWindow::mean),
             wind_mean_10min_kt: valid(&self.wind10, wind_ok).and_then(TrailingWindow::mean),
             gust_10min_kt: valid(&self.gust10, wind_ok).and_then(TrailingWindow::max),
@@ -352,6 +363,9 @@ mod tests {
         // Valid from 120 s (the 2-min windows full at 99 % and 95 %), amber 30 s later.
         let valid_from = 0.99 * 120.0;
         let amber = amber_at.expect("turns amber");
-        assert!(amber >= valid_from + 30.0 && amber <= valid_from + 31.0, "amber at {amber}");
+        assert!(
+            amber >= valid_from + 30.0 && amber <= valid_from + 31.0,
+            "amber at {amber}"
+        );
     }
 }

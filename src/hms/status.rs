@@ -124,9 +124,18 @@ mod tests {
     #[test]
     fn the_shr_limit_needs_its_2_min_minimum_to_go_over_and_its_10_min_mean_to_come_back() {
         let mut s = ShrLimit::default();
-        assert!(!s.update(1.0, 0.9, 0.8, 1.0), "the 2-min minimum is under the limit");
-        assert!(s.update(1.0, 1.0, 0.8, 1.0), "SHR and its 2-min minimum at the limit");
-        assert!(s.update(0.9, 0.9, 1.0, 1.0), "the 10-min mean still at the limit");
+        assert!(
+            !s.update(1.0, 0.9, 0.8, 1.0),
+            "the 2-min minimum is under the limit"
+        );
+        assert!(
+            s.update(1.0, 1.0, 0.8, 1.0),
+            "SHR and its 2-min minimum at the limit"
+        );
+        assert!(
+            s.update(0.9, 0.9, 1.0, 1.0),
+            "the 10-min mean still at the limit"
+        );
         assert!(!s.update(0.9, 0.9, 0.9, 1.0));
     }
 

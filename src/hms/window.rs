@@ -45,7 +45,9 @@ impl TrailingWindow {
 
     /// The next sample (times increasing).
     pub fn push(&mut self, t: f64, value: f64) {
-        let cover = self.last_t.map_or(0.0, |t0| (t - t0).clamp(0.0, self.max_gap_s));
+        let cover = self
+            .last_t
+            .map_or(0.0, |t0| (t - t0).clamp(0.0, self.max_gap_s));
         self.last_t = Some(t);
         let k = self.pushed;
         self.pushed += 1;
@@ -64,7 +66,11 @@ impl TrailingWindow {
         // Samples at or before t − span leave the window.
         let first_kept = k + 1 - self.samples.len() as u64;
         let mut dropped = 0;
-        while self.samples.front().is_some_and(|&(ts, _, _)| ts <= t - self.span_s) {
+        while self
+            .samples
+            .front()
+            .is_some_and(|&(ts, _, _)| ts <= t - self.span_s)
+        {
             let (_, v, c) = self.samples.pop_front().expect("non-empty");
             self.sum -= v;
             self.sum_sq -= v * v;
@@ -113,7 +119,8 @@ impl TrailingWindow {
     }
 
     pub fn rms(&self) -> Option<f64> {
-        (!self.samples.is_empty()).then(|| (self.sum_sq / self.samples.len() as f64).max(0.0).sqrt())
+        (!self.samples.is_empty())
+            .then(|| (self.sum_sq / self.samples.len() as f64).max(0.0).sqrt())
     }
 }
 
@@ -132,7 +139,11 @@ mod tests {
             let v = ((k * 37 % 101) as f64 - 50.0) * 0.1;
             w.push(t, v);
             all.push((t, v));
-            let inside: Vec<f64> = all.iter().filter(|(ts, _)| *ts > t - 10.0).map(|p| p.1).collect();
+            let inside: Vec<f64> = all
+                .iter()
+                .filter(|(ts, _)| *ts > t - 10.0)
+                .map(|p| p.1)
+                .collect();
             let max = inside.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let min = inside.iter().copied().fold(f64::INFINITY, f64::min);
             let mean = inside.iter().sum::<f64>() / inside.len() as f64;
@@ -148,6 +159,10 @@ mod tests {
         }
         assert!((w.coverage() - 1.0).abs() < 1e-12);
         w.push(25.0, 0.0);
-        assert!((w.coverage() - (10.0 - 5.0 + 1.0 + 0.0) / 10.0).abs() < 1e-9, "{}", w.coverage());
+        assert!(
+            (w.coverage() - (10.0 - 5.0 + 1.0 + 0.0) / 10.0).abs() < 1e-9,
+            "{}",
+            w.coverage()
+        );
     }
 }

@@ -1,0 +1,63 @@
+//! Every run's `hms` block (summary.json) from its own deck, against the standard's definitions worked by hand: a
+//! heaving deck's SHR and heave, a deck held at a tilt's MSI and inclination.
+
+use crate::util::repo;
+
+fn hms_of(text: &str) -> helistab::hms::deck::HmsSummary {
+    let scenario =
+        helistab::scenario::parse(&repo("scenarios/reference/hms_case.toml"), text.to_string())
+            .unwrap();
+    let model = scenario.helicopter().unwrap();
+    let (run, _) = helistab::runner::run(&scenario, &model);
+    assert!(run.failure.is_none(), "{:?}", run.failure);
+    run.hms.unwrap()
+}
+
+/// A vessel heaving A = 1.5 m at T = 10 s for six periods: SHR = 2·(2πA/T)/√2 = 1.33 → 1.3 m/s, the largest
+/// displacement from the mean level A, no tilt (MSI 0), over the whole run (shorter than 20 min), and red (SHR at
+/// the 1.3 m/s limit, its 2-min minimum too).
+#[test]
+fn a_heaving_deck_gives_its_shr_and_heave() {
+    let h = hms_of(
+        r#"
+helicopter = "../helicopters/reference.urdf"
+mu = 0.65
+duration_s = 60.0
+[deck_motion]
+kind = "vessel"
+centre_deck_m = [4.0, 0.0, 0.0]
+heave = [{ amplitude = 1.5, period_s = 10.0 }]
+"#,
+    );
+    assert_eq!(h.windows, "whole_run");
+    assert_eq!(h.motion_window_s, 60.0);
+    let shr = 2.0 * (2.0 * std::f64::consts::PI * 1.5 / 10.0) / 2f64.sqrt();
+    assert_eq!(h.shr_m_s, Some(helistab::hms::quantities::round1(shr)));
+    assert!((h.heave_max_m.unwrap() - 1.5).abs() < 1e-3, "{h:?}");
+    assert_eq!(h.msi, Some(0.0));
+    assert_eq!(h.wsi_pct, Some(0.0));
+    assert_eq!(h.landing_status, "red");
+}
+
+/// A deck tilted to 5° (in 5 s) and held: the largest MSI is 10 × 5 = 50.0, the inclination and the roll 5°, and
+/// the status red (past the default 3° roll limit).
+#[test]
+fn a_deck_held_at_a_tilt_gives_ten_times_its_degrees() {
+    let h = hms_of(
+        r#"
+helicopter = "../helicopters/reference.urdf"
+mu = 0.65
+duration_s = 30.0
+[deck_motion]
+kind = "tilt_ramp"
+axis = "roll"
+hold_s = 1.0
+rate_deg_s = 1.0
+max_deg = 5.0
+"#,
+    );
+    assert_eq!(h.msi, Some(50.0), "{h:?}");
+    assert!((h.inclination_max_deg.unwrap() - 5.0).abs() < 1e-9);
+    assert!((h.roll_max_deg.unwrap() - 5.0).abs() < 1e-9);
+    assert_eq!(h.landing_status, "red");
+}

@@ -29,6 +29,8 @@ pub struct Sample {
     pub aero_world: [PointForceWorld; 4],
     /// The relative wind at the helicopter's actual state and the lift, when there are force models.
     pub air: Option<AirSample>,
+    /// The deck's HMS display at its latest update (4 Hz; [`crate::hms::deck`]).
+    pub hms: Option<crate::hms::HmsRow>,
 }
 
 /// The air at the helicopter during one step.
@@ -227,12 +229,14 @@ pub fn run_with(
                 .find(|e| e.kind == helistab_sim::OnsetKind::Capsize)
                 .map(|e| e.t);
         }
+        deck_hms.push(readout.t, air.map(|a| a.speed));
         let sample = Sample {
             sim: readout,
             analytic: a,
             ros_sim,
             aero_world: forces_world,
             air,
+            hms: deck_hms.last(),
         };
         if let Some(reason) = non_finite_output(&sample, &mut scratch) {
             run.failure = Some(HarnessError::RunFailed {
@@ -250,7 +254,6 @@ pub fn run_with(
         if !had_onset && tracker.had_onset() {
             scene.enable_outcome_geometry();
         }
-        deck_hms.push(readout.t, air.map(|a| a.speed));
         on_step(&sample, &run.onsets);
         if stop_at.is_some_and(|t| readout.t >= t - 0.5 * dt) {
             break;

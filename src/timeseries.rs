@@ -25,6 +25,7 @@ pub fn header() -> String {
             ",normal_{w}_n,friction_x_{w}_n,friction_y_{w}_n,gap_{w}_m,slip_{w}_m"
         ));
     }
+    s.push_str(",hms_msi,hms_wsi_pct,hms_shr_m_s,hms_landing_status");
     s
 }
 
@@ -91,6 +92,14 @@ impl TimeseriesWriter {
             self.num(w.gap);
             self.num(w.slip_deck.norm());
         }
+        // The deck's HMS display at its latest update: empty while a window is not valid.
+        let h = smp.hms;
+        self.opt(h.and_then(|h| h.msi));
+        self.opt(h.and_then(|h| h.wsi_pct));
+        self.opt(h.and_then(|h| h.shr_m_s));
+        self.line.push(',');
+        self.line
+            .push_str(h.map_or("off", |h| h.landing_status.name()));
         self.line.push('\n');
         self.out
             .write_all(self.line.as_bytes())

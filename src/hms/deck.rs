@@ -104,6 +104,11 @@ impl<'a> DeckHms<'a> {
         }
     }
 
+    /// The display at the latest update.
+    pub fn last(&self) -> Option<HmsRow> {
+        self.last
+    }
+
     pub fn finish(self) -> HmsSummary {
         let s = self.monitor.settings();
         let r = self.last;

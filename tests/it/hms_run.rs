@@ -8,9 +8,17 @@ fn hms_of(text: &str) -> helistab::hms::deck::HmsSummary {
         helistab::scenario::parse(&repo("scenarios/reference/hms_case.toml"), text.to_string())
             .unwrap();
     let model = scenario.helicopter().unwrap();
-    let (run, _) = helistab::runner::run(&scenario, &model);
+    let (run, samples) = helistab::runner::run(&scenario, &model);
     assert!(run.failure.is_none(), "{:?}", run.failure);
-    run.hms.unwrap()
+    let h = run.hms.unwrap();
+    // The last step carries the display the summary gives (timeseries.csv's `hms_*` columns).
+    let last = samples.last().unwrap().hms.unwrap();
+    assert_eq!(
+        (last.msi, last.shr_m_s, last.wsi_pct),
+        (h.msi, h.shr_m_s, h.wsi_pct)
+    );
+    assert_eq!(last.landing_status.name(), h.landing_status);
+    h
 }
 
 /// A vessel heaving A = 1.5 m at T = 10 s for six periods: SHR = 2·(2πA/T)/√2 = 1.33 → 1.3 m/s, the largest

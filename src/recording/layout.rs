@@ -51,6 +51,7 @@ pub(super) fn run(aero: bool) -> Blueprint {
     let mut more = vec![
         plot("wheel loads, N", &["plots/wheel_load".into()]),
         plot("MMS", &["plots/mms".into()]),
+        plot("HMS: MSI and WSI, %", &["plots/hms".into()]),
     ];
     if aero {
         more.push(plot(

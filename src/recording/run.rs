@@ -180,6 +180,7 @@ fn log_statics(
     }
     style_lines(rec, "plots/wheel_load", &["N", "P", "S"], None)?;
     style_series(rec, "plots/mms", "MMS", None)?;
+    style_lines(rec, "plots/hms", &["MSI", "WSI %"], None)?;
     if aero {
         for (path, name, _) in AIR_SERIES {
             style_series(rec, path, name, None)?;
@@ -243,6 +244,19 @@ fn log_steps(rec: &Recording, scenario: &Scenario, batch: &StepBatch, aero: bool
         times(),
         plotted.iter().map(|s| s.analytic.severity.mms).collect(),
     )?;
+
+    // The deck's HMS display: MSI and WSI (%) as the instances of each row, NaN (a gap) while a window is not valid.
+    let hms = plotted
+        .iter()
+        .flat_map(|s| {
+            let h = s.hms;
+            [
+                h.and_then(|h| h.msi).unwrap_or(f64::NAN),
+                h.and_then(|h| h.wsi_pct).unwrap_or(f64::NAN),
+            ]
+        })
+        .collect();
+    send_rows(rec, "plots/hms", times(), hms, 2)?;
 
     // The air at the helicopter: relative wind speed and direction, main-rotor lift (when there are force models).
     if aero {

@@ -311,7 +311,7 @@ fn the_events_are_the_summarys_onsets_and_crossings() {
 }
 
 /// Beyond the ROS plots: the static `scenario` document holds the scenario file's text; `plots/mms` one row per
-/// logged step with timeseries.csv's MMS; the wheel-reaction arrows (`world/reactions`) one row per 3D-scene step
+/// logged step with timeseries.csv's MMS, `plots/hms` with its `hms_msi`; the wheel-reaction arrows (`world/reactions`) one row per 3D-scene step
 /// (every 32nd step of this 1920 Hz run: the scene is at 60 Hz), N, P and S, of lengths in proportion to the
 /// reactions of the CSV; the critical instantaneous centre (`world/deck/critical_centre`) one row per scene step
 /// with at most one point.
@@ -369,6 +369,26 @@ fn the_recording_holds_the_scenario_text_the_mms_and_the_3d_scene() {
             "mms at step {}",
             step_of(r)
         );
+    }
+
+    // The HMS display (MSI, then WSI, each row): the CSV's `hms_msi` where it is valid, a gap (NaN) where not.
+    let msi = scalar_series(&rrd, "plots/hms", "step", (0, 2));
+    assert_eq!(
+        msi.len(),
+        plotted.len(),
+        "plots/hms: one row per logged step"
+    );
+    for r in &plotted {
+        let cell = r[col("hms_msi")];
+        let logged = msi[&step_of(r)];
+        match cell.parse::<f64>() {
+            Ok(v) => assert_eq!(logged, v, "hms_msi at step {}", step_of(r)),
+            Err(_) => assert!(
+                logged.is_nan(),
+                "step {}: {logged} for an empty cell",
+                step_of(r)
+            ),
+        }
     }
 
     // The 3D scene: steps 1, 33, 65, … (1920 Hz / 60 Hz).

@@ -140,10 +140,10 @@ pub fn run_with(
     let p_hdc_deck = Vector3::new(helideck.centre_deck.x, helideck.centre_deck.y, 0.0);
     let mut deck_hms = DeckHms::new(
         motion,
+        scenario.environment.wind.as_deref(),
         p_hdc_deck,
         scenario.g_world,
         scenario.duration_s,
-        scenario.environment.wind.is_some(),
     );
     let mut scratch = Vec::new();
     let mut stop_at = None;
@@ -229,7 +229,7 @@ pub fn run_with(
                 .find(|e| e.kind == helistab_sim::OnsetKind::Capsize)
                 .map(|e| e.t);
         }
-        deck_hms.push(readout.t, air.map(|a| a.speed));
+        deck_hms.push(readout.t);
         let sample = Sample {
             sim: readout,
             analytic: a,

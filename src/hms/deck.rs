@@ -1,10 +1,13 @@
 //! The HMS quantities of a simulated deck, for `summary.json`'s `hms` block: the deck's own motion sampled at the
-//! helideck centre at 4 Hz (exact, from the deck-motion source), and the scenario's wind as the helicopter feels it.
-//! A run shorter than the standard's windows is read over its whole length, and the block says so.
+//! helideck centre at 4 Hz (exact, from the deck-motion source), and the scenario's wind over the deck there (the
+//! air's horizontal velocity relative to that point). They are the deck's and the wind's, not the helicopter's: a run
+//! that stops early (a helicopter tipped over) still reports them over its planned duration. A run shorter than the
+//! standard's windows is read over its whole length, and the block says so.
 
 use super::monitor::{HmsMonitor, HmsRow, HmsSettings, MotionSample};
 use super::quantities::KT_PER_M_S;
 use helistab_analytic::point_acceleration;
+use helistab_models::wind::WindSource;
 use helistab_models::DeckMotion;
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -37,6 +40,8 @@ pub struct HmsSummary {
 /// Samples a run's deck and wind as the run goes.
 pub struct DeckHms<'a> {
     motion: &'a dyn DeckMotion,
+    wind: Option<&'a dyn WindSource>,
+    duration_s: f64,
     p_hdc_deck: Vector3<f64>,
     g_world: Vector3<f64>,
     monitor: HmsMonitor,
@@ -48,19 +53,22 @@ pub struct DeckHms<'a> {
 }
 
 impl<'a> DeckHms<'a> {
-    /// The deck `motion` with its helideck centre at `p_hdc_deck` (deck frame, on the surface), over a run of
-    /// `duration_s`, with or without a wind.
+    /// The deck `motion` with its helideck centre at `p_hdc_deck` (deck frame, on the surface), in the `wind` if
+    /// there is one, over a run of `duration_s`.
     pub fn new(
         motion: &'a dyn DeckMotion,
+        wind: Option<&'a dyn WindSource>,
         p_hdc_deck: Vector3<f64>,
         g_world: Vector3<f64>,
         duration_s: f64,
-        has_wind: bool,
     ) -> Self {
         let standard = HmsSettings::default();
         let whole_run = duration_s < standard.motion_window_s;
+        let has_wind = wind.is_some();
         DeckHms {
             motion,
+            wind,
+            duration_s,
             p_hdc_deck,
             g_world,
             monitor: HmsMonitor::new(standard.within(duration_s), has_wind),
@@ -72,9 +80,9 @@ impl<'a> DeckHms<'a> {
         }
     }
 
-    /// The run has reached time `t` (s); `wind_m_s` is the wind speed at the helicopter then, if there is a wind.
-    pub fn push(&mut self, t: f64, wind_m_s: Option<f64>) {
-        while self.next_t <= t + 1e-9 {
+    /// Samples up to time `t` (s), and no further than the run's planned duration.
+    pub fn push(&mut self, t: f64) {
+        while self.next_t <= t.min(self.duration_s) + 1e-9 {
             let ts = self.next_t;
             let d = self.motion.state(ts);
             let q = d.iso_world_deck.rotation;
@@ -93,8 +101,10 @@ impl<'a> DeckHms<'a> {
                 heave_m: p_world.z - self.p_hdc_deck.z,
                 heave_rate_m_s: v_world.z,
             });
-            if let Some(w) = wind_m_s {
-                self.monitor.push_wind(ts, w * KT_PER_M_S);
+            if let Some(w) = self.wind {
+                let mut over_deck = w.v_air_world(ts) - v_world;
+                over_deck.z = 0.0;
+                self.monitor.push_wind(ts, over_deck.norm() * KT_PER_M_S);
             }
             let row = self.monitor.update(ts);
             self.msi_max = max_of(self.msi_max, row.msi);
@@ -109,7 +119,9 @@ impl<'a> DeckHms<'a> {
         self.last
     }
 
-    pub fn finish(self) -> HmsSummary {
+    /// The block over the planned duration (sampled on past the run's end if it stopped early).
+    pub fn finish(mut self) -> HmsSummary {
+        self.push(self.duration_s);
         let s = self.monitor.settings();
         let r = self.last;
         HmsSummary {

@@ -227,6 +227,16 @@ fn onset_to_outcome_every_onset_has_an_outcome_and_no_failure_without_negative_r
                 );
             }
         }
+        // The deck's HMS quantities are there for every point of the harmonic study, tipped over or not (they are of
+        // the deck, over the planned duration): an MSI of at least 10 × the smallest amplitude's 24° (to 1 %: the
+        // deck passes through that tilt at a 4 Hz sample; on the deck-level axis the helideck centre, on the axis, feels
+        // no other acceleration, and the 10 m axis's swing adds to it at the extremes).
+        if file.ends_with("ci/onset_vs_outcome.toml") {
+            let msi = &report["metrics"]["hms.msi"];
+            assert_eq!(msi["n"], points.len(), "{msi}");
+            assert!(msi["min"].as_f64().unwrap() >= 0.99 * 240.0, "{msi}");
+            assert_eq!(report["metrics"]["hms.wsi_pct"]["max"], 0.0, "no wind");
+        }
         let o2o = &report["onset_to_outcome"];
         assert_eq!(o2o["onsets"], onsets, "{file}");
         let binned: u64 = o2o["by_impulse"]

@@ -183,6 +183,7 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
             zero_crossings: sim_crossings,
             ros_half_step_change: cmp.half_step_change,
             warnings: [
+                scenario.notes.clone(),
                 scenario.solver.departures_from_default(),
                 crate::convergence::warnings(&scenario.solver, scenario.deck_accelerates, cmp),
             ]

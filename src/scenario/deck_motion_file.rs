@@ -2,7 +2,7 @@
 
 use crate::error::HarnessError;
 use crate::io::Check;
-use helistab_models::deck_motion::mru_replay::load_mru_csv;
+use helistab_models::deck_motion::mru_replay::load_mru_csv_holding;
 use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
 use helistab_models::deck_motion::{Dof6, WithYaw};
 use helistab_models::signal::{Drift, Harmonic, Harmonics, Pulse, Signal, Zero};
@@ -167,6 +167,17 @@ pub struct MruCsvFile {
     #[serde(deserialize_with = "crate::io::exact")]
     pub mru_deck_m: [f64; 3],
     pub yaw_drift: Option<DriftFile>,
+    /// The translations the record holds, of `surge`, `sway`, `heave` (default all three); the others are zero by
+    /// this declaration, and the run's summary says so.
+    pub translations: Option<Vec<TranslationFile>>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TranslationFile {
+    Surge,
+    Sway,
+    Heave,
 }
 
 /// A JONSWAP sea state through a vessel response table (CSV), seeded.
@@ -270,6 +281,34 @@ fn with_drift(
 }
 
 impl DeckMotionFile {
+    /// What the run's summary must say about the deck motion as declared: the translations an MRU record does not
+    /// hold, zero by declaration.
+    pub fn notes(&self) -> Vec<String> {
+        let DeckMotionFile::MruCsv(MruCsvFile {
+            translations: Some(list),
+            ..
+        }) = self
+        else {
+            return Vec::new();
+        };
+        let absent: Vec<&str> = [
+            (TranslationFile::Surge, "surge"),
+            (TranslationFile::Sway, "sway"),
+            (TranslationFile::Heave, "heave"),
+        ]
+        .into_iter()
+        .filter(|(k, _)| !list.contains(k))
+        .map(|(_, n)| n)
+        .collect();
+        if absent.is_empty() {
+            return Vec::new();
+        }
+        vec![format!(
+            "deck motion: the MRU record holds no {}; zero by the scenario's declaration (deck_motion.translations)",
+            absent.join(" or ")
+        )]
+    }
+
     /// Whether the deck accelerates between its velocity jumps: every kind but a still or tilting deck.
     pub fn accelerates(&self) -> bool {
         !matches!(self, DeckMotionFile::TiltRamp(_) | DeckMotionFile::Still(_))
@@ -395,8 +434,19 @@ impl DeckMotionFile {
                 file,
                 mru_deck_m,
                 yaw_drift,
+                translations,
             }) => {
-                let record = load_mru_csv(&c.input_file("deck_motion.file", &file)?)?;
+                let holds = match &translations {
+                    None => [true; 3],
+                    Some(list) => [
+                        TranslationFile::Surge,
+                        TranslationFile::Sway,
+                        TranslationFile::Heave,
+                    ]
+                    .map(|k| list.contains(&k)),
+                };
+                let record =
+                    load_mru_csv_holding(&c.input_file("deck_motion.file", &file)?, holds)?;
                 (
                     Box::new(VesselMotion {
                         p_centre_deck: c.deck_point("deck_motion.mru_deck_m", mru_deck_m)?,

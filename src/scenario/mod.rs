@@ -258,6 +258,8 @@ pub struct Scenario {
     pub deck_motion: Box<dyn DeckMotion>,
     /// The deck accelerates between its velocity jumps (every kind but a still or tilting deck).
     pub deck_accelerates: bool,
+    /// What the summary must say of the inputs as declared (`sim.warnings`): translations zero by declaration.
+    pub notes: Vec<String>,
     pub solver: SolverSettings,
     pub agreement: Agreement,
     pub onset: OnsetFile,
@@ -300,6 +302,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     let (placement, fuselage_roll) = raw.placement.build(&c)?;
     let p_n_deck = placement.p_n_deck;
     let deck_accelerates = raw.deck_motion.accelerates();
+    let notes = raw.deck_motion.notes();
     let (deck_motion, deck_span) = raw.deck_motion.build(&c, p_n_deck)?;
     if let Some(span) = deck_span {
         if duration_s > span {
@@ -432,6 +435,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         fuselage_roll,
         deck_motion,
         deck_accelerates,
+        notes,
         solver,
         agreement,
         onset,

@@ -69,3 +69,60 @@ max_deg = 5.0
     assert!((h.roll_max_deg.unwrap() - 5.0).abs() < 1e-9);
     assert_eq!(h.landing_status, "red");
 }
+
+/// A helideck MRU's record as most of them write it — roll, pitch, heading and heave only, at 2 Hz — read with
+/// `translations = ["heave"]`: surge and sway are zero by that declaration and the summary says so, and the heave
+/// comes through to the HMS (amplitude 0.8 m at 8 s: SHR 2·(2π·0.8/8)/√2 = 0.89 → 0.9 m/s).
+#[test]
+fn a_heave_only_mru_record_is_read_as_declared() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("mru.csv");
+    let mut text = String::from("time_s,roll_deg,pitch_deg,yaw_deg,heave_m\n");
+    for k in 0..=240 {
+        let t = k as f64 * 0.5;
+        let heave = 0.8 * (2.0 * std::f64::consts::PI * t / 8.0).sin();
+        text += &format!("{t},0,0,0,{heave}\n");
+    }
+    std::fs::write(&csv, text).unwrap();
+    let scenario_text = format!(
+        r#"
+helicopter = "{}"
+mu = 0.65
+duration_s = 96.0
+[deck_motion]
+kind = "mru_csv"
+file = "{}"
+mru_deck_m = [4.0, 0.0, 0.0]
+translations = ["heave"]
+"#,
+        repo("scenarios/helicopters/reference.urdf").display(),
+        csv.display()
+    );
+    let file = dir.path().join("heave_only.toml");
+    let scenario = helistab::scenario::parse(&file, scenario_text).unwrap();
+    let model = scenario.helicopter().unwrap();
+    let (run, samples) = helistab::runner::run(&scenario, &model);
+    assert!(run.failure.is_none(), "{:?}", run.failure);
+    let analytic = helistab::QuasiStatic::new(&model, &scenario);
+    let cmp = helistab::compare(
+        &run,
+        &samples,
+        &analytic,
+        scenario.deck_motion.as_ref(),
+        &scenario.agreement,
+    );
+    let summary = helistab::summary::build(&scenario, &model, &run, &cmp);
+    assert!(
+        summary
+            .sim
+            .warnings
+            .iter()
+            .any(|w| w.contains("holds no surge or sway")),
+        "{:?}",
+        summary.sim.warnings
+    );
+    let h = run.hms.unwrap();
+    assert_eq!(h.shr_m_s, Some(0.9), "{h:?}");
+    assert!((h.heave_max_m.unwrap() - 0.8).abs() < 0.01, "{h:?}");
+    assert_eq!(h.msi, Some(0.0));
+}

@@ -4,7 +4,8 @@
 //! which an MRU always outputs), and for each translation either its displacement or its acceleration:
 //! `surge_m` or `surge_acc_m_s2`, `sway_m` or `sway_acc_m_s2`, `heave_m` or `heave_acc_m_s2` — of the MRU's
 //! position, with the signs of [`VesselMotion`](super::VesselMotion) (surge forward, sway to starboard, heave up).
-//! Time zero of the run is the first sample.
+//! A record that holds only some translations (most helideck MRUs give heave alone) is read with
+//! [`load_mru_csv_holding`]: the others are zero by declaration. Time zero of the run is the first sample.
 //!
 //! Every channel becomes a natural cubic spline, so the replayed motion is C² and its rates and accelerations are
 //! the exact derivatives of the interpolant (never a separate, inconsistent differentiation of noisy samples). The
@@ -70,8 +71,15 @@ pub fn displacement_from_acceleration(t: &[f64], a: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Reads an MRU record. Needs at least 4 samples.
+/// Reads an MRU record holding every translation. Needs at least 4 samples.
 pub fn load_mru_csv(path: &Path) -> Result<MruRecord, ModelError> {
+    load_mru_csv_holding(path, [true; 3])
+}
+
+/// Reads an MRU record that holds the translations `holds` (surge, sway, heave): each held one needs its column, the
+/// others are zero by declaration and must have none (a column the declaration leaves out is a mistake, not data to
+/// drop). Most helideck MRUs output roll, pitch, heading and heave only.
+pub fn load_mru_csv_holding(path: &Path, holds: [bool; 3]) -> Result<MruRecord, ModelError> {
     let optional: Vec<&str> = MRU_TRANSLATIONS
         .iter()
         .flat_map(|(d, a)| [*d, *a])
@@ -85,6 +93,24 @@ pub fn load_mru_csv(path: &Path) -> Result<MruRecord, ModelError> {
     let angle = |k: usize| spline(t.columns[k].iter().map(|v| v * rad).collect());
     let mut translation = Vec::with_capacity(3);
     for (i, (disp, acc)) in MRU_TRANSLATIONS.iter().enumerate() {
+        if !holds[i] {
+            if let Some(col) = [disp, acc]
+                .iter()
+                .zip([2 * i, 2 * i + 1])
+                .find(|(_, k)| t.optional[*k].is_some())
+            {
+                return Err(ModelError::Csv {
+                    file: path.to_path_buf(),
+                    line: 1,
+                    column: (*col.0).to_string(),
+                    message: "the record has this column, but the scenario declares that it holds no such \
+                              translation (deck_motion.translations)"
+                        .into(),
+                });
+            }
+            translation.push(Box::new(crate::signal::Zero) as Box<dyn Signal>);
+            continue;
+        }
         let values = match (&t.optional[2 * i], &t.optional[2 * i + 1]) {
             (Some(x), _) => x.clone(),
             (None, Some(a)) => displacement_from_acceleration(&time, a),

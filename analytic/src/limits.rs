@@ -47,9 +47,17 @@ pub fn critical_mms_tip(
     if reserve <= 0.0 {
         return Ok(Some(0.0));
     }
-    let drive = orientation_factor(geometry, axis, theta_h) * f_grav(geometry, axis);
-    Ok((drive > 0.0).then(|| reserve / drive))
+    // A motion along the axis does not drive it: n·u is 0 there, or a rounding of 0 (sin π = 1.2e-16), which would
+    // read as a critical MMS of 5e15 instead of none.
+    let factor = orientation_factor(geometry, axis, theta_h);
+    if factor <= ALONG_AXIS {
+        return Ok(None);
+    }
+    Ok(Some(reserve / (factor * f_grav(geometry, axis))))
 }
+
+/// |n·u| below which a motion direction is taken as along a tipping axis (1e-12 rad off it).
+const ALONG_AXIS: f64 = 1e-12;
 
 /// Critical MMS for tipping over all three axes: the smallest, and the axis it belongs to.
 pub fn critical_mms_tip_any(

@@ -174,3 +174,39 @@ fn critical_wind_speed_by_the_bracketed_root_finder() {
     // 1e-9 m/s: both root finders converge to round-off of the bracket.
     assert!((u_star - lo).abs() < 1e-9, "{u_star} vs {lo}");
 }
+
+/// A motion along a tipping axis does not drive it, even where the direction's sine is a rounding of 0: P–S runs
+/// along y, so a lateral push (θ_h = 0 or 180°, sin 180° = 1.2e-16) has no critical MMS for it (it read 5.1e15).
+#[test]
+fn a_motion_along_an_axis_has_no_critical_mms_for_it() {
+    for theta_h in [0.0, std::f64::consts::PI, -std::f64::consts::PI] {
+        assert_eq!(
+            critical_mms_tip(&reference(), TipAxis::PS, theta_h, G, MASS, &[], &[]).unwrap(),
+            None,
+            "θ_h = {theta_h}"
+        );
+    }
+    // Just off the axis it does, and grows without bound as the direction turns onto it.
+    let m = critical_mms_tip(
+        &reference(),
+        TipAxis::PS,
+        std::f64::consts::PI - 1e-3,
+        G,
+        MASS,
+        &[],
+        &[],
+    )
+    .unwrap()
+    .unwrap();
+    let head_on = critical_mms_tip(
+        &reference(),
+        TipAxis::PS,
+        -std::f64::consts::FRAC_PI_2,
+        G,
+        MASS,
+        &[],
+        &[],
+    )
+    .unwrap();
+    assert!(m > 100.0 && m.is_finite(), "{m} ({head_on:?} pushing aft)");
+}

@@ -101,17 +101,7 @@ translations = ["heave"]
     let file = dir.path().join("heave_only.toml");
     let scenario = helistab::scenario::parse(&file, scenario_text).unwrap();
     let model = scenario.helicopter().unwrap();
-    let (run, samples) = helistab::runner::run(&scenario, &model);
-    assert!(run.failure.is_none(), "{:?}", run.failure);
-    let analytic = helistab::QuasiStatic::new(&model, &scenario);
-    let cmp = helistab::compare(
-        &run,
-        &samples,
-        &analytic,
-        scenario.deck_motion.as_ref(),
-        &scenario.agreement,
-    );
-    let summary = helistab::summary::build(&scenario, &model, &run, &cmp);
+    let (run, _, summary) = crate::util::run_in_process(&scenario, &model);
     assert!(
         summary
             .sim

@@ -501,17 +501,7 @@ struct Kept {
 fn run_kept(path: &str) -> Kept {
     let scenario = helistab::scenario::load(&repo(&format!("scenarios/{path}.toml"))).unwrap();
     let model = scenario.helicopter().unwrap();
-    let (run, samples) = helistab::runner::run(&scenario, &model);
-    assert!(run.failure.is_none(), "{:?}", run.failure);
-    let analytic = helistab::QuasiStatic::new(&model, &scenario);
-    let cmp = helistab::compare(
-        &run,
-        &samples,
-        &analytic,
-        scenario.deck_motion.as_ref(),
-        &scenario.agreement,
-    );
-    let summary = helistab::summary::build(&scenario, &model, &run, &cmp);
+    let (_, samples, summary) = crate::util::run_in_process(&scenario, &model);
     Kept {
         scenario,
         model,

@@ -112,3 +112,27 @@ pub fn verify_rrd(rrd: &Path) {
         ),
     }
 }
+
+/// Runs a loaded scenario in process, keeping its samples, and builds its summary as `run` writes it (the run must
+/// reach its end).
+pub fn run_in_process(
+    scenario: &helistab::scenario::Scenario,
+    model: &helistab_models::HelicopterModel,
+) -> (
+    helistab::runner::Run,
+    Vec<helistab::runner::Sample>,
+    Summary,
+) {
+    let (run, samples) = helistab::runner::run(scenario, model);
+    assert!(run.failure.is_none(), "{:?}", run.failure);
+    let analytic = helistab::QuasiStatic::new(model, scenario);
+    let cmp = helistab::compare(
+        &run,
+        &samples,
+        &analytic,
+        scenario.deck_motion.as_ref(),
+        &scenario.agreement,
+    );
+    let summary = helistab::summary::build(scenario, model, &run, &cmp);
+    (run, samples, summary)
+}

@@ -184,6 +184,8 @@ pub struct OutcomeTracker<'a> {
     last: Option<LastStep>,
     /// Per wheel: the distance its material point slid over the deck, m.
     slid_path: [f64; 3],
+    /// Per mode (`Mode::index`): the time with the rigid-body ROS < 0, s, and ∫ −ROS dt over it, s.
+    negative_ros: [(f64, f64); 5],
     out: Outcome,
 }
 
@@ -227,6 +229,7 @@ impl<'a> OutcomeTracker<'a> {
             stop_at: None,
             last: None,
             slid_path: [0.0; 3],
+            negative_ros: [(0.0, 0.0); 5],
             out: OutcomeTracker::empty(),
         }
     }
@@ -246,14 +249,8 @@ impl<'a> OutcomeTracker<'a> {
             yaw_deg: 0.0,
             max_wheel_lift_m: 0.0,
             body_contact_t_s: None,
-            negative_ros_s: Mode::ALL
-                .iter()
-                .map(|m| (m.name().to_string(), 0.0))
-                .collect(),
-            negative_ros_impulse: Mode::ALL
-                .iter()
-                .map(|m| (m.name().to_string(), 0.0))
-                .collect(),
+            negative_ros_s: per_mode([0.0; 5]),
+            negative_ros_impulse: per_mode([0.0; 5]),
         }
     }
 
@@ -281,25 +278,16 @@ impl<'a> OutcomeTracker<'a> {
     pub fn push(&mut self, s: &Sample, onsets: &[OnsetEvent], dt: f64) -> Verdict {
         let r = &s.sim;
         let t = r.t;
-        for (mode, ros) in Mode::ALL
-            .iter()
-            .map(|&m| (m, s.analytic.ros[Fidelity::RigidBody as usize].get(m)))
-        {
+        for mode in Mode::ALL {
+            let ros = s.analytic.ros[Fidelity::RigidBody as usize].get(mode);
             if let Some(v) = ros.filter(|v| *v < 0.0) {
-                *self
-                    .out
-                    .negative_ros_s
-                    .get_mut(mode.name())
-                    .expect("every mode") += dt;
-                *self
-                    .out
-                    .negative_ros_impulse
-                    .get_mut(mode.name())
-                    .expect("every mode") -= v * dt;
+                self.negative_ros[mode.index()].0 += dt;
+                self.negative_ros[mode.index()].1 -= v * dt;
             }
         }
         // The body relative to its initial pose on the deck.
-        let q_rel = self.q_deck_body0.inverse() * r.iso_deck_body().rotation;
+        let iso_deck_body = r.iso_deck_body();
+        let q_rel = self.q_deck_body0.inverse() * iso_deck_body.rotation;
         let z_rel = q_rel * Vector3::z();
         let tilt = z_rel.z.clamp(-1.0, 1.0).acos();
         let x_rel = q_rel * Vector3::x();
@@ -307,7 +295,6 @@ impl<'a> OutcomeTracker<'a> {
         o.max_tilt_rel_deg = o.max_tilt_rel_deg.max(tilt.to_degrees());
         o.yaw_deg = x_rel.y.atan2(x_rel.x).to_degrees();
         let contacts = r.wheels.map(|w| w.p_contact_deck);
-        let iso_deck_body = r.iso_deck_body();
         let on = r.wheels.map(|w| w.gap < self.rules.liftoff_gap_m);
         for w in &r.wheels {
             o.max_wheel_lift_m = o.max_wheel_lift_m.max(w.gap);
@@ -369,11 +356,8 @@ impl<'a> OutcomeTracker<'a> {
         let worst_region = contacts
             .iter()
             .map(|p| self.helideck.region(&Vector2::new(p.x, p.y)))
-            .fold(DeckRegion::Deck, |acc, reg| match (acc, reg) {
-                (DeckRegion::Outside, _) | (_, DeckRegion::Outside) => DeckRegion::Outside,
-                (DeckRegion::Net, _) | (_, DeckRegion::Net) => DeckRegion::Net,
-                _ => DeckRegion::Deck,
-            });
+            .max()
+            .unwrap_or(DeckRegion::Deck);
         let edge = match worst_region {
             DeckRegion::Deck => None,
             DeckRegion::Net => Some(Edge::IntoNet),
@@ -450,6 +434,8 @@ impl<'a> OutcomeTracker<'a> {
             };
             self.decide(kind, t_end, None, None, true);
         }
+        self.out.negative_ros_s = per_mode(self.negative_ros.map(|n| n.0));
+        self.out.negative_ros_impulse = per_mode(self.negative_ros.map(|n| n.1));
         if let Some((kind, t, axis, edge)) = self.worst {
             self.out.kind = Some(kind);
             self.out.t_s = Some(t);
@@ -458,4 +444,12 @@ impl<'a> OutcomeTracker<'a> {
         }
         self.out
     }
+}
+
+/// Per-mode values by the mode's name (`summary.json`'s maps), from an array in `Mode::index` order.
+fn per_mode(values: [f64; 5]) -> std::collections::BTreeMap<String, f64> {
+    Mode::ALL
+        .iter()
+        .map(|m| (m.name().to_string(), values[m.index()]))
+        .collect()
 }

@@ -39,8 +39,8 @@ impl HelideckShape {
     }
 }
 
-/// Where a point of the deck plane lies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Where a point of the deck plane lies, in order from the deck outwards.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum DeckRegion {
     Deck,
     Net,

@@ -452,10 +452,16 @@ impl Scene {
     /// frame, N.
     fn deck_contact_force_frame(&self, c: ColliderHandle) -> Vector3<f64> {
         let mut impulse_on_c = Vector::ZERO;
-        for &deck in &self.deck_colliders {
-            let Some(pair) = self.narrow_phase.contact_pair(c, deck) else {
-                continue;
+        // The pairs of `c` itself (a few), not a look-up per piece of the deck (a net has a hundred).
+        for pair in self.narrow_phase.contact_pairs_with(c) {
+            let other = if pair.collider1 == c {
+                pair.collider2
+            } else {
+                pair.collider1
             };
+            if self.colliders.get(other).and_then(|o| o.parent()) != Some(self.deck) {
+                continue;
+            }
             // The impulse acts on body 2 along +normal and on body 1 along −normal (normal points from 1 to 2).
             let c_is_1 = pair.collider1 == c;
             for manifold in pair.solver_manifolds() {

@@ -74,7 +74,7 @@ impl HmsSettings {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionSample {
     pub t: f64,
-    /// The deck-frame specific force g − a at the helideck centre, m/s² (z up).
+    /// The specific force g − a at the helideck centre in deck axes (z up: (0, 0, −g) at rest), m/s².
     pub f_deck: [f64; 3],
     /// Roll (> 0 starboard down) and pitch (> 0 bow up), rad.
     pub roll: f64,

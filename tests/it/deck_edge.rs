@@ -32,5 +32,6 @@ fn a_slide_ends_in_the_net_or_off_the_deck() {
     for o in [&netted, &bare] {
         assert!(o.slide_distance_m > 2.0, "{o:?}");
     }
-    assert!((netted.slide_distance_m - bare.slide_distance_m).abs() < 0.05 * bare.slide_distance_m);
+    // 1e-6 m: measured 1.0e-10 m apart (2.42963 m), the runs being the same until a wheel leaves the deck.
+    assert!((netted.slide_distance_m - bare.slide_distance_m).abs() < 1e-6);
 }

@@ -84,7 +84,8 @@ fn a_pulse_overturns_the_body_only_past_its_critical_duration() {
             "{k} a_s, 1.01 T_c: {o_long:?}"
         );
         assert_eq!(o_long.axis.as_deref(), Some("NP"));
-        // No slide, no airframe on the deck before the decision.
+        // No slide (1 cm: the shipped pulse measures 0 mm of the material points' path when it tips and 7 mm at 240 Hz
+        // when it recovers; μ = 5 holds them), no airframe on the deck before the decision.
         assert!(o_short.slide_distance_m < 0.01 && o_long.slide_distance_m < 0.01);
         assert!(o_long
             .body_contact_t_s

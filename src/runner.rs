@@ -105,6 +105,10 @@ pub fn run_with(
         &scenario.solver,
         scenario.g_world,
     );
+    // Tyres start carrying the loads at the start, so a deck already moving (or a rotor already turning) does not
+    // set the helicopter rocking.
+    let (normal0, in_plane0) = analytic.wheel_loads(0.0);
+    scene.preload_tyres(normal0, in_plane0.f_h_body, in_plane0.m_z_n);
     let dt = scene.dt();
     let n_steps = (scenario.duration_s / dt).round() as u64;
     let weight = model.mass * scenario.g_world.norm();
@@ -115,6 +119,7 @@ pub fn run_with(
         o.slip_mm * 1e-3,
     )
     .with_unload_average(o.unload_average_steps)
+    .with_slip_wheels(if model.tyres.is_some() { 2 } else { 1 })
     .with_capsize(model.geometry(), scenario.g_world);
     let mut tracker = OutcomeTracker::new(
         model,
@@ -379,10 +384,11 @@ fn health(r: &StepReadout, before_onset: bool) -> Option<String> {
         .zip(["N", "P", "S"])
         .filter(|_| before_onset)
     {
-        if w.gap < -MAX_PENETRATION_M {
+        // A tyre's deflection is not a penetration.
+        let depth = -(w.gap + w.tyre_deflection);
+        if depth > MAX_PENETRATION_M {
             return Some(format!(
-                "wheel {name} penetrates the deck by {:.3} m (> {MAX_PENETRATION_M} m)",
-                -w.gap
+                "wheel {name} penetrates the deck by {depth:.3} m (> {MAX_PENETRATION_M} m)"
             ));
         }
     }

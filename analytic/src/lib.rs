@@ -32,6 +32,7 @@
 //! | [`sliding_exact`] | the exact sliding ROS (least friction utilisation), its critical centre and certificate |
 //! | [`limits`] | critical MMS for tipping (closed form) and sliding (bracketed root), the tipping load scale |
 //! | [`envelope`] | per mode the critical MMS over θ_h, the least over θ_h, wind limits by bracketed roots |
+//! | [`tyres`] | the tyre law's parameters, the helicopter's small-oscillation modes on its tyres |
 //! | [`references`] | closed-form reference solutions used by the tests of every crate |
 
 mod error;
@@ -45,6 +46,7 @@ mod sliding_exact;
 mod sliding_pivot;
 mod sliding_translation;
 mod tipping;
+mod tyres;
 
 /// The operating envelope over wind direction, wind speed and motion orientation (section 4).
 pub mod envelope;
@@ -54,6 +56,7 @@ pub mod limits;
 pub mod references;
 
 pub use error::{GeometryError, StateError};
+pub use tyres::{matrices as tyre_matrices, rocking_modes, RockingMode, Tyre, TyreMount};
 pub use geometry::{AxisGeometry, Geometry, TipAxis, Wheel};
 pub use kinematics::{point_acceleration, DeckKinematics, Fidelity};
 pub use loads::{LoadState, PointForce};

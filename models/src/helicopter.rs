@@ -62,6 +62,8 @@ pub struct HelicopterModel {
     pub aero: Option<crate::forces::AeroModel>,
     /// Oleo struts N, P, S, when the parameters file gives them (otherwise the wheels are rigid).
     pub oleos: Option<[crate::oleo::Oleo; 3]>,
+    /// The tyres N, P, S, when the parameters file gives them (`[tyre.n|p|s]`).
+    pub tyres: Option<[helistab_analytic::Tyre; 3]>,
     /// The type's D-value (overall length with the rotors turning), m, when the parameters file gives it.
     pub d_value_m: Option<f64>,
     geometry: Geometry,
@@ -119,6 +121,7 @@ impl HelicopterModel {
             frames,
             aero: None,
             oleos: None,
+            tyres: None,
             d_value_m: None,
             geometry,
         }

@@ -1,4 +1,4 @@
-//! A type's parameters file (TOML): the force models and the oleos of a type, which a URDF cannot say.
+//! A type's parameters file (TOML): the force models and the undercarriage (oleos, tyres) of a type, which a URDF cannot say.
 //!
 //! The file says what a URDF cannot (section 5): its keys, units and limits are the table in
 //! `docs/scenario-format.md` ("Parameters file").
@@ -22,7 +22,8 @@ struct ParamsFile {
     drag: DragFile,
     lift_mpog: LiftFile,
     rotor: RotorFile,
-    oleo: Option<crate::oleo::OleosFile>,
+    oleo: Option<crate::oleo::PerWheel<crate::oleo::OleoFile>>,
+    tyre: Option<crate::oleo::PerWheel<crate::oleo::TyreFile>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -167,7 +168,12 @@ pub(crate) fn attach(path: &Path, model: &mut HelicopterModel) -> Result<(), Mod
     model.oleos = raw
         .oleo
         .as_ref()
-        .map(|o| o.build(path, &text))
+        .map(|o| o.oleos(path, &text))
+        .transpose()?;
+    model.tyres = raw
+        .tyre
+        .as_ref()
+        .map(|t| t.tyres(path, &text))
         .transpose()?;
     model.aero = Some(AeroModel {
         drag,

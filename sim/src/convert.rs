@@ -1,7 +1,7 @@
 //! The one place where nalgebra (helistab) meets glam (rapier 0.36). nalgebra 0.35 implements the conversions
 //! (its `convert-glam033` feature, enabled by rapier's glamx); these wrappers name them.
 
-use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use rapier3d_f64::math::{Pose, Rotation, Vector};
 
 pub fn vec_to_rapier(v: &Vector3<f64>) -> Vector {
@@ -12,9 +12,6 @@ pub fn vec_from_rapier(v: Vector) -> Vector3<f64> {
     Vector3::new(v.x, v.y, v.z)
 }
 
-pub fn point_from_rapier(v: Vector) -> Point3<f64> {
-    Point3::new(v.x, v.y, v.z)
-}
 
 pub fn rot_to_rapier(q: &UnitQuaternion<f64>) -> Rotation {
     let c = q.coords; // (i, j, k, w)

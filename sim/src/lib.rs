@@ -16,6 +16,7 @@ mod onset;
 mod readout;
 mod scene;
 mod settings;
+mod tyre;
 mod undercarriage;
 
 pub use deck_frame::DeckFrameField;
@@ -23,4 +24,5 @@ pub use onset::{extrapolated_crossing, OnsetDetector, OnsetEvent, OnsetKind};
 pub use readout::{StepReadout, WheelReading};
 pub use scene::{PointForceWorld, Scene};
 pub use settings::SolverSettings;
-pub use undercarriage::{split_mass, static_deflections, SplitMass, UNSPRUNG_FRACTION};
+pub use tyre::{TyreContact, TyreForce};
+pub use undercarriage::{split_mass, static_deflections, static_wheel_loads, SplitMass, UNSPRUNG_FRACTION};

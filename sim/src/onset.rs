@@ -7,7 +7,10 @@
 //!   quantisation of one step (0.002° of roll at 0.5°/s and 240 Hz) does not bias the comparison.
 //! - **lift-off**: the sphere's lowest point rises more than `liftoff_gap_m` (1 mm) above the deck.
 //! - **slip**: the contact point has moved more than `slip_m` (1 mm) along the deck since the start (first time
-//!   only: after a slide the displacement stays).
+//!   only: after a slide the displacement stays). On tyres ([`OnsetDetector::with_slip_wheels`]) a wheel's slip
+//!   is its footprint's, and it counts only once `slip_wheels` (2) footprints have slipped: one tyre slipping
+//!   while the other two hold is partial slip, the helicopter standing on two elastic tyres; every mechanism by
+//!   which it slides (about a wheel, or in translation) drags at least two footprints.
 //!
 //! Unload and lift-off re-arm once the wheel is back (normal force above twice the threshold, gap below half the
 //! lift-off gap), so every excursion — a brief ROS < 0 in a gust, then the next — is an event.
@@ -61,6 +64,8 @@ pub struct OnsetDetector {
     pub unload_average: usize,
     pub liftoff_gap_m: f64,
     pub slip_m: f64,
+    /// How many wheels must have slipped before a slip is an onset (1 on rigid wheels).
+    pub slip_wheels: usize,
     /// Last two (t_mid, tested normal force) readings per wheel above the threshold.
     history: [[(f64, f64); 2]; 3],
     /// The last `unload_average` normal forces per wheel (ring buffer) and their count.
@@ -89,6 +94,7 @@ impl OnsetDetector {
             unload_average: 1,
             liftoff_gap_m,
             slip_m,
+            slip_wheels: 1,
             history: [[(0.0, 0.0); 2]; 3],
             recent: [Vec::new(), Vec::new(), Vec::new()],
             seen: [[false; 3]; 3],
@@ -109,6 +115,12 @@ impl OnsetDetector {
         self
     }
 
+    /// A slip is an onset only once `n` wheels have slipped (tyres: 2; see the module's notes).
+    pub fn with_slip_wheels(mut self, n: usize) -> Self {
+        self.slip_wheels = n.clamp(1, 3);
+        self
+    }
+
     /// Also detect capsize about the three tipping axes of `geometry`, under gravity `g_world`.
     pub fn with_capsize(mut self, geometry: &Geometry, g_world: Vector3<f64>) -> Self {
         self.capsize_axes = TipAxis::ALL
@@ -125,6 +137,11 @@ impl OnsetDetector {
 
     /// Feeds one step; pushes any new onsets to `out`.
     pub fn update(&mut self, r: &StepReadout, out: &mut Vec<OnsetEvent>) {
+        let slipped = r
+            .wheels
+            .iter()
+            .filter(|w| w.slip_deck.norm() > self.slip_m)
+            .count();
         for wheel in Wheel::ALL {
             let i = wheel.index();
             let w = &r.wheels[i];
@@ -132,7 +149,10 @@ impl OnsetDetector {
             let kinds = [
                 (OnsetKind::Unload, normal <= self.unload_threshold_n),
                 (OnsetKind::Liftoff, w.gap > self.liftoff_gap_m),
-                (OnsetKind::Slip, w.slip_deck.norm() > self.slip_m),
+                (
+                    OnsetKind::Slip,
+                    w.slip_deck.norm() > self.slip_m && slipped >= self.slip_wheels,
+                ),
             ];
             // Re-arm unload and lift-off once the wheel is clearly back on the deck.
             if normal > 2.0 * self.unload_threshold_n.max(0.0) && normal > 0.0 {

@@ -8,14 +8,16 @@ use nalgebra::{Isometry3, Vector3};
 /// |---|---|---|
 /// | `normal` | deck-normal force of the deck on the wheel, averaged over the step (contact impulse ÷ dt) | N |
 /// | `friction_deck` | in-plane (x, y) force of the deck on the wheel, deck frame, averaged over the step | N |
-/// | `gap` | height of the sphere's lowest point above the deck surface (< 0: penetration) | m |
+/// | `gap` | height of the wheel's lowest point above the deck surface: the sphere's (< 0: penetration), or with a tyre the free tyre's (< 0: the tyre's deflection) | m |
+/// | `tyre_deflection` | the tyre's deflection, 0 for a rigid wheel (so `gap + tyre_deflection` < 0 is the sphere through the deck) | m |
 /// | `p_contact_deck` | the sphere's lowest point, deck frame | m |
-/// | `slip_deck` | in-plane displacement of `p_contact_deck` since the start of the run, deck frame | m |
+/// | `slip_deck` | in-plane displacement of `p_contact_deck` since the start of the run (with a tyre: of its footprint), deck frame | m |
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelReading {
     pub normal: f64,
     pub friction_deck: Vector3<f64>,
     pub gap: f64,
+    pub tyre_deflection: f64,
     pub p_contact_deck: Vector3<f64>,
     pub slip_deck: Vector3<f64>,
 }

@@ -17,18 +17,23 @@
 //! - The deck is a body of its shape (`Helideck`: circle, octagon or square, with a safety net), and the
 //!   helicopter carries its airframe's collision shapes; the net and the airframe take part only after the first
 //!   onset ([`Scene::enable_outcome_geometry`]).
+//! - Tyres (types with tyre parameters): the wheels stand on [`crate::tyre`]'s law, explicit forces on their
+//!   bodies, and their spheres meet only the net's lip in rapier (collision groups); the rigid wheels stand on
+//!   rapier's contacts.
 //! - External forces are reset every step (rapier keeps them across steps otherwise) and applied at their world
 //!   points.
 
 use crate::convert::{
-    iso_from_rapier, iso_to_rapier, point_from_rapier, rot_from_rapier, vec_from_rapier,
+    iso_from_rapier, iso_to_rapier, rot_from_rapier, vec_from_rapier,
     vec_to_rapier,
 };
 use crate::deck_frame::DeckFrameField;
 use crate::readout::{StepReadout, WheelReading};
 use crate::settings::SolverSettings;
+use crate::tyre::{TyreContact, TyreForce};
 use helistab_models::{
-    BodyCollider, DeckState, HelicopterModel, Helideck, HelideckShape, Placement, ShapeDef,
+    BodyCollider, DeckRegion, DeckState, HelicopterModel, Helideck, HelideckShape, Placement,
+    ShapeDef,
 };
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector2, Vector3};
 use rapier3d_f64::prelude::*;
@@ -38,6 +43,11 @@ use rapier3d_f64::utils::OrthonormalBasis;
 const DECK_HALF_THICKNESS_M: f64 = 0.5;
 /// Width of the safety net's lip, m.
 const NET_LIP_WIDTH_M: f64 = 0.1;
+
+/// Collision groups: a tyred wheel's sphere meets the net's lip only (the tyre law carries it on the surface).
+const SURFACE: Group = Group::GROUP_1;
+const LIP: Group = Group::GROUP_2;
+const TYRED_WHEEL: Group = Group::GROUP_3;
 
 /// A force applied at a point, world frame (N at m).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,6 +84,12 @@ pub struct Scene {
     wheel_radii: [f64; 3],
     /// Contact points at the start, deck frame (for slip).
     p_contact0_deck: [Vector3<f64>; 3],
+    /// The tyres on the deck (types with tyre parameters), and what they did over the last step.
+    tyres: Option<[TyreContact; 3]>,
+    tyre_forces: [TyreForce; 3],
+    /// The wheels' contact points, body frame (origin N).
+    wheel_contacts_body: [Vector3<f64>; 3],
+    helideck: Helideck,
     /// Friction coefficient of the wheel contacts.
     mu: f64,
     /// rapier's frame is the deck frame ([`SolverSettings::deck_frame`]).
@@ -85,6 +101,9 @@ pub struct Scene {
     g_world: Vector3<f64>,
     /// The dynamic bodies (fuselage, oleo wheels): handle, mass, inertia about the CoG in the body's own axes.
     riders: Vec<(RigidBodyHandle, f64, Matrix3<f64>)>,
+    /// Each body's CoG in its own frame, by handle: rapier's `center_of_mass()` reads 0 until a body's first step,
+    /// so a force's moment is taken about this one (docs/rapier-findings.md).
+    com_local: Vec<(RigidBodyHandle, Vector3<f64>)>,
     settle_steps: u32,
     step: u64,
     t: f64,
@@ -149,9 +168,18 @@ impl Scene {
         // ([`Scene::enable_outcome_geometry`]): before it the helicopter stands on its wheels, and the mere presence
         // of other collider pairs changes the order in which rapier's solver meets the wheels' contacts, and with it
         // how the statically indeterminate friction is shared among them (docs/rapier-findings.md).
-        let top = deck_pieces.next().expect("a deck has a top");
+        let (top, _) = deck_pieces.next().expect("a deck has a top");
         let mut deck_colliders =
-            vec![colliders.insert_with_parent(deck_material(top), deck, &mut bodies)];
+            vec![colliders.insert_with_parent(
+                deck_material(top).collision_groups(InteractionGroups::new(
+                    SURFACE,
+                    Group::ALL,
+                    InteractionTestMode::And,
+                )),
+                deck,
+                &mut bodies,
+            )];
+        let tyred = model.tyres.is_some();
 
         let iso_frame_body = iso_frame_deck0 * placement.iso_deck_body();
         let p_cog_frame = iso_frame_body * Point3::from(model.p_cog_body);
@@ -180,6 +208,7 @@ impl Scene {
                 .can_sleep(settings.can_sleep),
         );
         let mut riders = vec![(heli, mass, inertia_cog)];
+        let mut com_local = vec![(heli, p_cog_local)];
         let mut impulse_joints = ImpulseJointSet::new();
         let mut multibody_joints = MultibodyJointSet::new();
         let mut wheel_colliders = [deck_colliders[0]; 3];
@@ -195,7 +224,12 @@ impl Scene {
                 .density(0.0)
                 .friction(mu)
                 .friction_combine_rule(CoefficientCombineRule::Min)
-                .restitution(0.0);
+                .restitution(0.0)
+                .collision_groups(if tyred {
+                    InteractionGroups::new(TYRED_WHEEL, LIP, InteractionTestMode::And)
+                } else {
+                    InteractionGroups::all()
+                });
             match (&model.oleos, &split, &deflections) {
                 (Some(oleos), Some(split), Some(deflections)) => {
                     let p_frame = iso_frame_body * Point3::from(w.p_centre_body());
@@ -215,6 +249,7 @@ impl Scene {
                             .angvel(vec_to_rapier(&w_frame))
                             .can_sleep(settings.can_sleep),
                     );
+                    com_local.push((wheel, Vector3::zeros()));
                     riders.push((
                         wheel,
                         split.wheel_mass,
@@ -225,7 +260,9 @@ impl Scene {
                         &oleos[i],
                         deflections[i],
                     );
-                    if settings.oleo_multibody {
+                    // With tyres the struts are impulse joints: a multibody link pushed by the tyre's explicit
+                    // force rocks itself apart (docs/rapier-findings.md).
+                    if settings.oleo_multibody && !tyred {
                         multibody_joints.insert(heli, wheel, joint, true);
                     } else {
                         impulse_joints.insert(heli, wheel, joint, true);
@@ -261,9 +298,14 @@ impl Scene {
                 )
             })
             .collect();
-        for piece in deck_pieces {
+        for (piece, lip) in deck_pieces {
+            let groups = InteractionGroups::new(
+                if lip { LIP } else { SURFACE },
+                Group::ALL,
+                InteractionTestMode::And,
+            );
             deck_colliders.push(colliders.insert_with_parent(
-                deck_material(piece).enabled(false),
+                deck_material(piece).enabled(false).collision_groups(groups),
                 deck,
                 &mut bodies,
             ));
@@ -295,12 +337,17 @@ impl Scene {
             wheel_centres_local,
             wheel_radii,
             p_contact0_deck: [Vector3::zeros(); 3],
+            tyres: None,
+            tyre_forces: [TyreForce::default(); 3],
+            wheel_contacts_body: model.wheels.each_ref().map(|w| w.p_contact_body),
+            helideck: *helideck,
             mu,
             deck_frame,
             deck_now: *deck0,
             field_now: DeckFrameField::new(deck0, &g_world),
             g_world,
             riders,
+            com_local,
             settle_steps: settings.frictionless_settle_steps,
             step: 0,
             t: 0.0,
@@ -308,7 +355,59 @@ impl Scene {
         for i in 0..3 {
             scene.p_contact0_deck[i] = scene.contact_point_deck(i);
         }
+        if let Some(tyres) = model.tyres {
+            let loads = crate::undercarriage::static_wheel_loads(model, g_world.norm());
+            scene.tyres = Some([0, 1, 2].map(|i| {
+                TyreContact::new(tyres[i], loads[i], &scene.wheel_centre_deck(i))
+            }));
+        }
         scene
+    }
+
+    /// Starts the tyres in equilibrium with the loads at the start, rather than with the level, still type's:
+    /// each carries its normal reaction `normal_n` (N, N P S), and the in-plane resultant `f_h_body` (N) and yaw
+    /// moment about N `m_z_n` (N·m) of the applied loads, body frame, are shared as the tyres' lateral
+    /// stiffnesses share them (the hubs' rigid in-plane displacement that balances them). A rigid undercarriage
+    /// has nothing to preload.
+    pub fn preload_tyres(&mut self, normal_n: [f64; 3], f_h_body: Vector2<f64>, m_z_n: f64) {
+        let Some(mut tyres) = self.tyres else {
+            return;
+        };
+        // Σ kᵢ·dᵢ = F_h and Σ rᵢ × kᵢ·dᵢ = M_z for dᵢ = u + θ ẑ × rᵢ: the 3 × 3 stiffness of (u, θ).
+        let mut k = Matrix3::zeros();
+        for (t, r) in tyres.iter().zip(&self.wheel_contacts_body) {
+            let kl = t.tyre.lateral_stiffness;
+            let row = [
+                Vector3::new(1.0, 0.0, -r.y),
+                Vector3::new(0.0, 1.0, r.x),
+                Vector3::new(-r.y, r.x, r.x * r.x + r.y * r.y),
+            ];
+            for (a, v) in row.iter().enumerate() {
+                for b in 0..3 {
+                    k[(a, b)] += kl * v[b];
+                }
+            }
+        }
+        let q = k
+            .lu()
+            .solve(&Vector3::new(f_h_body.x, f_h_body.y, m_z_n))
+            .unwrap_or_default();
+        let iso_frame_body = iso_from_rapier(self.bodies[self.heli].position());
+        let q_deck_body = (self.iso_frame_deck().inverse() * iso_frame_body).rotation;
+        for (i, t) in tyres.iter_mut().enumerate() {
+            let r = self.wheel_contacts_body[i];
+            let d_body = Vector3::new(q.x - q.z * r.y, q.y + q.z * r.x, 0.0);
+            let d_deck = q_deck_body * d_body;
+            t.preload(normal_n[i], d_deck.xy(), &self.wheel_centre_deck(i));
+        }
+        self.tyres = Some(tyres);
+    }
+
+    /// The tyres' static deflections, m (zeros for rigid wheels).
+    pub fn tyre_static_deflections(&self) -> [f64; 3] {
+        self.tyres
+            .map(|t| t.map(|t| t.static_deflection))
+            .unwrap_or([0.0; 3])
     }
 
     /// Sets the friction coefficient of every wheel contact.
@@ -371,7 +470,7 @@ impl Scene {
                 let inertia = r * inertia_local * r.transpose();
                 let f = field.force(
                     mass,
-                    &vec_from_rapier(b.center_of_mass()),
+                    &com_world(b, &com_local_of(&self.com_local, h)),
                     &vec_from_rapier(b.linvel()),
                 );
                 let tau = field.torque(&inertia, &vec_from_rapier(b.angvel()));
@@ -381,17 +480,22 @@ impl Scene {
         } else {
             self.bodies[self.deck]
                 .set_next_kinematic_position(iso_to_rapier(&deck_next.iso_world_deck));
-            let heli = &mut self.bodies[self.heli];
-            heli.reset_forces(false);
-            heli.reset_torques(false);
+            for &(h, _, _) in &self.riders {
+                let b = &mut self.bodies[h];
+                b.reset_forces(false);
+                b.reset_torques(false);
+            }
         }
+        self.apply_tyre_forces();
         {
+            let com = com_local_of(&self.com_local, self.heli);
             let heli = &mut self.bodies[self.heli];
             for f in forces {
-                heli.add_force_at_point(
-                    vec_to_rapier(&(iso_frame_world.rotation * f.force_world)),
-                    vec_to_rapier(&(iso_frame_world * Point3::from(f.p_world)).coords),
-                    false,
+                add_force_at(
+                    heli,
+                    &com,
+                    &(iso_frame_world.rotation * f.force_world),
+                    &(iso_frame_world * Point3::from(f.p_world)).coords,
                 );
             }
             heli.add_torque(
@@ -439,13 +543,63 @@ impl Scene {
         self.iso_world_frame() * self.iso_frame_deck()
     }
 
+    /// Centre of wheel `i`'s sphere, deck frame.
+    fn wheel_centre_deck(&self, i: usize) -> Vector3<f64> {
+        let iso_frame_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
+        (self.iso_frame_deck().inverse() * iso_frame_wheel * Point3::from(self.wheel_centres_local[i]))
+            .coords
+    }
+
     /// Lowest point of wheel `i`'s sphere towards the deck, deck frame.
     fn contact_point_deck(&self, i: usize) -> Vector3<f64> {
-        let iso_frame_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
-        let centre_deck = self.iso_frame_deck().inverse()
-            * iso_frame_wheel
-            * Point3::from(self.wheel_centres_local[i]);
-        centre_deck.coords - Vector3::new(0.0, 0.0, self.wheel_radii[i])
+        self.wheel_centre_deck(i) - Vector3::new(0.0, 0.0, self.wheel_radii[i])
+    }
+
+    /// The tyres' forces over the coming step, from the state at its start, on the wheels' bodies.
+    fn apply_tyre_forces(&mut self) {
+        let Some(mut tyres) = self.tyres else {
+            return;
+        };
+        let iso_frame_deck = self.iso_frame_deck();
+        for (i, tyre) in tyres.iter_mut().enumerate() {
+            let centre_deck = self.wheel_centre_deck(i);
+            let handle = self.wheel_bodies[i];
+            let com_local = com_local_of(&self.com_local, handle);
+            let body = &self.bodies[handle];
+            let p_frame = iso_frame_deck * Point3::from(centre_deck);
+            let com = com_world(body, &com_local);
+            let v_frame = vec_from_rapier(body.linvel())
+                + vec_from_rapier(body.angvel()).cross(&(p_frame.coords - com));
+            // The deck's own velocity at that point (none in the deck frame, where the deck is fixed).
+            let v_deck_frame = if self.deck_frame {
+                Vector3::zeros()
+            } else {
+                let d = &self.deck_now;
+                d.v_o_world
+                    + d.w_deck_world
+                        .cross(&(p_frame.coords - d.iso_world_deck.translation.vector))
+            };
+            let v_deck = iso_frame_deck
+                .rotation
+                .inverse_transform_vector(&(v_frame - v_deck_frame));
+            // Held over the whole step, the force is that of the step's middle: evaluated at the start, it would lag
+            // the substeps' motion by half a step, a negative damping of ω·dt/4 (measured: the rocking decayed 17 %
+            // too slowly over 3 s).
+            let centre_mid = centre_deck + v_deck * (0.5 * self.params.dt);
+            let supported = self.helideck.region(&centre_mid.xy()) != DeckRegion::Outside;
+            let f = tyre.step(&centre_mid, &v_deck, self.wheel_radii[i], self.mu, supported);
+            self.tyre_forces[i] = f;
+            let force_frame =
+                iso_frame_deck.rotation * (f.friction_deck + Vector3::new(0.0, 0.0, f.normal));
+            let point_frame = iso_frame_deck * Point3::from(f.p_contact_deck);
+            add_force_at(
+                &mut self.bodies[handle],
+                &com_local,
+                &force_frame,
+                &point_frame.coords,
+            );
+        }
+        self.tyres = Some(tyres);
     }
 
     /// Total contact force of the deck (its top and its net) on collider `c` over the last step, rapier's
@@ -491,16 +645,30 @@ impl Scene {
         let iso_frame_deck = self.iso_frame_deck();
         let mut wheels = [WheelReading::default(); 3];
         for (i, w) in wheels.iter_mut().enumerate() {
+            // With a tyre: its force, and the net lip's contact if any.
             let f_deck = iso_frame_deck
                 .rotation
-                .inverse_transform_vector(&self.wheel_contact_force_frame(i));
+                .inverse_transform_vector(&self.wheel_contact_force_frame(i))
+                + self.tyre_forces[i].friction_deck
+                + Vector3::new(0.0, 0.0, self.tyre_forces[i].normal);
             let p_contact_deck = self.contact_point_deck(i);
-            let mut slip = p_contact_deck - self.p_contact0_deck[i];
-            slip.z = 0.0;
+            let (gap, tyre_deflection, slip) = match &self.tyres {
+                Some(t) => {
+                    let centre = self.wheel_centre_deck(i);
+                    let gap = t[i].gap(&centre, self.wheel_radii[i]);
+                    (gap, (-gap).max(0.0), t[i].slip_deck(&centre))
+                }
+                None => {
+                    let mut slip = p_contact_deck - self.p_contact0_deck[i];
+                    slip.z = 0.0;
+                    (p_contact_deck.z, 0.0, slip)
+                }
+            };
             *w = WheelReading {
                 normal: f_deck.z,
                 friction_deck: Vector3::new(f_deck.x, f_deck.y, 0.0),
-                gap: p_contact_deck.z,
+                gap,
+                tyre_deflection,
                 p_contact_deck,
                 slip_deck: slip,
             };
@@ -538,7 +706,8 @@ impl Scene {
         }
         let d = &self.deck_now;
         let q = d.iso_world_deck.rotation;
-        let p_cog_world = d.iso_world_deck * point_from_rapier(heli.center_of_mass());
+        let p_cog_world =
+            d.iso_world_deck * Point3::from(com_world(heli, &com_local_of(&self.com_local, self.heli)));
         let r = p_cog_world.coords - d.iso_world_deck.translation.vector;
         (
             d.iso_world_deck * iso,
@@ -555,8 +724,29 @@ impl Scene {
 
     /// The helicopter's CoG in the world frame, m.
     pub fn p_cog_world(&self) -> Point3<f64> {
-        self.iso_world_frame() * point_from_rapier(self.bodies[self.heli].center_of_mass())
+        let com = com_world(&self.bodies[self.heli], &com_local_of(&self.com_local, self.heli));
+        self.iso_world_frame() * Point3::from(com)
     }
+}
+
+/// Body `h`'s CoG in its own frame.
+fn com_local_of(table: &[(RigidBodyHandle, Vector3<f64>)], h: RigidBodyHandle) -> Vector3<f64> {
+    table
+        .iter()
+        .find(|(k, _)| *k == h)
+        .map_or(Vector3::zeros(), |(_, c)| *c)
+}
+
+/// A body's CoG in rapier's frame, from its pose (valid before its first step, unlike `center_of_mass()`).
+fn com_world(b: &RigidBody, com_local: &Vector3<f64>) -> Vector3<f64> {
+    (iso_from_rapier(b.position()) * Point3::from(*com_local)).coords
+}
+
+/// Adds `force` (rapier's frame) at `point` to body `b`, its moment taken about the CoG `com_local`.
+fn add_force_at(b: &mut RigidBody, com_local: &Vector3<f64>, force: &Vector3<f64>, point: &Vector3<f64>) {
+    let arm = point - com_world(b, com_local);
+    b.add_force(vec_to_rapier(force), false);
+    b.add_torque(vec_to_rapier(&arm.cross(force)), false);
 }
 
 /// The rapier shape of an airframe collider, placed on the fuselage body (rapier's cylinders are along y, URDF's
@@ -589,7 +779,7 @@ fn airframe_shape(c: &BodyCollider) -> ColliderBuilder {
 /// The deck's colliders, deck frame: its top (a prism of its shape whose top face is z = 0) and, with a net, the
 /// net's ledge (flush with the deck, out to the net's width) and the lip at its outer edge, in segments that tile
 /// the ring between mitred outlines.
-fn deck_shapes(h: &Helideck) -> Vec<ColliderBuilder> {
+fn deck_shapes(h: &Helideck) -> Vec<(ColliderBuilder, bool)> {
     let hz = DECK_HALF_THICKNESS_M;
     let (cx, cy) = (h.centre_deck.x, h.centre_deck.y);
     let prism = |inner: &[Vector2<f64>], outer: &[Vector2<f64>], z_lo: f64, z_hi: f64| {
@@ -600,7 +790,7 @@ fn deck_shapes(h: &Helideck) -> Vec<ColliderBuilder> {
         }
         ColliderBuilder::convex_hull(&pts)
     };
-    let mut out = vec![match h.shape {
+    let mut out = vec![(match h.shape {
         HelideckShape::Circle => ColliderBuilder::cylinder(hz, h.apothem()).position(
             iso_to_rapier(&Isometry3::from_parts(
                 Vector3::new(cx, cy, -hz).into(),
@@ -612,25 +802,26 @@ fn deck_shapes(h: &Helideck) -> Vec<ColliderBuilder> {
         HelideckShape::Octagon => {
             prism(&h.outline(0.0), &[], -2.0 * hz, 0.0).expect("an octagon has a hull")
         }
-    }];
+    }, false)];
     if let Some(w) = h.net_width_m {
         let rings = [
-            (h.outline(0.0), h.outline(w), -2.0 * hz, 0.0),
+            (h.outline(0.0), h.outline(w), -2.0 * hz, 0.0, false),
             (
                 h.outline(w - NET_LIP_WIDTH_M),
                 h.outline(w),
                 -2.0 * hz,
                 helistab_models::NET_LIP_HEIGHT_M,
+                true,
             ),
         ];
-        for (inner, outer, z_lo, z_hi) in &rings {
+        for (inner, outer, z_lo, z_hi, lip) in &rings {
             let n = inner.len();
             for k in 0..n {
                 let j = (k + 1) % n;
                 if let Some(piece) =
                     prism(&[inner[k], inner[j]], &[outer[k], outer[j]], *z_lo, *z_hi)
                 {
-                    out.push(piece);
+                    out.push((piece, *lip));
                 }
             }
         }

@@ -32,7 +32,9 @@ pub struct SolverSettings {
     pub can_sleep: bool,
     /// Oleo struts as reduced-coordinate multibody joints (exact: the strut can only slide along its axis) rather
     /// than impulse joints (constraints the iterative solver meets only approximately; with a wheel body 1 % of the
-    /// fuselage's mass they let the fuselage rock). On here.
+    /// fuselage's mass they let the fuselage rock). On here; not used with tyres, whose explicit forces make a
+    /// multibody link's rocking grow (measured on the S-76-like type on a still deck: ROS off by 0.9 within 8 s;
+    /// impulse joints: 4e-5).
     pub oleo_multibody: bool,
     /// Simulate in the deck's own frame (a fixed deck, gravity and the fictitious loads of the moving frame on
     /// each body, [`crate::deck_frame`]) rather than on a kinematically driven deck in the world. Off here, for a

@@ -56,17 +56,22 @@ pub fn split_mass(model: &HelicopterModel) -> SplitMass {
     }
 }
 
-/// Static deflection of each strut, m: the level, still type's wheel loads over the stiffnesses.
-pub fn static_deflections(model: &HelicopterModel, oleos: &[Oleo; 3], g: f64) -> [f64; 3] {
+/// The wheel loads of the level, still type, N (the tyres' and struts' static loads).
+pub fn static_wheel_loads(model: &HelicopterModel, g: f64) -> [f64; 3] {
     let load = LoadState {
         mass: model.mass,
         f_specific_body: Vector3::new(0.0, 0.0, -g),
         forces: &[],
         moments_body: &[],
     };
-    let r = normal_reactions(model.geometry(), &load)
+    normal_reactions(model.geometry(), &load)
         .map(|r| r.f_r)
-        .unwrap_or([0.0; 3]);
+        .unwrap_or([0.0; 3])
+}
+
+/// Static deflection of each strut, m: the level, still type's wheel loads over the stiffnesses.
+pub fn static_deflections(model: &HelicopterModel, oleos: &[Oleo; 3], g: f64) -> [f64; 3] {
+    let r = static_wheel_loads(model, g);
     // The strut carries the wheel's reaction less the wheel body's own weight.
     let wheel_weight = UNSPRUNG_FRACTION * model.mass * g;
     [0, 1, 2].map(|i| ((r[i] - wheel_weight) / oleos[i].stiffness).clamp(0.0, oleos[i].travel))

@@ -127,17 +127,23 @@ pub struct LoadingFile {
     pub cg_shift_body_m: [f64; 3],
 }
 
-/// `[undercarriage]`: whether to simulate the type's oleo struts.
+/// `[undercarriage]`: whether to simulate the type's oleo struts and tyres.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct UndercarriageFile {
-    /// Simulate the oleos when the type has oleo parameters (default true); false: rigid wheels.
+    /// Simulate the oleos when the type has oleo parameters (default true); false: rigid struts.
     pub oleos: bool,
+    /// Stand on the type's tyres when it has tyre parameters (default true); false: rigid wheels on rapier's
+    /// contacts, the paper's rigid undercarriage.
+    pub tyres: bool,
 }
 
 impl Default for UndercarriageFile {
     fn default() -> Self {
-        UndercarriageFile { oleos: true }
+        UndercarriageFile {
+            oleos: true,
+            tyres: true,
+        }
     }
 }
 
@@ -263,8 +269,9 @@ pub struct Scenario {
     pub solver: SolverSettings,
     pub agreement: Agreement,
     pub onset: OnsetFile,
-    /// Simulate the type's oleos (when it has them).
+    /// Simulate the type's oleos and stand on its tyres (when it has them).
     pub oleos: bool,
+    pub tyres: bool,
     /// The run's mass, kg (None: the URDF's), and its CoG shift from the URDF's, body frame, m.
     pub mass: Option<f64>,
     pub dp_cog_body: Vector3<f64>,
@@ -440,6 +447,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         agreement,
         onset,
         oleos: raw.undercarriage.oleos,
+        tyres: raw.undercarriage.tyres,
         mass,
         dp_cog_body,
         helideck: raw.helideck,
@@ -454,13 +462,16 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
 }
 
 impl Scenario {
-    /// The scenario's helicopter: its URDF, its parameters file (if any), the oleos only when the scenario asks for
-    /// them, the loading (mass and CoG) and the fuselage roll relative to the deck.
+    /// The scenario's helicopter: its URDF, its parameters file (if any), the oleos and tyres only when the scenario asks
+    /// for them, the loading (mass and CoG) and the fuselage roll relative to the deck.
     pub fn helicopter(&self) -> Result<HelicopterModel, HarnessError> {
         let mut model =
             HelicopterModel::load(&self.helicopter_urdf, self.helicopter_params.as_deref())?;
         if !self.oleos {
             model.oleos = None;
+        }
+        if !self.tyres {
+            model.tyres = None;
         }
         let c = Check {
             file: &self.file,

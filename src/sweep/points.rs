@@ -143,6 +143,7 @@ pub fn build_all(sweep: &Sweep) -> Result<Vec<Point>, HarnessError> {
             scenario.helicopter_params.clone(),
             scenario.fuselage_roll.to_bits(),
             scenario.oleos,
+            scenario.tyres,
         );
         if helicopters_checked.insert(files) {
             scenario.helicopter().map_err(|e| point.error(sweep, e))?;

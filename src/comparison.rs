@@ -28,6 +28,7 @@
 //! scenario gives tolerances for it (`[agreement.point_mass]`): each comparison has its own first failure and
 //! windows, and the simulation's crossings are the same in both.
 
+use crate::band_split::{BandSplit, Split};
 use crate::modes::Mode;
 use crate::quasi_static::QuasiStatic;
 use crate::runner::{Run, Sample};
@@ -89,6 +90,43 @@ pub struct Comparison {
     pub sim_crossings: Vec<ZeroCrossing>,
     pub onsets: Vec<Onset>,
     pub modes: Vec<ModeAgreement>,
+    /// ROS_sim − ROS_rigid split at the quasi-static band's edge, and the inputs' content above it.
+    pub residual_split: ResidualSplit,
+}
+
+/// The residual of each mode against the rigid-body model over the compared samples, split at `band_hz`: below
+/// it what the quasi-static model should represent, above it the helicopter's own dynamic response on its
+/// undercarriage, which it cannot. Beside it the inputs' content above the band: the deck's motion severity (MMS)
+/// and the aerodynamic force over the weight.
+#[derive(Debug, Clone)]
+pub struct ResidualSplit {
+    pub band_hz: f64,
+    /// Per mode (`Mode::ALL` order), when it was compared.
+    pub modes: Vec<(Mode, Split)>,
+    pub deck_mms: Split,
+    pub aero_over_weight: Split,
+}
+
+/// The quasi-static band's edge of a type, Hz: half its lowest rocking mode on its tyres (the dynamic
+/// amplification 1/(1 − (f/f₁)²) is 1.33 there), or 0.5 Hz on rigid wheels, whose rocking on rapier's contacts is
+/// far above any deck or gust content.
+pub fn quasi_static_band_hz(model: &helistab_models::HelicopterModel, g: f64) -> f64 {
+    const RIGID_BAND_HZ: f64 = 0.5;
+    let Some(tyres) = model.tyres else {
+        return RIGID_BAND_HZ;
+    };
+    let loads = helistab_sim::static_wheel_loads(model, g);
+    let mounts: Vec<helistab_analytic::TyreMount> = (0..3)
+        .map(|i| helistab_analytic::TyreMount {
+            tyre: tyres[i],
+            r_centre: model.wheels[i].p_centre_body() - model.p_cog_body,
+            r_contact: model.wheels[i].p_contact_body - model.p_cog_body,
+            preload_n: loads[i],
+        })
+        .collect();
+    helistab_analytic::rocking_modes(model.mass, &model.inertia_cog_body, &mounts)
+        .first()
+        .map_or(RIGID_BAND_HZ, |m| 0.5 * m.frequency_hz)
 }
 
 impl Comparison {
@@ -158,6 +196,11 @@ pub struct Comparator<'a> {
     /// The rigid-body ROS of the last compared sample, and the largest change from one to the next.
     last_rigid: Option<[Option<f64>; 5]>,
     max_step_change: f64,
+    band_hz: f64,
+    /// Per mode, ROS_sim − ROS_rigid; the deck's MMS; the aerodynamic force over the weight.
+    residual_bands: [BandSplit; 5],
+    mms_band: BandSplit,
+    aero_band: BandSplit,
 }
 
 /// What a sample leaves for the decision whether it is compared (it ended before the first onset).
@@ -223,7 +266,14 @@ impl<'a> Comparator<'a> {
     ) -> Self {
         let mut transients = motion.velocity_jumps();
         transients.push(0.0);
+        let g = analytic.g_world.norm();
+        let band_hz = quasi_static_band_hz(analytic.model, g);
+        let dt = analytic.dt;
         Comparator {
+            band_hz,
+            residual_bands: std::array::from_fn(|_| BandSplit::new(band_hz, dt)),
+            mms_band: BandSplit::new(band_hz, dt),
+            aero_band: BandSplit::new(band_hz, dt),
             analytic,
             motion,
             tol,
@@ -252,6 +302,10 @@ impl<'a> Comparator<'a> {
     pub fn push(&mut self, s: &Sample, onsets: &[OnsetEvent]) {
         let t = s.sim.t_mid;
         let settled = self.settled(t);
+        self.mms_band.push(Some(s.analytic.severity.mms));
+        let aero: nalgebra::Vector3<f64> = s.aero_world.iter().map(|f| f.force_world).sum();
+        let weight = self.analytic.model.mass * self.analytic.g_world.norm();
+        self.aero_band.push(Some(aero.norm() / weight));
         for e in &onsets[self.onsets_seen.min(onsets.len())..] {
             if self.settled(e.t) || e.kind == helistab_sim::OnsetKind::Capsize {
                 self.t_first_settled_onset = self.t_first_settled_onset.min(e.t);
@@ -338,6 +392,9 @@ impl<'a> Comparator<'a> {
                     }
                     let positive = p.ros_sim[m].is_some_and(|r| r > 0.0);
                     self.chatter[f][m].push(e.filter(|_| positive));
+                    if fidelity == Fidelity::RigidBody {
+                        self.residual_bands[m].push(e.filter(|_| positive));
+                    }
                 }
             }
             // The model's step-to-step change, tipping modes, over the samples compared with the rigid body.
@@ -426,7 +483,18 @@ impl<'a> Comparator<'a> {
                 )
             })
             .collect();
+        let residual_split = ResidualSplit {
+            band_hz: self.band_hz,
+            modes: Mode::ALL
+                .into_iter()
+                .map(|m| (m, self.residual_bands[m.index()].result()))
+                .filter(|(_, s)| s.samples > 0)
+                .collect(),
+            deck_mms: self.mms_band.result(),
+            aero_over_weight: self.aero_band.result(),
+        };
         Comparison {
+            residual_split,
             half_step_change: 0.5 * self.max_step_change,
             zero_crossings,
             sim_crossings,

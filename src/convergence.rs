@@ -30,6 +30,7 @@ pub const CHATTER_MAX: f64 = 5e-5;
 /// Why the run is not converged, if it is not, each with the setting that would be.
 pub fn warnings(solver: &SolverSettings, deck_accelerates: bool, c: &Comparison) -> Vec<String> {
     let mut out = Vec::new();
+    out.extend(residual_warning(c));
     let hz = 1.0 / solver.dt;
     let kinematic = !solver.deck_frame;
     if kinematic && deck_accelerates && solver.num_solver_iterations > 1 {
@@ -77,4 +78,57 @@ fn suggested_hz(hz: f64, half_step_change: f64) -> f64 {
     (hz * half_step_change / HALF_STEP_CHANGE_MAX)
         .max(hz)
         .ceil()
+}
+
+/// Why the modes that missed their ROS tolerance against the rigid-body model did, from the residual's split at the
+/// quasi-static band (`Comparison::residual_split`): a run never fails every tolerance with no word of why.
+fn residual_warning(c: &Comparison) -> Option<String> {
+    let split = &c.residual_split;
+    let failed: Vec<_> = c
+        .modes
+        .iter()
+        .filter(|m| m.model == Fidelity::RigidBody && !m.pass && !m.expected_disagreement)
+        .filter_map(|m| Some((m.mode, split.modes.iter().find(|(k, _)| *k == m.mode)?.1)))
+        .collect();
+    if failed.is_empty() {
+        return None;
+    }
+    let names = |dynamic: bool| {
+        failed
+            .iter()
+            .filter(|(_, s)| (s.dynamic_max > s.quasi_static_max) == dynamic)
+            .map(|(m, s)| {
+                format!(
+                    "{} ({:.1e} above, {:.1e} below)",
+                    m.name(),
+                    s.dynamic_max,
+                    s.quasi_static_max
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let band = split.band_hz;
+    let (dynamic, quasi_static) = (names(true), names(false));
+    let mut parts = Vec::new();
+    if !dynamic.is_empty() {
+        let (deck, air) = (split.deck_mms.dynamic_rms, split.aero_over_weight.dynamic_rms);
+        let driver = if air > deck {
+            format!("the wind's load fluctuations above {band:.2} Hz (RMS {air:.1e} of the weight, the deck's MMS {deck:.1e})")
+        } else {
+            format!("the deck motion above {band:.2} Hz (MMS RMS {deck:.1e}, the wind's loads {air:.1e} of the weight)")
+        };
+        parts.push(format!(
+            "the ROS residual of {} is mostly the helicopter's own dynamic response on its undercarriage above the \
+             quasi-static band ({band:.2} Hz), which the quasi-static model cannot represent, driven by {driver}",
+            dynamic.join(", ")
+        ));
+    }
+    if !quasi_static.is_empty() {
+        parts.push(format!(
+            "the ROS residual of {} is mostly below the quasi-static band ({band:.2} Hz), a departure the model \
+             should represent (on tyres: the lean their deflections give the rigid model's geometry)",
+            quasi_static.join(", ")
+        ));
+    }
+    Some(parts.join("; "))
 }

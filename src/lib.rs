@@ -21,6 +21,7 @@ pub mod summary;
 pub mod sweep;
 pub mod trial;
 
+mod band_split;
 mod comparison;
 mod convergence;
 mod environment;

@@ -30,6 +30,8 @@ pub struct QuasiStatic<'a> {
     pub iso_deck_body: Isometry3<f64>,
     pub g_world: Vector3<f64>,
     pub mu: f64,
+    /// The run's step, s.
+    pub dt: f64,
 }
 
 impl<'a> QuasiStatic<'a> {
@@ -41,6 +43,7 @@ impl<'a> QuasiStatic<'a> {
             iso_deck_body: scenario.placement.iso_deck_body(),
             g_world: scenario.g_world,
             mu: scenario.mu,
+            dt: scenario.solver.dt,
         }
     }
 

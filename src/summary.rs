@@ -72,6 +72,16 @@ pub struct OnsetJson {
 pub struct AgreementSummary {
     pub pass: bool,
     pub modes: Vec<ModeJson>,
+    /// Each mode's ROS_sim − ROS_rigid split at the quasi-static band's edge ([`crate::comparison::ResidualSplit`]).
+    pub residual_split: ResidualSplitJson,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ResidualSplitJson {
+    pub band_hz: f64,
+    pub modes: std::collections::BTreeMap<&'static str, crate::band_split::Split>,
+    pub deck_mms: crate::band_split::Split,
+    pub aero_over_weight: crate::band_split::Split,
 }
 
 #[derive(Debug, Serialize)]
@@ -192,6 +202,17 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
         agreement: AgreementSummary {
             pass: cmp.pass(),
             modes,
+            residual_split: ResidualSplitJson {
+                band_hz: cmp.residual_split.band_hz,
+                modes: cmp
+                    .residual_split
+                    .modes
+                    .iter()
+                    .map(|(m, s)| (m.name(), *s))
+                    .collect(),
+                deck_mms: cmp.residual_split.deck_mms,
+                aero_over_weight: cmp.residual_split.aero_over_weight,
+            },
         },
     }
 }

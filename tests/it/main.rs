@@ -15,6 +15,7 @@ mod limits;
 mod loading;
 mod mutations;
 mod pivot_slide;
+mod recorded_deck;
 mod recording_readback;
 mod rocking_pulse;
 mod ros_command;

@@ -353,3 +353,22 @@ fn fact1_fact3_tilt_ramp_unload_angle() {
         "recycling was measured to misread loads by up to 0.5·m·g at 10°; now {theirs:.2e}·m·g"
     );
 }
+
+/// A body just built reads its centre of mass as the origin until its first step, so a force's moment taken by
+/// `add_force_at_point` before it is (p − 0) × F: the scene takes moments about its own CoG (`add_force_at`).
+#[test]
+fn a_new_body_reads_its_centre_of_mass_as_zero_until_it_steps() {
+    use rapier3d_f64::prelude::*;
+    let mut bodies = RigidBodySet::new();
+    let h = bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(Vector::new(1.0, 2.0, 3.0))
+            .additional_mass_properties(MassProperties::new(
+                Vector::new(0.5, 0.0, 0.0),
+                10.0,
+                Vector::splat(1.0),
+            )),
+    );
+    assert_eq!(bodies[h].center_of_mass(), Vector::ZERO);
+    assert_eq!(bodies[h].local_center_of_mass(), Vector::ZERO);
+}

@@ -12,10 +12,12 @@ use std::path::Path;
 
 fn s76() -> HelicopterModel {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters");
-    let m =
+    let mut m =
         helistab_models::HelicopterModel::load(&dir.join("s76.urdf"), Some(&dir.join("s76.toml")))
             .unwrap();
     assert!(m.oleos.is_some());
+    // The struts on rigid wheels: the tyres' own tests are sim/tests/tyres.rs.
+    m.tyres = None;
     m
 }
 

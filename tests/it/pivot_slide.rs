@@ -53,9 +53,11 @@ fn timings(s: &Summary) -> (f64, [Option<f64>; 3]) {
 }
 
 #[test]
-fn pivot_sliding_starts_early_at_4_substeps_and_on_time_at_16_or_after_a_run_up() {
-    // (substeps, rotor run-up s, early): measured 0.239 s, 0.010 s and 0.018 s early.
-    for (iterations, spin_up_s, early) in [(4u32, 0.0, true), (16, 0.0, false), (4, 2.0, false)] {
+fn pivot_sliding_starts_on_time_at_4_and_16_substeps_and_after_a_run_up() {
+    // (substeps, rotor run-up s, early). Once the first step no longer kicked the helicopter (forces' moments about
+    // a centre of mass rapier reads as 0 before it), N slips 0.032 s late at 4 substeps, where it had slipped
+    // 0.239 s early: the locked-in friction came from that kick.
+    for (iterations, spin_up_s, early) in [(4u32, 0.0, false), (16, 0.0, false), (4, 2.0, false)] {
         let (exact, [n, p, s]) = timings(&run_with(iterations, spin_up_s));
         let (n, s) = (n.expect("N slips"), s.expect("S slips"));
         // Pivoting about P: N and S slip together (within 0.1 s, a few mm of rotation), P stays put 2 s longer.
@@ -68,9 +70,10 @@ fn pivot_sliding_starts_early_at_4_substeps_and_on_time_at_16_or_after_a_run_up(
             // Measured 0.239 s early; 0.15 s is ROS ≈ +0.02 on this ramp (|dROS/dt| ≈ 0.14 /s).
             assert!(exact - n > 0.15, "{iterations}: N {n}, exact {exact}");
         } else {
-            // 0.04 s is ROS ≈ 5e-3 on this ramp.
+            // A slip event comes after the onset, by the time the helicopter needs to slide 1 mm: measured 0.032 s
+            // and 0.044 s late at 4 and 16 substeps, 0.018 s early after a run-up; 0.06 s is ROS ≈ 8e-3 on this ramp.
             assert!(
-                (n - exact).abs() < 0.04,
+                n - exact > -0.03 && n - exact < 0.06,
                 "{iterations}: N {n}, exact {exact}"
             );
         }

@@ -112,18 +112,9 @@ pub struct ResidualSplit {
 /// far above any deck or gust content.
 pub fn quasi_static_band_hz(model: &helistab_models::HelicopterModel, g: f64) -> f64 {
     const RIGID_BAND_HZ: f64 = 0.5;
-    let Some(tyres) = model.tyres else {
+    let Some(mounts) = helistab_sim::tyre_mounts(model, g) else {
         return RIGID_BAND_HZ;
     };
-    let loads = helistab_sim::static_wheel_loads(model, g);
-    let mounts: Vec<helistab_analytic::TyreMount> = (0..3)
-        .map(|i| helistab_analytic::TyreMount {
-            tyre: tyres[i],
-            r_centre: model.wheels[i].p_centre_body() - model.p_cog_body,
-            r_contact: model.wheels[i].p_contact_body - model.p_cog_body,
-            preload_n: loads[i],
-        })
-        .collect();
     helistab_analytic::rocking_modes(model.mass, &model.inertia_cog_body, &mounts)
         .first()
         .map_or(RIGID_BAND_HZ, |m| 0.5 * m.frequency_hz)

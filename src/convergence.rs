@@ -111,7 +111,10 @@ fn residual_warning(c: &Comparison) -> Option<String> {
     let (dynamic, quasi_static) = (names(true), names(false));
     let mut parts = Vec::new();
     if !dynamic.is_empty() {
-        let (deck, air) = (split.deck_mms.dynamic_rms, split.aero_over_weight.dynamic_rms);
+        let (deck, air) = (
+            split.deck_mms.dynamic_rms,
+            split.aero_over_weight.dynamic_rms,
+        );
         let driver = if air > deck {
             format!("the wind's load fluctuations above {band:.2} Hz (RMS {air:.1e} of the weight, the deck's MMS {deck:.1e})")
         } else {

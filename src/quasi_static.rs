@@ -5,7 +5,8 @@ use crate::environment::Environment;
 use crate::modes::{self, ModeRos};
 use crate::scenario::Scenario;
 use helistab_analytic::{
-    normal_reactions_unchecked, DeckKinematics, Fidelity, InPlaneLoad, LoadState, MotionSeverity, PointForce,
+    normal_reactions_unchecked, DeckKinematics, Fidelity, InPlaneLoad, LoadState, MotionSeverity,
+    PointForce,
 };
 use helistab_models::{DeckAttitude, DeckMotion, DeckState, HelicopterModel};
 use nalgebra::{Isometry3, Vector3};
@@ -66,7 +67,11 @@ impl<'a> QuasiStatic<'a> {
 
     /// The specific force at the CoG, the point forces and the pure moments (inertial and rotor) at `t`, body
     /// frame, for one inertia model.
-    fn loads(&self, t: f64, fidelity: Fidelity) -> (Vector3<f64>, [PointForce; 4], [Vector3<f64>; 2]) {
+    fn loads(
+        &self,
+        t: f64,
+        fidelity: Fidelity,
+    ) -> (Vector3<f64>, [PointForce; 4], [Vector3<f64>; 2]) {
         let deck = self.motion.state(t);
         let kin = deck.kinematics_at(&self.iso_deck_body, &self.model.p_cog_body, self.g_world);
         let (forces, torque) = self.aero_loads(t, &deck, &kin);

@@ -56,7 +56,6 @@ pub mod limits;
 pub mod references;
 
 pub use error::{GeometryError, StateError};
-pub use tyres::{matrices as tyre_matrices, rocking_modes, RockingMode, Tyre, TyreMount};
 pub use geometry::{AxisGeometry, Geometry, TipAxis, Wheel};
 pub use kinematics::{point_acceleration, DeckKinematics, Fidelity};
 pub use loads::{LoadState, PointForce};
@@ -69,6 +68,7 @@ pub use sliding_translation::{ros_slide_translation, ros_slide_translation_from}
 pub use tipping::{
     ros_all, ros_direct, ros_from_reactions, ros_terms, TipEvaluator, TipRos, TipTerms,
 };
+pub use tyres::{matrices as tyre_matrices, rocking_modes, RockingMode, Tyre, TyreMount};
 
 /// Standard gravity, m/s².
 pub const STANDARD_GRAVITY: f64 = 9.80665;

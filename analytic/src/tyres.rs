@@ -77,17 +77,15 @@ type M6 = SMatrix<f64, 6, 6>;
 
 fn b(r: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
     let mut m = SMatrix::<f64, 3, 6>::zeros();
-    m.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
-    m.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-r.cross_matrix()));
+    m.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    m.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-r.cross_matrix()));
     m
 }
 
 /// Mass, damping and stiffness matrices of the linearised helicopter on its tyres, q = (u, θ).
-pub fn matrices(
-    mass: f64,
-    inertia_cog_body: &Matrix3<f64>,
-    mounts: &[TyreMount],
-) -> (M6, M6, M6) {
+pub fn matrices(mass: f64, inertia_cog_body: &Matrix3<f64>, mounts: &[TyreMount]) -> (M6, M6, M6) {
     let mut m = M6::zeros();
     m.fixed_view_mut::<3, 3>(0, 0)
         .copy_from(&(Matrix3::identity() * mass));
@@ -199,7 +197,11 @@ mod tests {
             &Matrix3::from_diagonal(&Vector3::new(ixx, 1.0, 1.0)),
             &[at(y), at(-y)],
         );
-        assert_relative_eq!(k[(3, 3)], kv * 2.0 * y * y - m * g * h, max_relative = 1e-12);
+        assert_relative_eq!(
+            k[(3, 3)],
+            kv * 2.0 * y * y - m * g * h,
+            max_relative = 1e-12
+        );
     }
 
     /// A single-degree-of-freedom heave with damping: ζ = c / (2√(k·m)).

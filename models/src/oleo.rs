@@ -56,13 +56,7 @@ pub(crate) struct PerWheel<T> {
 }
 
 /// Checks one field `<table>.<wheel>.<field>`: finite and > 0 (or ≥ 0 when `zero_ok`), else an error at its line.
-fn checked(
-    path: &Path,
-    text: &str,
-    key: String,
-    v: f64,
-    zero_ok: bool,
-) -> Result<f64, ModelError> {
+fn checked(path: &Path, text: &str, key: String, v: f64, zero_ok: bool) -> Result<f64, ModelError> {
     if v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0)) {
         Ok(v)
     } else {
@@ -78,7 +72,10 @@ impl<T> PerWheel<T> {
     /// The three wheels N, P, S, each built by `one(wheel key, its table, field checker)`.
     fn build<U>(
         &self,
-        mut one: impl FnMut(&T, &dyn Fn(&str, f64, bool) -> Result<f64, ModelError>) -> Result<U, ModelError>,
+        mut one: impl FnMut(
+            &T,
+            &dyn Fn(&str, f64, bool) -> Result<f64, ModelError>,
+        ) -> Result<U, ModelError>,
         table: &str,
         path: &Path,
         text: &str,
@@ -89,7 +86,11 @@ impl<T> PerWheel<T> {
             };
             one(t, &check)
         };
-        Ok([each("n", &self.n)?, each("p", &self.p)?, each("s", &self.s)?])
+        Ok([
+            each("n", &self.n)?,
+            each("p", &self.p)?,
+            each("s", &self.s)?,
+        ])
     }
 }
 

@@ -12,7 +12,6 @@ pub fn vec_from_rapier(v: Vector) -> Vector3<f64> {
     Vector3::new(v.x, v.y, v.z)
 }
 
-
 pub fn rot_to_rapier(q: &UnitQuaternion<f64>) -> Rotation {
     let c = q.coords; // (i, j, k, w)
     Rotation::from_xyzw(c.x, c.y, c.z, c.w)

@@ -25,4 +25,6 @@ pub use readout::{StepReadout, WheelReading};
 pub use scene::{PointForceWorld, Scene};
 pub use settings::SolverSettings;
 pub use tyre::{TyreContact, TyreForce};
-pub use undercarriage::{split_mass, static_deflections, static_wheel_loads, SplitMass, UNSPRUNG_FRACTION};
+pub use undercarriage::{
+    split_mass, static_deflections, static_wheel_loads, tyre_mounts, SplitMass, UNSPRUNG_FRACTION,
+};

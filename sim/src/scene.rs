@@ -24,8 +24,7 @@
 //!   points.
 
 use crate::convert::{
-    iso_from_rapier, iso_to_rapier, rot_from_rapier, vec_from_rapier,
-    vec_to_rapier,
+    iso_from_rapier, iso_to_rapier, rot_from_rapier, vec_from_rapier, vec_to_rapier,
 };
 use crate::deck_frame::DeckFrameField;
 use crate::readout::{StepReadout, WheelReading};
@@ -99,11 +98,8 @@ pub struct Scene {
     deck_now: DeckState,
     field_now: DeckFrameField,
     g_world: Vector3<f64>,
-    /// The dynamic bodies (fuselage, oleo wheels): handle, mass, inertia about the CoG in the body's own axes.
-    riders: Vec<(RigidBodyHandle, f64, Matrix3<f64>)>,
-    /// Each body's CoG in its own frame, by handle: rapier's `center_of_mass()` reads 0 until a body's first step,
-    /// so a force's moment is taken about this one (docs/rapier-findings.md).
-    com_local: Vec<(RigidBodyHandle, Vector3<f64>)>,
+    /// The dynamic bodies: the fuselage first, then the oleo wheels.
+    riders: Vec<Rider>,
     settle_steps: u32,
     step: u64,
     t: f64,
@@ -169,16 +165,15 @@ impl Scene {
         // of other collider pairs changes the order in which rapier's solver meets the wheels' contacts, and with it
         // how the statically indeterminate friction is shared among them (docs/rapier-findings.md).
         let (top, _) = deck_pieces.next().expect("a deck has a top");
-        let mut deck_colliders =
-            vec![colliders.insert_with_parent(
-                deck_material(top).collision_groups(InteractionGroups::new(
-                    SURFACE,
-                    Group::ALL,
-                    InteractionTestMode::And,
-                )),
-                deck,
-                &mut bodies,
-            )];
+        let mut deck_colliders = vec![colliders.insert_with_parent(
+            deck_material(top).collision_groups(InteractionGroups::new(
+                SURFACE,
+                Group::ALL,
+                InteractionTestMode::And,
+            )),
+            deck,
+            &mut bodies,
+        )];
         let tyred = model.tyres.is_some();
 
         let iso_frame_body = iso_frame_deck0 * placement.iso_deck_body();
@@ -207,8 +202,12 @@ impl Scene {
                 .angvel(vec_to_rapier(&w_frame))
                 .can_sleep(settings.can_sleep),
         );
-        let mut riders = vec![(heli, mass, inertia_cog)];
-        let mut com_local = vec![(heli, p_cog_local)];
+        let mut riders = vec![Rider {
+            handle: heli,
+            mass,
+            inertia_local: inertia_cog,
+            com_local: p_cog_local,
+        }];
         let mut impulse_joints = ImpulseJointSet::new();
         let mut multibody_joints = MultibodyJointSet::new();
         let mut wheel_colliders = [deck_colliders[0]; 3];
@@ -249,12 +248,12 @@ impl Scene {
                             .angvel(vec_to_rapier(&w_frame))
                             .can_sleep(settings.can_sleep),
                     );
-                    com_local.push((wheel, Vector3::zeros()));
-                    riders.push((
-                        wheel,
-                        split.wheel_mass,
-                        Matrix3::from_diagonal_element(split.wheel_inertia[i]),
-                    ));
+                    riders.push(Rider {
+                        handle: wheel,
+                        mass: split.wheel_mass,
+                        inertia_local: Matrix3::from_diagonal_element(split.wheel_inertia[i]),
+                        com_local: Vector3::zeros(),
+                    });
                     let joint = crate::undercarriage::strut_joint(
                         w.p_centre_body(),
                         &oleos[i],
@@ -347,7 +346,6 @@ impl Scene {
             field_now: DeckFrameField::new(deck0, &g_world),
             g_world,
             riders,
-            com_local,
             settle_steps: settings.frictionless_settle_steps,
             step: 0,
             t: 0.0,
@@ -357,9 +355,10 @@ impl Scene {
         }
         if let Some(tyres) = model.tyres {
             let loads = crate::undercarriage::static_wheel_loads(model, g_world.norm());
-            scene.tyres = Some([0, 1, 2].map(|i| {
-                TyreContact::new(tyres[i], loads[i], &scene.wheel_centre_deck(i))
-            }));
+            scene.tyres = Some(
+                [0, 1, 2]
+                    .map(|i| TyreContact::new(tyres[i], loads[i], &scene.wheel_centre_deck(i))),
+            );
         }
         scene
     }
@@ -401,6 +400,14 @@ impl Scene {
             t.preload(normal_n[i], d_deck.xy(), &self.wheel_centre_deck(i));
         }
         self.tyres = Some(tyres);
+    }
+
+    /// Body `h`'s CoG in its own frame (a rider's; the origin otherwise).
+    fn com_local_of(&self, h: RigidBodyHandle) -> Vector3<f64> {
+        self.riders
+            .iter()
+            .find(|r| r.handle == h)
+            .map_or(Vector3::zeros(), |r| r.com_local)
     }
 
     /// The tyres' static deflections, m (zeros for rigid wheels).
@@ -462,15 +469,15 @@ impl Scene {
             let field_next = DeckFrameField::new(deck_next, &self.g_world);
             let field = self.field_now.mean(&field_next);
             self.field_now = field_next;
-            for &(h, mass, inertia_local) in &self.riders {
-                let b = &mut self.bodies[h];
+            for rider in &self.riders {
+                let b = &mut self.bodies[rider.handle];
                 b.reset_forces(false);
                 b.reset_torques(false);
                 let r = rot_from_rapier(b.position().rotation).to_rotation_matrix();
-                let inertia = r * inertia_local * r.transpose();
+                let inertia = r * rider.inertia_local * r.transpose();
                 let f = field.force(
-                    mass,
-                    &com_world(b, &com_local_of(&self.com_local, h)),
+                    rider.mass,
+                    &com_world(b, &rider.com_local),
                     &vec_from_rapier(b.linvel()),
                 );
                 let tau = field.torque(&inertia, &vec_from_rapier(b.angvel()));
@@ -480,15 +487,15 @@ impl Scene {
         } else {
             self.bodies[self.deck]
                 .set_next_kinematic_position(iso_to_rapier(&deck_next.iso_world_deck));
-            for &(h, _, _) in &self.riders {
-                let b = &mut self.bodies[h];
+            for rider in &self.riders {
+                let b = &mut self.bodies[rider.handle];
                 b.reset_forces(false);
                 b.reset_torques(false);
             }
         }
         self.apply_tyre_forces();
         {
-            let com = com_local_of(&self.com_local, self.heli);
+            let com = self.riders[0].com_local;
             let heli = &mut self.bodies[self.heli];
             for f in forces {
                 add_force_at(
@@ -546,8 +553,10 @@ impl Scene {
     /// Centre of wheel `i`'s sphere, deck frame.
     fn wheel_centre_deck(&self, i: usize) -> Vector3<f64> {
         let iso_frame_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
-        (self.iso_frame_deck().inverse() * iso_frame_wheel * Point3::from(self.wheel_centres_local[i]))
-            .coords
+        (self.iso_frame_deck().inverse()
+            * iso_frame_wheel
+            * Point3::from(self.wheel_centres_local[i]))
+        .coords
     }
 
     /// Lowest point of wheel `i`'s sphere towards the deck, deck frame.
@@ -564,7 +573,7 @@ impl Scene {
         for (i, tyre) in tyres.iter_mut().enumerate() {
             let centre_deck = self.wheel_centre_deck(i);
             let handle = self.wheel_bodies[i];
-            let com_local = com_local_of(&self.com_local, handle);
+            let com_local = self.com_local_of(handle);
             let body = &self.bodies[handle];
             let p_frame = iso_frame_deck * Point3::from(centre_deck);
             let com = com_world(body, &com_local);
@@ -587,7 +596,13 @@ impl Scene {
             // too slowly over 3 s).
             let centre_mid = centre_deck + v_deck * (0.5 * self.params.dt);
             let supported = self.helideck.region(&centre_mid.xy()) != DeckRegion::Outside;
-            let f = tyre.step(&centre_mid, &v_deck, self.wheel_radii[i], self.mu, supported);
+            let f = tyre.step(
+                &centre_mid,
+                &v_deck,
+                self.wheel_radii[i],
+                self.mu,
+                supported,
+            );
             self.tyre_forces[i] = f;
             let force_frame =
                 iso_frame_deck.rotation * (f.friction_deck + Vector3::new(0.0, 0.0, f.normal));
@@ -707,7 +722,7 @@ impl Scene {
         let d = &self.deck_now;
         let q = d.iso_world_deck.rotation;
         let p_cog_world =
-            d.iso_world_deck * Point3::from(com_world(heli, &com_local_of(&self.com_local, self.heli)));
+            d.iso_world_deck * Point3::from(com_world(heli, &self.riders[0].com_local));
         let r = p_cog_world.coords - d.iso_world_deck.translation.vector;
         (
             d.iso_world_deck * iso,
@@ -724,17 +739,18 @@ impl Scene {
 
     /// The helicopter's CoG in the world frame, m.
     pub fn p_cog_world(&self) -> Point3<f64> {
-        let com = com_world(&self.bodies[self.heli], &com_local_of(&self.com_local, self.heli));
+        let com = com_world(&self.bodies[self.heli], &self.riders[0].com_local);
         self.iso_world_frame() * Point3::from(com)
     }
 }
 
-/// Body `h`'s CoG in its own frame.
-fn com_local_of(table: &[(RigidBodyHandle, Vector3<f64>)], h: RigidBodyHandle) -> Vector3<f64> {
-    table
-        .iter()
-        .find(|(k, _)| *k == h)
-        .map_or(Vector3::zeros(), |(_, c)| *c)
+/// A dynamic body of the scene: its mass, its inertia about its CoG in its own axes, and its CoG in its own frame,
+/// kept here because rapier's `center_of_mass()` reads 0 until a body's first step (docs/rapier-findings.md).
+struct Rider {
+    handle: RigidBodyHandle,
+    mass: f64,
+    inertia_local: Matrix3<f64>,
+    com_local: Vector3<f64>,
 }
 
 /// A body's CoG in rapier's frame, from its pose (valid before its first step, unlike `center_of_mass()`).
@@ -743,7 +759,12 @@ fn com_world(b: &RigidBody, com_local: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// Adds `force` (rapier's frame) at `point` to body `b`, its moment taken about the CoG `com_local`.
-fn add_force_at(b: &mut RigidBody, com_local: &Vector3<f64>, force: &Vector3<f64>, point: &Vector3<f64>) {
+fn add_force_at(
+    b: &mut RigidBody,
+    com_local: &Vector3<f64>,
+    force: &Vector3<f64>,
+    point: &Vector3<f64>,
+) {
     let arm = point - com_world(b, com_local);
     b.add_force(vec_to_rapier(force), false);
     b.add_torque(vec_to_rapier(&arm.cross(force)), false);
@@ -790,19 +811,25 @@ fn deck_shapes(h: &Helideck) -> Vec<(ColliderBuilder, bool)> {
         }
         ColliderBuilder::convex_hull(&pts)
     };
-    let mut out = vec![(match h.shape {
-        HelideckShape::Circle => ColliderBuilder::cylinder(hz, h.apothem()).position(
-            iso_to_rapier(&Isometry3::from_parts(
-                Vector3::new(cx, cy, -hz).into(),
-                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
-            )),
-        ),
-        HelideckShape::Square => ColliderBuilder::cuboid(h.apothem(), h.apothem(), hz)
-            .translation(Vector::new(cx, cy, -hz)),
-        HelideckShape::Octagon => {
-            prism(&h.outline(0.0), &[], -2.0 * hz, 0.0).expect("an octagon has a hull")
-        }
-    }, false)];
+    let mut out = vec![(
+        match h.shape {
+            HelideckShape::Circle => ColliderBuilder::cylinder(hz, h.apothem()).position(
+                iso_to_rapier(&Isometry3::from_parts(
+                    Vector3::new(cx, cy, -hz).into(),
+                    UnitQuaternion::from_axis_angle(
+                        &Vector3::x_axis(),
+                        std::f64::consts::FRAC_PI_2,
+                    ),
+                )),
+            ),
+            HelideckShape::Square => ColliderBuilder::cuboid(h.apothem(), h.apothem(), hz)
+                .translation(Vector::new(cx, cy, -hz)),
+            HelideckShape::Octagon => {
+                prism(&h.outline(0.0), &[], -2.0 * hz, 0.0).expect("an octagon has a hull")
+            }
+        },
+        false,
+    )];
     if let Some(w) = h.net_width_m {
         let rings = [
             (h.outline(0.0), h.outline(w), -2.0 * hz, 0.0, false),

@@ -15,6 +15,7 @@
 use crate::convert::vec_to_rapier;
 use helistab_analytic::normal_reactions;
 use helistab_analytic::LoadState;
+use helistab_analytic::TyreMount;
 use helistab_models::parallel_axis;
 use helistab_models::HelicopterModel;
 use helistab_models::Oleo;
@@ -67,6 +68,19 @@ pub fn static_wheel_loads(model: &HelicopterModel, g: f64) -> [f64; 3] {
     normal_reactions(model.geometry(), &load)
         .map(|r| r.f_r)
         .unwrap_or([0.0; 3])
+}
+
+/// The type's tyres as the modal model sees them (`helistab_analytic::rocking_modes`): centres and contact points
+/// relative to the CoG, body frame, preloaded with the level, still type's wheel loads; none without tyres.
+pub fn tyre_mounts(model: &HelicopterModel, g: f64) -> Option<[TyreMount; 3]> {
+    let tyres = model.tyres?;
+    let loads = static_wheel_loads(model, g);
+    Some([0, 1, 2].map(|i| TyreMount {
+        tyre: tyres[i],
+        r_centre: model.wheels[i].p_centre_body() - model.p_cog_body,
+        r_contact: model.wheels[i].p_contact_body - model.p_cog_body,
+        preload_n: loads[i],
+    }))
 }
 
 /// Static deflection of each strut, m: the level, still type's wheel loads over the stiffnesses.

@@ -5,7 +5,7 @@ use helistab_analytic::{rocking_modes, tyre_matrices, TyreMount, STANDARD_GRAVIT
 use helistab_models::{
     AngleProfile, DeckMotion, HelicopterModel, Helideck, Placement, SingleAxisRotation,
 };
-use helistab_sim::{static_wheel_loads, Scene, SolverSettings};
+use helistab_sim::{tyre_mounts, Scene, SolverSettings};
 use nalgebra::{SMatrix, Unit, Vector2, Vector3};
 use std::path::Path;
 
@@ -20,17 +20,8 @@ fn reference() -> HelicopterModel {
     m
 }
 
-fn mounts(m: &HelicopterModel) -> Vec<TyreMount> {
-    let loads = static_wheel_loads(m, STANDARD_GRAVITY);
-    let tyres = m.tyres.unwrap();
-    (0..3)
-        .map(|i| TyreMount {
-            tyre: tyres[i],
-            r_centre: m.wheels[i].p_centre_body() - m.p_cog_body,
-            r_contact: m.wheels[i].p_contact_body - m.p_cog_body,
-            preload_n: loads[i],
-        })
-        .collect()
+fn mounts(m: &HelicopterModel) -> [TyreMount; 3] {
+    tyre_mounts(m, STANDARD_GRAVITY).expect("the reference type has tyres")
 }
 
 fn still() -> SingleAxisRotation {
@@ -95,26 +86,26 @@ fn rocking_follows_the_modal_model_of_a_body_on_its_tyres() {
         }
         lin_roll.push((q[3], q[1]));
     }
-    let peak = lin_roll.iter().map(|x| x.0.abs()).fold(0.0, f64::max);
-    let worst = sim_roll
-        .iter()
-        .zip(&lin_roll)
-        .map(|(s, l)| (s.0 - l.0).abs())
-        .fold(0.0, f64::max);
+    // The largest departure of the simulation from the linear model in one coordinate, and that coordinate's peak.
+    let departure = |pick: fn(&(f64, f64)) -> f64| {
+        let peak = lin_roll.iter().map(|x| pick(x).abs()).fold(0.0, f64::max);
+        let worst = sim_roll
+            .iter()
+            .zip(&lin_roll)
+            .map(|(s, l)| (pick(s) - pick(l)).abs())
+            .fold(0.0, f64::max);
+        (worst, peak)
+    };
     // Measured 3.0 % of the peak, at the end: the explicit step's tyre forces make the rocking decay ≈ 5 % faster.
+    let (worst, peak) = departure(|x| x.0);
     assert!(
         worst < 0.05 * peak,
         "roll departs from the modal model by {worst:.3e} rad, peak {peak:.3e} rad"
     );
-    let sway_peak = lin_roll.iter().map(|x| x.1.abs()).fold(0.0, f64::max);
-    let sway_worst = sim_roll
-        .iter()
-        .zip(&lin_roll)
-        .map(|(s, l)| (s.1 - l.1).abs())
-        .fold(0.0, f64::max);
+    let (worst, peak) = departure(|x| x.1);
     assert!(
-        sway_worst < 0.05 * sway_peak,
-        "sway departs by {sway_worst:.3e} m, peak {sway_peak:.3e} m"
+        worst < 0.05 * peak,
+        "sway departs by {worst:.3e} m, peak {peak:.3e} m"
     );
 
     // The roll's zero crossings give the period of the rocking mode the modal model predicts, and its decay
@@ -196,7 +187,13 @@ fn braked_tyres_hold_on_a_deck_that_keeps_moving() {
             strain = strain.max(w.friction_deck.norm() / w.normal);
         }
     }
-    assert!(strain > 0.02, "the deck must load the tyres sideways: {strain}");
-    assert!(strain < 0.5 * 0.6, "and stay well inside the cone: {strain}");
+    assert!(
+        strain > 0.02,
+        "the deck must load the tyres sideways: {strain}"
+    );
+    assert!(
+        strain < 0.5 * 0.6,
+        "and stay well inside the cone: {strain}"
+    );
     assert_eq!(slip, 0.0, "a footprint moved by {slip:.3e} m");
 }

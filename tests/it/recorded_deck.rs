@@ -29,7 +29,11 @@ fn the_first_minutes_hold_and_their_disagreement_is_explained() {
     assert!(slip <= 1e-4, "a footprint moved by {slip:.2e} m");
     let split = &summary.agreement.residual_split;
     assert_eq!(split.modes.len(), 5, "{:?}", split.modes.keys());
-    assert!(split.band_hz > 0.1 && split.band_hz < 5.0, "{}", split.band_hz);
+    assert!(
+        split.band_hz > 0.1 && split.band_hz < 5.0,
+        "{}",
+        split.band_hz
+    );
     if !summary.agreement.pass {
         assert!(
             summary
@@ -61,5 +65,8 @@ fn an_hour_of_the_record_moves_no_wheel() {
     });
     assert!(run.failure.is_none(), "{:?}", run.failure);
     assert!(slide_ros > 0.2, "the premise: sliding ROS {slide_ros}");
-    assert!(slip <= 1e-4, "a footprint moved by {slip:.2e} m over the hour");
+    assert!(
+        slip <= 1e-4,
+        "a footprint moved by {slip:.2e} m over the hour"
+    );
 }

@@ -5,6 +5,7 @@
 //! the header (others are ignored); every cell of a requested column must be a finite number; the first requested
 //! column (time or frequency) must be strictly increasing.
 
+use crate::csv_stream::{CsvStream, Next};
 use crate::error::ModelError;
 use std::path::Path;
 
@@ -40,7 +41,8 @@ pub fn read_table_with_optional(
     parse_table(path, &text, columns, optional, min_rows)
 }
 
-/// As [`read_table`], from text already read (`path` names it in errors).
+/// As [`read_table`], from text already read (`path` names it in errors). Read through [`CsvStream`], so a whole
+/// table and a streamed record agree on every value and line.
 pub fn parse_table(
     path: &Path,
     text: &str,
@@ -54,64 +56,28 @@ pub fn parse_table(
         column: column.to_string(),
         message,
     };
-    let mut reader = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .flexible(false)
-        .from_reader(text.as_bytes());
-    let header_line = header_line_of(text);
-    let headers = reader
-        .headers()
-        .map_err(|e| err(header_line, "(header)", e.to_string()))?
-        .clone();
-    let mut index = Vec::with_capacity(required.len() + optional.len());
-    let mut columns: Vec<&str> = Vec::with_capacity(index.capacity());
-    let mut present = Vec::new();
-    for &name in optional {
-        present.push(headers.iter().any(|h| h == name));
-    }
-    for &name in required
-        .iter()
-        .chain(optional.iter().zip(&present).filter(|p| *p.1).map(|p| p.0))
-    {
-        columns.push(name);
-        match headers.iter().position(|h| h == name) {
-            Some(i) => index.push(i),
-            None => {
-                return Err(err(
-                    header_line,
-                    name,
-                    format!(
-                        "missing column (the header has: {})",
-                        headers.iter().collect::<Vec<_>>().join(", ")
-                    ),
-                ))
-            }
-        }
-    }
-    let mut out = vec![Vec::new(); columns.len()];
+    let mut stream = CsvStream::new(path, text.as_bytes(), required, optional, false)?;
+    let names = stream.names().to_vec();
+    let present: Vec<bool> = optional.iter().map(|o| stream.has(o)).collect();
+    let mut out = vec![Vec::new(); names.len()];
     let mut lines = Vec::new();
-    for record in reader.records() {
-        let record = record.map_err(|e| {
-            let line = e.position().map_or(0, |p| p.line());
-            err(line, "(row)", e.to_string())
-        })?;
-        let line = record.position().map_or(0, |p| p.line());
+    while let Next::Row { line, values } = stream.next_row()? {
         lines.push(line);
-        for (k, (&i, &name)) in index.iter().zip(&columns).enumerate() {
-            let cell = record.get(i).unwrap_or("");
-            let v: f64 = cell
-                .parse()
-                .map_err(|_| err(line, name, format!("not a number: {cell:?}")))?;
+        for (k, v) in values.into_iter().enumerate() {
             if !v.is_finite() {
-                return Err(err(line, name, format!("must be finite (got {cell})")));
+                let got = if v.is_nan() {
+                    "NaN or an empty cell".to_string()
+                } else {
+                    v.to_string()
+                };
+                return Err(err(line, &names[k], format!("must be finite (got {got})")));
             }
             if k == 0 {
                 if let Some(&prev) = out[0].last() {
                     if v <= prev {
                         return Err(err(
                             line,
-                            name,
+                            &names[k],
                             format!("must be strictly increasing (got {v} after {prev})"),
                         ));
                     }
@@ -122,8 +88,8 @@ pub fn parse_table(
     }
     if out[0].len() < min_rows {
         return Err(err(
-            header_line,
-            columns[0],
+            stream.header_line(),
+            &names[0],
             format!("needs at least {min_rows} data rows (got {})", out[0].len()),
         ));
     }
@@ -136,18 +102,8 @@ pub fn parse_table(
         columns: out,
         optional,
         lines,
-        header_line,
+        header_line: stream.header_line(),
     })
-}
-
-/// 1-based line of the header: the first line that is neither blank nor a comment.
-fn header_line_of(text: &str) -> u64 {
-    text.lines()
-        .position(|l| {
-            let l = l.trim();
-            !l.is_empty() && !l.starts_with('#')
-        })
-        .map_or(1, |i| i as u64 + 1)
 }
 
 /// Writes a table with a header (for round trips and generated data); values in Rust's shortest round-trip form.

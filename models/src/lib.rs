@@ -19,6 +19,7 @@ pub mod wind;
 
 mod attitude;
 mod collision;
+mod csv_stream;
 mod csv_table;
 mod error;
 mod helicopter;
@@ -35,6 +36,7 @@ pub mod toml_lines;
 
 pub use attitude::DeckAttitude;
 pub use collision::{BodyCollider, ShapeDef};
+pub use csv_stream::{CsvStream, Next};
 pub use csv_table::{parse_table, read_table, read_table_with_optional, write_table, Table};
 pub use deck_motion::{
     AngleProfile, DeckMotion, DeckState, SingleAxisRotation, SixDof, VesselMotion,

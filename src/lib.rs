@@ -12,6 +12,7 @@
 pub mod calibration;
 pub mod cli;
 pub mod hms;
+pub mod instruments;
 pub mod limits;
 pub mod outcome;
 pub mod pipeline;

@@ -34,8 +34,8 @@ use super::analysis::{
 };
 use super::diagnostics::{alignment, zero_load_readings};
 use super::estimates::{updraft_over, Analysed, BodyMotion, Replicate};
-use super::instruments::{read_anemometer, read_loads, read_mru};
 use super::intervals::Intervals;
+use super::loads::read_loads;
 use super::motion::{air_at_anemometer, air_at_cog, deck_motion_at};
 use super::resample::overlap;
 use super::series::TrialSeries;
@@ -44,6 +44,7 @@ use super::summary::{FittedUpdraftStats, RosStats, TrialSummary, Uncertainty};
 use super::trial_file::{IntervalState, TrialFile, WindReference};
 use super::uncertainty::{standard_error, REPLICATES, SEED};
 use crate::error::HarnessError;
+use crate::instruments::{read_anemometer, read_mru};
 use crate::io::{write_atomic, write_atomic_with};
 use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
@@ -374,7 +375,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
 /// deck's motion and the air at the CoG in body axes (f, ω, α, v_air), and the segments they fall into: a new one
 /// where the record skips samples or the rotor state changes.
 fn analysed_samples(
-    loads: &super::instruments::Loads,
+    loads: &super::loads::Loads,
     in_span: &[usize],
     intervals: &Intervals,
     motion_span: &[super::motion::DeckMotionAt],

@@ -3,8 +3,9 @@
 //! would fit best, and the accelerometers against the attitude.
 
 use super::analysis::{fit_mass, LateralStats, TrialSample};
-use super::instruments::{Loads, Mru};
+use super::loads::Loads;
 use super::motion::deck_motion_at;
+use crate::instruments::Mru;
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::ops::Range;

@@ -3,7 +3,7 @@
 //! them, the main-rotor lift inferred over MPOG intervals and the updraft angle that makes Eq. (14) match it —
 //! on records as real instruments write them, each estimate with a standard error.
 //!
-//! Data flows: [`trial_file`] (the trial file as written) → [`instruments`] (each record in helistab's
+//! Data flows: [`trial_file`] (the trial file as written) → [`loads`] and [`crate::instruments`] (each record in helistab's
 //! conventions), [`intervals`] (rotor states) and [`ship`] (heading, velocity, heights) → [`motion`] (the deck and
 //! the air at the CoG, on the loads' clock, via [`resample`]) → [`analysis`] (the computations on aligned samples) and [`estimates`] (over index sets),
 //! [`uncertainty`] (block bootstrap) and [`diagnostics`] (zero-load readings, alignment) → [`summary`] and
@@ -13,8 +13,8 @@ pub mod analysis;
 pub mod command;
 pub mod diagnostics;
 pub mod estimates;
-pub mod instruments;
 pub mod intervals;
+pub mod loads;
 pub mod motion;
 pub mod plots;
 pub mod resample;

@@ -9,8 +9,8 @@
 //!   ship with the bow's heading and the ship's velocity over ground; with the anemometer's height declared, the
 //!   wind over ground is carried to the CoG's height by the Frøya mean profile (DNV-RP-C205 §2.3.2).
 
-use super::instruments::{Anemometer, Mru};
 use super::resample::vectors_at;
+use crate::instruments::{Anemometer, Mru};
 use helistab_analytic::point_acceleration;
 use nalgebra::Vector3;
 

@@ -2,11 +2,11 @@
 //! anemometer's samples (the MRU's heading channel, or `[ship] heading_deg`), the ship's velocity over ground
 //! (`[ship] speed_m_s`, `course_deg`), and the anemometer's and the CoG's heights above the sea.
 
-use super::instruments::{Anemometer, Mru};
 use super::motion::WindFrame;
 use super::resample::linear_at;
 use super::trial_file::{TrialFile, WindReference};
 use crate::error::HarnessError;
+use crate::instruments::{Anemometer, Mru};
 
 /// The checked inputs of the wind's frame: the true-wind conversion and the height transfer.
 pub struct CheckedWindFrame {

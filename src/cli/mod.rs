@@ -2,6 +2,7 @@
 //! [`execute`] dispatches; every command returns its exit code or an error, which `main` prints once.
 
 mod cgz;
+mod hms;
 mod limits;
 mod mpog_lift;
 pub mod ros;
@@ -30,6 +31,8 @@ enum Command {
     Validate(validate::Args),
     /// Analyse a field trial's records (section 7.1): ROS_exp, mass, MPOG lift, updraft; prints JSON.
     Trial(trial::Args),
+    /// The helideck monitoring display (MSI, WSI, SHR, status lights) of an MRU and anemometer record; prints JSON.
+    Hms(hms::Args),
     /// CGX, CGY, CGZ and mass from a weighing with a deliberate roll (section 5.5); prints JSON.
     Cgz(cgz::Args),
     /// The MPOG lift from collective pitch in hover at several weights (section 5.2); prints JSON.
@@ -49,6 +52,7 @@ pub fn execute(cli: Cli) -> Result<ExitCode, HarnessError> {
         Command::Run(args) => run::execute(args),
         Command::Validate(args) => validate::execute(args),
         Command::Trial(args) => trial::execute(args),
+        Command::Hms(args) => hms::execute(args),
         Command::Cgz(args) => cgz::execute(args),
         Command::MpogLift(args) => mpog_lift::execute(args),
         Command::Ros(args) => ros::execute(args),

@@ -98,13 +98,14 @@ impl<'a> DeckHms<'a> {
                 f_deck: [f_deck.x, f_deck.y, f_deck.z],
                 roll: att.roll,
                 pitch: att.pitch,
-                heave_m: p_world.z - self.p_hdc_deck.z,
-                heave_rate_m_s: v_world.z,
+                heave_m: Some(p_world.z - self.p_hdc_deck.z),
+                heave_rate_m_s: Some(v_world.z),
             });
             if let Some(w) = self.wind {
                 let mut over_deck = w.v_air_world(ts) - v_world;
                 over_deck.z = 0.0;
-                self.monitor.push_wind(ts, over_deck.norm() * KT_PER_M_S);
+                self.monitor
+                    .push_wind(ts, over_deck.norm() * KT_PER_M_S, None);
             }
             let row = self.monitor.update(ts);
             self.msi_max = max_of(self.msi_max, row.msi);

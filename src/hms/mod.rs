@@ -6,11 +6,19 @@
 //! - [`window`]: trailing time windows in constant memory, with their coverage;
 //! - [`status`]: the lights and their persistence rules;
 //! - [`monitor`]: the rolling display from streamed samples;
-//! - [`deck`]: the same on a simulated deck, for `summary.json`'s `hms` block.
+//! - [`deck`]: the same on a simulated deck, for `summary.json`'s `hms` block;
+//! - [`command`]: `helistab hms` on an MRU and anemometer record: [`hms_file`] → [`feed`] (with [`quality`]) →
+//!   [`monitor`] → `hms.csv`, [`record_summary`], [`plots`].
 
+pub mod command;
 pub mod deck;
+pub mod feed;
+pub mod hms_file;
 pub mod monitor;
+pub mod plots;
+pub mod quality;
 pub mod quantities;
+pub mod record_summary;
 pub mod status;
 pub mod window;
 

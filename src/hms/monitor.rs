@@ -79,9 +79,9 @@ pub struct MotionSample {
     /// Roll (> 0 starboard down) and pitch (> 0 bow up), rad.
     pub roll: f64,
     pub pitch: f64,
-    /// Heave (> 0 up) of the helideck centre from its rest level, m, and its rate, m/s.
-    pub heave_m: f64,
-    pub heave_rate_m_s: f64,
+    /// Heave (> 0 up) of the helideck centre from its rest level, m, and its rate, m/s, when measured.
+    pub heave_m: Option<f64>,
+    pub heave_rate_m_s: Option<f64>,
 }
 
 /// The HMS display at one update. A quantity whose window is not yet valid is None (an empty cell, the status off).
@@ -104,6 +104,9 @@ pub struct HmsRow {
     pub wind_mean_2min_kt: Option<f64>,
     pub wind_mean_10min_kt: Option<f64>,
     pub gust_10min_kt: Option<f64>,
+    /// Where the 2-min mean wind over the deck comes from, degrees from the bow (> 0 from starboard), when the
+    /// wind's direction is monitored.
+    pub wind_from_2min_deg: Option<f64>,
     pub landing_status: Light,
 }
 
@@ -133,6 +136,9 @@ pub struct HmsMonitor {
     wind2: TrailingWindow,
     gust3: TrailingWindow,
     gust10: TrailingWindow,
+    /// The 2-min mean wind's components towards the bow and towards starboard (of where it comes from), kt.
+    from_fwd2: TrailingWindow,
+    from_stbd2: TrailingWindow,
     shr_2min: TrailingWindow,
     shr_10min: TrailingWindow,
     last_mms: Option<f64>,
@@ -156,6 +162,8 @@ impl HmsMonitor {
             wind2: w(s.wind_short_s),
             gust3: w(s.gust_s),
             gust10: w(s.wind_window_s),
+            from_fwd2: w(s.wind_short_s),
+            from_stbd2: w(s.wind_short_s),
             shr_2min: TrailingWindow::new(120.0f64.min(s.motion_window_s), f64::INFINITY),
             shr_10min: TrailingWindow::new(600.0f64.min(s.motion_window_s), f64::INFINITY),
             last_mms: None,
@@ -177,12 +185,20 @@ impl HmsMonitor {
         self.incl.push(m.t, inclination_deg(m.roll, m.pitch));
         self.roll.push(m.t, m.roll.to_degrees());
         self.pitch.push(m.t, m.pitch.to_degrees());
-        self.heave.push(m.t, m.heave_m);
-        self.heave_rate.push(m.t, m.heave_rate_m_s);
+        if let (Some(h), Some(v)) = (m.heave_m, m.heave_rate_m_s) {
+            self.heave.push(m.t, h);
+            self.heave_rate.push(m.t, v);
+        }
     }
 
-    /// A wind sample at helideck height + 10 m, kt.
-    pub fn push_wind(&mut self, t: f64, speed_kt: f64) {
+    /// A wind sample at helideck height + 10 m, kt, and where it comes from, degrees from the bow (> 0 from
+    /// starboard), when known.
+    pub fn push_wind(&mut self, t: f64, speed_kt: f64, from_bow_deg: Option<f64>) {
+        if let Some(d) = from_bow_deg {
+            let d = d.to_radians();
+            self.from_fwd2.push(t, speed_kt * d.cos());
+            self.from_stbd2.push(t, speed_kt * d.sin());
+        }
         self.wind10.push(t, speed_kt);
         self.wind2.push(t, speed_kt);
         self.gust3.push(t, speed_kt);
@@ -199,14 +215,15 @@ impl HmsMonitor {
         }
         let wind_ok = self.wind10.coverage() >= WIND_VALID;
         let short_ok = self.wind2.coverage() >= WIND_VALID;
-        let shr = valid(&self.heave_rate, motion_ok)
+        let heave_ok = self.heave_rate.coverage() >= MOTION_VALID;
+        let shr = valid(&self.heave_rate, heave_ok)
             .and_then(|w| w.rms())
             .map(|rms| round1(2.0 * rms));
         if let Some(shr) = shr {
             self.shr_2min.push(t, shr);
             self.shr_10min.push(t, shr);
         }
-        let heave_max = valid(&self.heave, motion_ok).and_then(|w| {
+        let heave_max = valid(&self.heave, heave_ok).and_then(|w| {
             let mean = w.mean()?;
             Some((w.max()? - mean).max(mean - w.min()?))
         });
@@ -237,11 +254,15 @@ impl HmsMonitor {
                 .and_then(TrailingWindow::min)
                 .map(|v| (-v).max(0.0)),
             heave_max_m: heave_max,
-            heave_peak_trough_m: valid(&self.heave, motion_ok)
+            heave_peak_trough_m: valid(&self.heave, heave_ok)
                 .and_then(|w| Some(w.max()? - w.min()?)),
             wind_mean_2min_kt: valid(&self.wind2, short_ok).and_then(TrailingWindow::mean),
             wind_mean_10min_kt: valid(&self.wind10, wind_ok).and_then(TrailingWindow::mean),
             gust_10min_kt: valid(&self.gust10, wind_ok).and_then(TrailingWindow::max),
+            wind_from_2min_deg: valid(&self.from_fwd2, short_ok)
+                .and_then(TrailingWindow::mean)
+                .zip(self.from_stbd2.mean())
+                .map(|(f, s)| s.atan2(f).to_degrees()),
             landing_status: Light::Off,
         };
         let status = self.landing(&row);
@@ -300,8 +321,8 @@ mod tests {
                 f_deck: [0.0, 0.0, 9.81],
                 roll: 0.0,
                 pitch: 0.0,
-                heave_m: a * (w * t).sin(),
-                heave_rate_m_s: a * w * (w * t).cos(),
+                heave_m: Some(a * (w * t).sin()),
+                heave_rate_m_s: Some(a * w * (w * t).cos()),
             });
             if k % 4 == 0 {
                 let row = m.update(t);
@@ -346,10 +367,10 @@ mod tests {
                 f_deck: [9.81 * tilt.sin(), 0.0, 9.81 * tilt.cos()],
                 roll: tilt,
                 pitch: 0.0,
-                heave_m: 0.0,
-                heave_rate_m_s: 0.0,
+                heave_m: Some(0.0),
+                heave_rate_m_s: Some(0.0),
             });
-            m.push_wind(t, 0.6 * 43.0);
+            m.push_wind(t, 0.6 * 43.0, None);
             let r = m.update(t);
             if r.msi.is_some() && r.wsi_pct.is_some() {
                 assert_eq!(r.msi, Some(50.0));

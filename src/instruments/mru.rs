@@ -90,6 +90,7 @@ pub struct MruStream {
     heave: Option<usize>,
     heave_rate: Option<usize>,
     last_t: Option<f64>,
+    last_values: Vec<f64>,
 }
 
 impl MruStream {
@@ -163,6 +164,7 @@ impl MruStream {
             stream,
             conv,
             last_t: None,
+            last_values: Vec::new(),
         })
     }
 
@@ -186,6 +188,16 @@ impl MruStream {
         self.stream.header_line()
     }
 
+    /// The columns read, in the order of [`Self::last_values`].
+    pub fn names(&self) -> &[String] {
+        self.stream.names()
+    }
+
+    /// The latest row's values as written.
+    pub fn last_values(&self) -> &[f64] {
+        &self.last_values
+    }
+
     /// The next row, converted, or the fault that keeps it out; None at the record's end.
     pub fn next(&mut self) -> Result<Option<Streamed<MruSample>>, HarnessError> {
         let (line, values) = match self.stream.next_row()? {
@@ -196,6 +208,7 @@ impl MruStream {
         Ok(Some(match self.sample(line, &values) {
             Ok(s) => {
                 self.last_t = Some(s.t);
+                self.last_values = values;
                 Streamed::Sample(s)
             }
             Err(f) => Streamed::Fault(f),

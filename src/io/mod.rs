@@ -9,4 +9,4 @@ mod write;
 pub(crate) use check::Check;
 pub(crate) use exact::{exact, exact_option};
 pub(crate) use read::{read_text, read_toml};
-pub(crate) use write::{create_folder, write_atomic, write_atomic_with, AtomicFile};
+pub(crate) use write::{create_folder, write_atomic, write_atomic_with, write_error, AtomicFile};

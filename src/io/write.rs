@@ -14,7 +14,7 @@ pub fn create_folder(dir: &Path) -> std::io::Result<()> {
     })
 }
 
-fn write_error(path: &Path, e: impl std::fmt::Display) -> HarnessError {
+pub(crate) fn write_error(path: &Path, e: impl std::fmt::Display) -> HarnessError {
     HarnessError::Write {
         file: path.to_path_buf(),
         message: e.to_string(),

@@ -9,6 +9,7 @@ mod cli_options;
 mod convergence;
 mod deck_edge;
 mod foundation;
+mod hms_command;
 mod hms_run;
 mod interrupt;
 mod limits;

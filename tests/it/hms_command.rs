@@ -1,0 +1,328 @@
+//! `helistab hms` on MRU and anemometer records: the shipped example against the HMS of the same deck computed
+//! from the deck-motion source itself, the faults a record carries, and a record followed as it is written.
+
+use crate::util::{helistab, read_json, repo};
+use std::io::Write;
+use std::path::Path;
+
+/// The last row of an `hms.csv` as (column, cell) pairs.
+fn last_row(csv: &Path) -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let last = lines.last().unwrap();
+    header
+        .into_iter()
+        .zip(last.split(',').map(String::from))
+        .collect()
+}
+
+fn cell(row: &[(String, String)], name: &str) -> f64 {
+    let v = &row.iter().find(|(c, _)| c == name).unwrap().1;
+    v.parse().unwrap_or_else(|_| panic!("{name} = {v:?}"))
+}
+
+/// The example's MRU sits 35 m forward of and 6 m below the helideck centre and its records are rounded as a
+/// logger writes; carried to the centre (the rigid-body transfer with α from the 2 Hz rates), they must give the
+/// HMS of the deck-motion source evaluated at the centre itself at the same instants, worked here without the
+/// monitor: the largest 10·atan(MMS) rounded, 2·RMS of the vertical velocity, the largest inclination and the
+/// largest distance from the mean level over the last 20 minutes. Measured: MSI 43.1 and SHR 1.1 from both, the
+/// inclination within 1e-3°, the heave within 1 mm. The bounds are the rounding step of MSI and SHR (a logger's
+/// 0.001 m/s² can move a value across a rounding boundary), 0.01° and 5 mm.
+#[test]
+fn the_example_record_gives_the_hms_of_its_deck_at_the_centre() {
+    let out = tempfile::tempdir().unwrap();
+    let o = helistab(&[
+        "hms".as_ref(),
+        repo("scenarios/hms/hms.toml").as_os_str(),
+        "--out".as_ref(),
+        out.path().as_os_str(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let row = last_row(&out.path().join("hms.csv"));
+
+    let scenario = helistab::scenario::load(&repo("examples/hms_record/generator.toml")).unwrap();
+    let end = scenario.duration_s;
+    let (mut msi, mut incl, mut sum_v2) = (0.0f64, 0.0f64, 0.0);
+    let mut heave = Vec::new();
+    let rest_z = scenario
+        .deck_motion
+        .state(0.0)
+        .iso_world_deck
+        .translation
+        .vector
+        .z;
+    let mut k = ((end - 1200.0) * 2.0) as usize + 1;
+    while k as f64 / 2.0 <= end {
+        let t = k as f64 / 2.0;
+        let s = scenario.deck_motion.state(t);
+        // The centre is the deck frame's origin.
+        let f = s
+            .iso_world_deck
+            .rotation
+            .inverse_transform_vector(&(scenario.g_world - s.a_o_world));
+        let mms = f.xy().norm() / f.z.abs();
+        msi = msi.max((10.0 * mms.atan().to_degrees() * 10.0).round() / 10.0);
+        let a = s.attitude();
+        incl = incl.max((a.pitch.tan().hypot(a.roll.tan())).atan().to_degrees());
+        sum_v2 += s.v_o_world.z.powi(2);
+        heave.push(s.iso_world_deck.translation.vector.z - rest_z);
+        k += 1;
+    }
+    let shr = (2.0 * (sum_v2 / heave.len() as f64).sqrt() * 10.0).round() / 10.0;
+    let mean = heave.iter().sum::<f64>() / heave.len() as f64;
+    let heave_max = heave.iter().map(|h| (h - mean).abs()).fold(0.0, f64::max);
+    let got = |name: &str| cell(&row, name);
+    assert!(
+        (got("msi") - msi).abs() <= 0.1 + 1e-9,
+        "MSI {} against {msi}",
+        got("msi")
+    );
+    assert!(
+        (got("shr_m_s") - shr).abs() <= 0.1 + 1e-9,
+        "SHR {} against {shr}",
+        got("shr_m_s")
+    );
+    assert!(
+        (got("inclination_max_deg") - incl).abs() < 0.01,
+        "{} against {incl}",
+        got("inclination_max_deg")
+    );
+    assert!(
+        (got("heave_max_m") - heave_max).abs() < 5e-3,
+        "{} against {heave_max}",
+        got("heave_max_m")
+    );
+
+    let summary = read_json(&out.path().join("hms_summary.json"));
+    assert_eq!(
+        summary["data_quality"].as_array().unwrap().len(),
+        0,
+        "{summary}"
+    );
+    assert!(out.path().join("plots/msi_wsi.svg").is_file());
+    assert!(out.path().join("plots/hms_time.svg").is_file());
+    // Valid from 99 % of the 20-min window: off before, a status after.
+    let s = &summary["landing_status_s"];
+    assert!((s["off"].as_f64().unwrap() - 1188.0).abs() <= 1.0, "{s}");
+}
+
+/// Writes a copy of the example's records into `dir` with `edit` applied to the MRU's data rows (index, fields),
+/// and an HMS file pointing at them.
+fn edited_copy(dir: &Path, edit: impl Fn(usize, &mut Vec<String>) -> bool) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(repo("scenarios/hms/mru.csv")).unwrap();
+    let mut out = String::new();
+    let mut k = 0;
+    for line in text.lines() {
+        if line.starts_with('#') || line.starts_with("time_s") {
+            out.push_str(line);
+            out.push('\n');
+            continue;
+        }
+        let mut f: Vec<String> = line.split(',').map(String::from).collect();
+        if edit(k, &mut f) {
+            out.push_str(&f.join(","));
+            out.push('\n');
+        }
+        k += 1;
+    }
+    std::fs::write(dir.join("mru.csv"), out).unwrap();
+    std::fs::copy(
+        repo("scenarios/hms/anemometer.csv"),
+        dir.join("anemometer.csv"),
+    )
+    .unwrap();
+    let hms = std::fs::read_to_string(repo("scenarios/hms/hms.toml")).unwrap();
+    let path = dir.join("hms.toml");
+    std::fs::write(&path, hms).unwrap();
+    path
+}
+
+/// A record's faults switch the status off over what they leave uncovered, and hms_summary.json says where and
+/// why: NaN cells (rows 3000–3009, 5 s), a 40 s gap (rows 5000–5079), a roll channel stuck for 60 s (rows
+/// 7000–7119) and a clock that goes back (row 9000 written again). The 40 s gap leaves the 20-min window under
+/// 99 % covered, so the status stays off until the gap (and the stuck minute after it) has left it.
+#[test]
+fn faults_gaps_and_a_stuck_channel_turn_the_status_off_with_the_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut repeat = None;
+    let path = edited_copy(dir.path(), |k, f| {
+        if (3000..3010).contains(&k) {
+            f[7] = "NaN".into();
+        }
+        if (7000..7120).contains(&k) {
+            f[7] = "1.234".into();
+        }
+        !(5000..5080).contains(&k)
+    });
+    // The clock going back: row 9000 again after row 9001.
+    let text = std::fs::read_to_string(dir.path().join("mru.csv")).unwrap();
+    let mut lines: Vec<&str> = text.lines().collect();
+    let data_start = lines.iter().position(|l| l.starts_with("time_s")).unwrap() + 1;
+    let i = data_start + 9000 - 80;
+    repeat.get_or_insert(lines[i].to_string());
+    let again = repeat.unwrap();
+    lines.insert(i + 2, &again);
+    std::fs::write(dir.path().join("mru.csv"), lines.join("\n") + "\n").unwrap();
+
+    let out = dir.path().join("out");
+    let o = helistab(&[
+        "hms".as_ref(),
+        path.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let s = read_json(&out.join("hms_summary.json"));
+    let spans = s["data_quality"].as_array().unwrap();
+    let find = |kind: &str, column: &str| {
+        spans
+            .iter()
+            .find(|x| x["kind"] == kind && x["column"] == column)
+            .unwrap_or_else(|| panic!("no {kind} on {column}: {spans:?}"))
+    };
+    let nan = find("fault", "roll_deg");
+    assert_eq!(nan["rows"], 10);
+    assert!(nan["reason"].as_str().unwrap().contains("NaN"));
+    let gap = spans
+        .iter()
+        .find(|x| {
+            x["kind"] == "gap" && x["to_s"].as_f64().unwrap() - x["from_s"].as_f64().unwrap() > 30.0
+        })
+        .unwrap_or_else(|| panic!("no 40 s gap: {spans:?}"));
+    let width = gap["to_s"].as_f64().unwrap() - gap["from_s"].as_f64().unwrap();
+    assert!((width - 40.5).abs() < 1e-9, "{gap}");
+    let stuck = find("stuck", "roll_deg");
+    assert!(
+        stuck["reason"].as_str().unwrap().contains("bit-identical"),
+        "{stuck}"
+    );
+    let back = find("fault", "time_s");
+    assert!(
+        back["reason"]
+            .as_str()
+            .unwrap()
+            .contains("strictly increasing"),
+        "{back}"
+    );
+
+    // Off through the gap (stale after 2 s) and after it until the gap leaves the window (40 s > 1 % of 20 min).
+    let csv = std::fs::read_to_string(out.join("hms.csv")).unwrap();
+    let status_at = |t: f64| {
+        let line = csv
+            .lines()
+            .find(|l| l.starts_with(&format!("{t},")))
+            .unwrap();
+        let f: Vec<&str> = line.split(',').collect();
+        (f[18].to_string(), line.to_string())
+    };
+    let gap_from = gap["from_s"].as_f64().unwrap();
+    assert_eq!(status_at((gap_from + 10.0).round()).0, "off");
+    let (light, line) = status_at((gap_from + 600.0).round());
+    assert_eq!(light, "off", "{line}");
+    assert!(line.contains("99 %"), "{line}");
+    // The stuck minute (3500–3560 s) leaves the window last, at 4760 s.
+    let (light, _) = status_at(4800.0);
+    assert_ne!(light, "off");
+}
+
+/// A record that cannot be read at all (a cell of text) exits 2 naming the file, line and column; nothing is
+/// written.
+#[test]
+fn an_unreadable_cell_exits_2_naming_file_line_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = edited_copy(dir.path(), |k, f| {
+        if k == 10 {
+            f[2] = "0.0x1".into();
+        }
+        true
+    });
+    let out = dir.path().join("out");
+    let o = helistab(&[
+        "hms".as_ref(),
+        path.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    // A comment line and the header, then data row 10 on line 13.
+    assert!(
+        o.stderr.contains("mru.csv")
+            && o.stderr.contains("line 13")
+            && o.stderr.contains("f_y_m_s2"),
+        "{}",
+        o.stderr
+    );
+    assert!(!out.join("hms.csv").exists() && !out.join("hms_summary.json").exists());
+}
+
+/// `--follow` on records still being written: the rows written so far are processed as they come, a row half
+/// written is not read early, and SIGINT ends it with complete outputs.
+#[test]
+fn following_a_record_being_written_processes_it_as_it_comes() {
+    let dir = tempfile::tempdir().unwrap();
+    let mru_text = std::fs::read_to_string(repo("scenarios/hms/mru.csv")).unwrap();
+    let wind_text = std::fs::read_to_string(repo("scenarios/hms/anemometer.csv")).unwrap();
+    // The first 200 s of each, then the rest written while the command runs.
+    let split = |text: &str, rows: usize| {
+        let lines: Vec<&str> = text.lines().collect();
+        let header = lines.iter().position(|l| l.starts_with("time_s")).unwrap();
+        (
+            lines[..=header + rows].join("\n") + "\n",
+            lines[header + rows + 1..header + 2 * rows]
+                .to_vec()
+                .join("\n")
+                + "\n",
+        )
+    };
+    let (mru_a, mru_b) = split(&mru_text, 400);
+    let (wind_a, wind_b) = split(&wind_text, 800);
+    std::fs::write(dir.path().join("mru.csv"), &mru_a).unwrap();
+    std::fs::write(dir.path().join("anemometer.csv"), &wind_a).unwrap();
+    let hms = std::fs::read_to_string(repo("scenarios/hms/hms.toml")).unwrap();
+    std::fs::write(dir.path().join("hms.toml"), hms).unwrap();
+    let out = dir.path().join("out");
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_helistab"))
+        .args(["hms", "hms.toml", "--follow", "--out"])
+        .arg(&out)
+        .current_dir(dir.path())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let append = |name: &str, text: &str| {
+        let mut f = std::fs::OpenOptions::new()
+            .append(true)
+            .open(dir.path().join(name))
+            .unwrap();
+        f.write_all(text.as_bytes()).unwrap();
+    };
+    // The second half in two writes, the first ending mid-row.
+    let (m1, m2) = mru_b.split_at(mru_b.len() / 2 + 3);
+    append("mru.csv", m1);
+    append("anemometer.csv", &wind_b);
+    std::thread::sleep(std::time::Duration::from_millis(800));
+    append("mru.csv", m2);
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let pid = child.id().to_string();
+    std::process::Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    // A status line per update, up to the records' last full second (400 s) less the staleness.
+    let lines = stdout.lines().filter(|l| l.contains("MSI")).count();
+    assert!((396..=400).contains(&lines), "{lines} status lines");
+    let csv = std::fs::read_to_string(out.join("hms.csv")).unwrap();
+    assert_eq!(csv.lines().count() - 1, lines);
+    let s = read_json(&out.join("hms_summary.json"));
+    assert_eq!(s["data_quality"].as_array().unwrap().len(), 0, "{s}");
+}

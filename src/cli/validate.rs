@@ -91,7 +91,7 @@ pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, HarnessError> {
         })?;
         let path = entry.path();
         let excluded = path.components().any(|c| {
-            ["helicopters", "trials", "limits", "sweeps"]
+            ["helicopters", "trials", "limits", "sweeps", "hms"]
                 .contains(&c.as_os_str().to_str().unwrap_or(""))
         });
         if entry.file_type().is_file() && path.extension().is_some_and(|e| e == "toml") && !excluded

@@ -90,7 +90,7 @@ impl MotionFeed {
             if self.ended {
                 return Ok(self.waiting.take().map(|w| Ok(self.at_centre(&w, None))));
             }
-            match self.stream.next()? {
+            match self.stream.next_sample()? {
                 None => self.ended = true,
                 Some(Streamed::Pending) => return Ok(Some(Err(()))),
                 Some(Streamed::Fault(f)) => {
@@ -178,7 +178,7 @@ impl WindFeed {
         heading_deg: Option<f64>,
     ) -> Result<Option<Result<WindAt, ()>>, HarnessError> {
         loop {
-            match self.stream.next()? {
+            match self.stream.next_sample()? {
                 None => return Ok(None),
                 Some(Streamed::Pending) => return Ok(Some(Err(()))),
                 Some(Streamed::Fault(f)) => {
@@ -304,5 +304,46 @@ mod tests {
         // The same true wind on a ship heading east with no way on comes from dead ahead.
         let e = wind_at_centre(&sample(10.0, 90.0), &frame(true, [0.0; 2], 1.0), &w0, 90.0);
         assert!(e.from_bow_deg.abs() < 1e-9);
+    }
+
+    /// A deck turning steadily about its x axis at ω, the MRU 10 m to port of the centre (r = (0, 10, 0) to it):
+    /// the centre feels the MRU's specific force less the centripetal ω × (ω × r) = −ω² r, so f_C,y = +ω²·10, and
+    /// it rises at (ω × r)_z = 10 ω; α is 0, so the central difference must not invent one.
+    #[test]
+    fn the_motion_is_carried_to_the_centre_by_hand() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("mru.csv");
+        let w_deg = 2.0f64;
+        let mut text = String::from(
+            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,heave_m,heave_rate_m_s\n",
+        );
+        for k in 0..6 {
+            text += &format!("{},0,0,-9.81,{w_deg},0,0,0,0,0,0\n", k as f64 * 0.5);
+        }
+        std::fs::write(&path, &text).unwrap();
+        let toml = "file = \"mru.csv\"\nlever_arm_deck_m = [0.0, 10.0, 0.0]\n";
+        let file: crate::instruments::declaration::MruFile = toml::from_str(toml).unwrap();
+        let check = crate::io::Check {
+            file: &path,
+            text: toml,
+        };
+        let stream = MruStream::open(&path, &file, 9.81, &check, false).unwrap();
+        let mut feed = MotionFeed::new(stream, Vector3::new(0.0, 10.0, 0.0));
+        let mut q = Quality::default();
+        let w = w_deg.to_radians();
+        let mut n = 0;
+        while let Some(Ok(m)) = feed.next(&mut q).unwrap() {
+            assert!((m.f_deck[0]).abs() < 1e-12, "{m:?}");
+            assert!((m.f_deck[1] - w * w * 10.0).abs() < 1e-12, "{m:?}");
+            assert!((m.f_deck[2] + 9.81).abs() < 1e-12, "{m:?}");
+            assert!(
+                (m.heave_rate_m_s.unwrap() - 10.0 * w).abs() < 1e-12,
+                "{m:?}"
+            );
+            assert_eq!(m.heave_m, Some(0.0));
+            n += 1;
+        }
+        assert_eq!(n, 6, "every sample comes out, the last without a successor");
+        assert!(q.spans.is_empty());
     }
 }

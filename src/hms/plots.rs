@@ -34,7 +34,7 @@ pub struct PlotPoints {
 impl PlotPoints {
     pub fn push(&mut self, r: &HmsRow) {
         let stride = self.stride.max(1);
-        if self.seen % stride == 0 {
+        if self.seen.is_multiple_of(stride) {
             self.points.push(Point {
                 t: r.t_s,
                 msi: r.msi,
@@ -142,7 +142,8 @@ fn history(root: &Area, p: &PlotPoints) -> Result<(), String> {
     };
     let panels = root.split_evenly((4, 1));
     type Get = fn(&Point) -> Option<f64>;
-    let series: [(&str, &str, Vec<(&str, Get, RGBColor)>); 3] = [
+    type Panel<'a> = (&'a str, &'a str, Vec<(&'a str, Get, RGBColor)>);
+    let series: [Panel; 3] = [
         (
             "MSI and WSI",
             "MSI, WSI %",

@@ -54,7 +54,7 @@ impl AnemometerStream {
     }
 
     /// The next row, converted, or the fault that keeps it out; None at the record's end.
-    pub fn next(&mut self) -> Result<Option<Streamed<WindSample>>, HarnessError> {
+    pub fn next_sample(&mut self) -> Result<Option<Streamed<WindSample>>, HarnessError> {
         let (line, v) = match self.stream.next_row()? {
             Next::Row { line, values } => (line, values),
             Next::Pending => return Ok(Some(Streamed::Pending)),
@@ -139,7 +139,7 @@ pub struct Anemometer {
 /// values (see `DirectionFormat::check`).
 pub fn read_anemometer(path: &Path, file: &AnemometerFile) -> Result<Anemometer, HarnessError> {
     let mut stream = AnemometerStream::open(path, file, false)?;
-    let rows = super::fault::collect(path, || stream.next())?;
+    let rows = super::fault::collect(path, || stream.next_sample())?;
     if rows.len() < 4 {
         return Err(Fault {
             line: stream.stream.header_line(),

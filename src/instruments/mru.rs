@@ -199,7 +199,7 @@ impl MruStream {
     }
 
     /// The next row, converted, or the fault that keeps it out; None at the record's end.
-    pub fn next(&mut self) -> Result<Option<Streamed<MruSample>>, HarnessError> {
+    pub fn next_sample(&mut self) -> Result<Option<Streamed<MruSample>>, HarnessError> {
         let (line, values) = match self.stream.next_row()? {
             Next::Row { line, values } => (line, values),
             Next::Pending => return Ok(Some(Streamed::Pending)),
@@ -319,7 +319,7 @@ pub(crate) fn read_mru(
     check: &Check,
 ) -> Result<Mru, HarnessError> {
     let mut stream = MruStream::open(path, file, gravity, check, false)?;
-    let samples = super::fault::collect(path, || stream.next())?;
+    let samples = super::fault::collect(path, || stream.next_sample())?;
     if samples.len() < 4 {
         return Err(helistab_models::ModelError::Csv {
             file: path.to_path_buf(),

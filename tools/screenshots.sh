@@ -3,7 +3,8 @@
 # the recording carries, under Xvfb with Mesa's software Vulkan (the viewer needs an R32Float target that Mesa's GL
 # lacks). Needs, on Debian: xvfb mesa-vulkan-drivers xdotool pngquant, and a `rerun` CLI on PATH (or in $RERUN).
 #
-#     tools/screenshots.sh          # from the repository root; builds helistab in release mode
+#     tools/screenshots.sh [NAME…]  # from the repository root; builds helistab in release mode; NAME: only the
+#                                   # pictures named (dynamic_roll, tilt_ramp_tip, trial, hms)
 #
 # The viewer opens a finished recording at its end, so each scene is run only up to the instant the picture shows.
 set -euo pipefail
@@ -18,6 +19,15 @@ xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
 export DISPLAY="$display" WGPU_BACKEND=vulkan
 sleep 1
+
+# Whether the picture NAME is asked for (all when none is named).
+wanted=("$@")
+want() {
+    [[ ${#wanted[@]} -eq 0 ]] && return 0
+    local w
+    for w in "${wanted[@]}"; do [[ "$w" == "$1" ]] && return 0; done
+    return 1
+}
 
 # A scenario cut at `duration_s` (its relative paths made absolute), run into $work/NAME.
 cut_run() {
@@ -49,12 +59,23 @@ shot() {
 }
 
 # The dynamic roll just after the port wheel unloads (0.977 s).
-cut_run dynamic_roll scenarios/reference/dynamic_roll.toml 1.0
-shot "$work/dynamic_roll/recording.rrd" docs/img/dynamic_roll_onset.png
+if want dynamic_roll; then
+    cut_run dynamic_roll scenarios/reference/dynamic_roll.toml 1.0
+    shot "$work/dynamic_roll/recording.rrd" docs/img/dynamic_roll_onset.png
+fi
 # The tilt ramp at its tipping onset (64.76 s).
-cut_run tilt_ramp_tip scenarios/reference/tilt_ramp_tip.toml 64.8
-shot "$work/tilt_ramp_tip/recording.rrd" docs/img/tilt_ramp_tip_onset.png
+if want tilt_ramp_tip; then
+    cut_run tilt_ramp_tip scenarios/reference/tilt_ramp_tip.toml 64.8
+    shot "$work/tilt_ramp_tip/recording.rrd" docs/img/tilt_ramp_tip_onset.png
+fi
 # The synthetic trial, whole.
-"$bin" trial scenarios/trials/s76_synthetic/trial.toml --out "$work/trial" >/dev/null
-shot "$work/trial/recording.rrd" docs/img/trial_s76_synthetic.png
+if want trial; then
+    "$bin" trial scenarios/trials/s76_synthetic/trial.toml --out "$work/trial" >/dev/null
+    shot "$work/trial/recording.rrd" docs/img/trial_s76_synthetic.png
+fi
+# The shipped HMS record, whole: the display at its end.
+if want hms; then
+    "$bin" hms scenarios/hms/hms.toml --out "$work/hms" >/dev/null
+    shot "$work/hms/recording.rrd" docs/img/hms_example.png
+fi
 rm -rf "$work"

@@ -3,8 +3,8 @@
 //!
 //! Data flows: [`super::hms_file`] (the file as written, checked here) → [`super::feed`] (each record's samples at
 //! the helideck centre, in time order, the faults into [`super::quality`]) → [`super::monitor`] (the windows and
-//! lights) at every update → `hms.csv` (streamed to a temporary file), [`super::record_summary`] and
-//! [`super::plots`], renamed into place when the records end or Ctrl-C stops a `--follow`.
+//! lights) at every update → `hms.csv` and `recording.rrd` (streamed to temporary files), [`super::record_summary`]
+//! and [`super::plots`], renamed into place when the records end or Ctrl-C stops a `--follow`.
 
 use super::feed::{MotionFeed, WindFeed, WindFrame};
 use super::hms_file::{HeadingReference, HmsFile};
@@ -18,6 +18,7 @@ use crate::error::HarnessError;
 use crate::instruments::declaration::WindReference;
 use crate::instruments::{AnemometerStream, MruStream};
 use crate::io::{write_atomic, AtomicFile, Check};
+use crate::recording::HmsRecording;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -27,11 +28,21 @@ pub const STALE_S: f64 = 2.0;
 /// A speed over ground under this is taken as none (the standard's 2 kt), m/s.
 const SOG_FLOOR_M_S: f64 = 2.0 / KT_PER_M_S;
 
-pub fn run_hms(
-    file: &Path,
-    out: Option<PathBuf>,
-    follow: bool,
-) -> Result<RecordSummary, HarnessError> {
+/// How `hms` runs: where its outputs go, whether it follows records still being written, and the viewer it also
+/// streams the recording to.
+#[derive(Debug, Clone, Default)]
+pub struct HmsOptions {
+    pub out: Option<PathBuf>,
+    pub follow: bool,
+    pub connect: Option<String>,
+}
+
+pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessError> {
+    let HmsOptions {
+        out,
+        follow,
+        connect,
+    } = opts;
     let (raw, text): (HmsFile, String) = crate::io::read_toml(file)?;
     let base = file.parent().unwrap_or(Path::new("."));
     let check = Check { file, text: &text };
@@ -194,6 +205,14 @@ pub fn run_hms(
     let mut csv =
         std::io::BufWriter::new(std::fs::File::create(csv_file.tmp_path()).map_err(write_err)?);
     write_header(&mut csv).map_err(write_err)?;
+    let mut recording = HmsRecording::open(
+        &out_dir.join("recording.rrd"),
+        &name,
+        &text,
+        &settings,
+        connect.as_deref(),
+        follow,
+    )?;
 
     // The bow's heading at touchdown turns the helicopter's into its nose's direction off the bow.
     let mut nose_from_bow_deg: Option<f64> = None;
@@ -268,6 +287,7 @@ pub fn run_hms(
                 write_row(&mut csv, &row, deck_light, &why).map_err(write_err)?;
                 tally.add(&row, deck_light, update_s);
                 points.push(&row);
+                recording.push(&row, deck_light);
                 if follow {
                     println!("{}", status_line(&row, deck_light));
                 }
@@ -323,6 +343,7 @@ pub fn run_hms(
     let json = serde_json::to_vec_pretty(&summary).expect("the summary serialises");
     write_atomic(&out_dir.join("hms_summary.json"), &json)?;
     write_plots(&out_dir.join("plots"), &points, &settings)?;
+    recording.close()?;
     Ok(summary)
 }
 

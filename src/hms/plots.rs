@@ -54,12 +54,8 @@ impl PlotPoints {
 }
 
 fn colour(l: Light) -> RGBColor {
-    match l {
-        Light::Off => RGBColor(150, 150, 150),
-        Light::Blue => RGBColor(40, 90, 220),
-        Light::Amber => RGBColor(240, 160, 0),
-        Light::Red => RGBColor(210, 30, 30),
-    }
+    let [r, g, b] = l.rgb();
+    RGBColor(r, g, b)
 }
 
 pub fn write_plots(dir: &Path, p: &PlotPoints, settings: &HmsSettings) -> Result<(), HarnessError> {

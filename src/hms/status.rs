@@ -14,6 +14,16 @@ pub enum Light {
 }
 
 impl Light {
+    /// The light's colour on a display (sRGB): grey, blue, amber, red.
+    pub fn rgb(self) -> [u8; 3] {
+        match self {
+            Light::Off => [150, 150, 150],
+            Light::Blue => [40, 90, 220],
+            Light::Amber => [240, 160, 0],
+            Light::Red => [210, 30, 30],
+        }
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Light::Off => "off",

@@ -8,8 +8,8 @@
 use crate::modes::Mode;
 use rerun::blueprint::components::{PanelState, PlayState};
 use rerun::blueprint::{
-    Blueprint, BlueprintPanel, ContainerLike, Horizontal, Spatial3DView, Tabs, TextDocumentView,
-    TextLogView, TimePanel, TimeSeriesView, Vertical,
+    Blueprint, BlueprintPanel, ContainerLike, Horizontal, Spatial2DView, Spatial3DView, Tabs,
+    TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
 
 fn plot(name: &str, entities: &[String]) -> ContainerLike {
@@ -103,4 +103,39 @@ pub(super) fn trial() -> Blueprint {
         .into(),
     ]);
     panels(Blueprint::new(Horizontal::new([ros.into(), forces.into()])))
+}
+
+/// An HMS record's layout, like an HMS display: the MSI/WSI chart and the two lights on the left, the quantities
+/// over time on the right.
+pub(super) fn hms() -> Blueprint {
+    let display = Vertical::new([
+        Spatial2DView::new("MSI/WSI chart (WSI % right, MSI up)")
+            .with_origin("/chart")
+            .with_contents(["+ /chart/**"])
+            .into(),
+        Spatial2DView::new("status: landing, on deck")
+            .with_origin("/lights")
+            .with_contents(["+ /lights/**"])
+            .into(),
+    ])
+    .with_row_shares([3.0, 1.0]);
+    let plots = Vertical::new([
+        plot("MSI and WSI, %", &["plots/msi_wsi".into()]),
+        plot("SHR, m/s", &["plots/shr".into()]),
+        plot(
+            "inclination, 20-min maximum, °",
+            &["plots/inclination".into()],
+        ),
+        plot(
+            "wind over the deck at helideck + 10 m, kt",
+            &["plots/wind".into()],
+        ),
+        TextDocumentView::new("HMS file")
+            .with_origin("/")
+            .with_contents(["+ /hms_file"])
+            .into(),
+    ]);
+    panels(Blueprint::new(
+        Horizontal::new([display.into(), plots.into()]).with_column_shares([1.0, 1.0]),
+    ))
 }

@@ -2,7 +2,7 @@
 //! ([`stream`]). A run's recording ([`RunRecorder`]) holds the deck and the helicopter in 3D, wheel reaction and
 //! friction arrows, the aerodynamic forces at their points, the critical instantaneous centre of sliding, ROS plots
 //! (analytic vs sim), wheel loads and MMS, onset events as text log entries, the scenario as static text; a trial's
-//! ([`write_trial`]) its measured and modelled series. The entities are listed in `docs/outputs.md`.
+//! ([`write_trial`]) its measured and modelled series; an HMS record's ([`HmsRecording`]) a display like an HMS's. The entities are listed in `docs/outputs.md`.
 //!
 //! Every recording carries its default layout ([`layout`]), its name and its properties (the scenario file, the
 //! type, μ, the duration, and at the end pass/fail and the first onset per side). Timelines `time` (the step's end
@@ -12,6 +12,7 @@
 //! `time`.
 
 mod events;
+mod hms;
 mod layout;
 mod markers;
 mod run;
@@ -22,8 +23,10 @@ mod stream;
 mod trial;
 
 pub use events::RunEnd;
+pub use hms::HmsRecording;
 pub use run::RunRecorder;
 pub use steps::StepBatch;
+pub(crate) use stream::proxy_uri;
 pub use trial::write as write_trial;
 
 /// Rate of the 3D scene in the recording, Hz.

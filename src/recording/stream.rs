@@ -33,14 +33,34 @@ impl Recording {
         name: &str,
         layout: rerun::blueprint::Blueprint,
     ) -> Result<Self, HarnessError> {
+        Self::create_with_viewer(path, recording_id, name, layout, None)
+    }
+
+    /// As [`Self::create`], the stream also sent to the viewer at `viewer_url` (a `rerun+http://…/proxy` URL,
+    /// checked by the command line) when there is one.
+    pub(crate) fn create_with_viewer(
+        path: &Path,
+        recording_id: &str,
+        name: &str,
+        layout: rerun::blueprint::Blueprint,
+        viewer_url: Option<&str>,
+    ) -> Result<Self, HarnessError> {
         let file = AtomicFile::new(path)?;
         // `enabled(true)`: the `RERUN` environment variable may not turn an asked-for output off.
-        let stream = RecordingStreamBuilder::new("helistab")
+        let builder = RecordingStreamBuilder::new("helistab")
             .recording_id(recording_id)
             .enabled(true)
-            .with_default_blueprint(layout)
-            .save(file.tmp_path())
-            .map_err(|e| write_error(path, &e))?;
+            .with_default_blueprint(layout);
+        let stream = match viewer_url {
+            None => builder.save(file.tmp_path()),
+            Some(url) => {
+                let uri = proxy_uri(url).map_err(|e| write_error(path, &e))?;
+                let sink = rerun::sink::FileSink::new(file.tmp_path())
+                    .map_err(|e| write_error(path, &e))?;
+                builder.set_sinks((sink, rerun::sink::GrpcSink::new(uri)))
+            }
+        }
+        .map_err(|e| write_error(path, &e))?;
         // A fixed recording id leaves the name and properties to be sent (they then embed no wall clock).
         stream
             .send_recording_name(name)
@@ -116,4 +136,15 @@ pub(crate) fn quat(q: &UnitQuaternion<f64>) -> Quaternion {
 /// A time in integer nanoseconds.
 pub(crate) fn nanos(t: f64) -> i64 {
     (t * 1e9).round() as i64
+}
+
+/// A viewer's URL (`rerun+http://127.0.0.1:9876/proxy`) as the proxy endpoint a stream connects to.
+pub(crate) fn proxy_uri(url: &str) -> Result<rerun::external::re_uri::ProxyUri, String> {
+    match url.parse::<rerun::external::re_uri::RedapUri>() {
+        Ok(rerun::external::re_uri::RedapUri::Proxy(uri)) => Ok(uri),
+        Ok(_) => Err(format!(
+            "{url:?} is not a viewer's proxy URL (rerun+http://HOST:PORT/proxy)"
+        )),
+        Err(e) => Err(format!("{url:?}: {e}")),
+    }
 }

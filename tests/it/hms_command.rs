@@ -1,7 +1,7 @@
 //! `helistab hms` on MRU and anemometer records: the shipped example against the HMS of the same deck computed
 //! from the deck-motion source itself, the faults a record carries, and a record followed as it is written.
 
-use crate::util::{helistab, read_json, repo};
+use crate::util::{helistab, read_json, repo, verify_rrd};
 use std::io::Write;
 use std::path::Path;
 
@@ -102,6 +102,7 @@ fn the_example_record_gives_the_hms_of_its_deck_at_the_centre() {
     );
     assert!(out.path().join("plots/msi_wsi.svg").is_file());
     assert!(out.path().join("plots/hms_time.svg").is_file());
+    verify_rrd(&out.path().join("recording.rrd"));
     // Valid from 99 % of the 20-min window: off before, a status after.
     let s = &summary["landing_status_s"];
     assert!((s["off"].as_f64().unwrap() - 1188.0).abs() <= 1.0, "{s}");
@@ -325,4 +326,97 @@ fn following_a_record_being_written_processes_it_as_it_comes() {
     assert_eq!(csv.lines().count() - 1, lines);
     let s = read_json(&out.join("hms_summary.json"));
     assert_eq!(s["data_quality"].as_array().unwrap().len(), 0, "{s}");
+}
+
+/// The rows and entities `rerun rrd stats` counts in a recording.
+fn rrd_counts(rerun: &std::ffi::OsStr, rrd: &Path) -> (u64, u64) {
+    let o = std::process::Command::new(rerun)
+        .args([
+            std::ffi::OsStr::new("rrd"),
+            "stats".as_ref(),
+            rrd.as_os_str(),
+        ])
+        .env("RERUN_ANALYTICS", "0")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    let count = |key: &str| -> u64 {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&format!("{key} =")))
+            .unwrap_or_else(|| panic!("no {key} in {text}"));
+        // Thousands are grouped with a (narrow) space.
+        let digits: String = line
+            .split('=')
+            .nth(1)
+            .unwrap()
+            .chars()
+            .filter(char::is_ascii_digit)
+            .collect();
+        digits.parse().unwrap()
+    };
+    (count("num_rows"), count("num_entity_paths"))
+}
+
+/// `--connect` streams the recording to a running viewer as well as to the file: a `rerun` gRPC server saving what
+/// it receives gets the same rows and entities as `recording.rrd` holds. Needs the `rerun` command
+/// (`pip install rerun-sdk==0.36.3`); CI has it.
+#[test]
+fn connect_streams_the_recording_to_a_viewer_too() {
+    let rerun = std::env::var_os("HELISTAB_RERUN").unwrap_or_else(|| "rerun".into());
+    let dir = tempfile::tempdir().unwrap();
+    let received = dir.path().join("received.rrd");
+    let port = 9800 + (std::process::id() % 150) as u16;
+    let server = std::process::Command::new(&rerun)
+        .args(["--port", &port.to_string(), "--save"])
+        .arg(&received)
+        .env("RERUN_ANALYTICS", "0")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn();
+    let mut server = match server {
+        Ok(s) => s,
+        Err(e) if std::env::var_os("HELISTAB_REQUIRE_RRD_VERIFY").is_none() => {
+            eprintln!("note: no `rerun` command ({e}): --connect not tested");
+            return;
+        }
+        Err(e) => panic!("`rerun` cannot run: {e}"),
+    };
+    std::thread::sleep(std::time::Duration::from_secs(3));
+    let out = dir.path().join("out");
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let o = helistab(&[
+        "hms".as_ref(),
+        repo("scenarios/hms/hms.toml").as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+        "--connect".as_ref(),
+        url.as_ref(),
+    ]);
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    server.kill().unwrap();
+    server.wait().unwrap();
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    verify_rrd(&out.join("recording.rrd"));
+    assert_eq!(
+        rrd_counts(&rerun, &received),
+        rrd_counts(&rerun, &out.join("recording.rrd"))
+    );
+}
+
+/// A viewer URL that is not one exits 2 before anything is read.
+#[test]
+fn a_bad_viewer_url_exits_2() {
+    let o = helistab(&[
+        "hms",
+        "scenarios/hms/hms.toml",
+        "--connect",
+        "http://localhost:9876",
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("--connect") && o.stderr.contains("scheme"),
+        "{}",
+        o.stderr
+    );
 }

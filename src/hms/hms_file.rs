@@ -1,8 +1,7 @@
 //! The HMS file as written (`helistab hms HMS.toml`): the instruments' records with `trial`'s tables, the vessel's
 //! heading and way, and the `[hms]` settings. Every key is in `docs/hms.md`.
 
-use crate::instruments::declaration::{AnemometerFile, MruFile};
-use crate::trial::trial_file::ShipFile;
+use crate::instruments::declaration::{AnemometerFile, MruFile, ShipFile};
 use serde::Deserialize;
 
 #[derive(Debug, Deserialize)]

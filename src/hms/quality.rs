@@ -11,7 +11,8 @@ use serde::Serialize;
 pub fn stuck_after_s(channel: &str) -> f64 {
     match channel {
         "heading_deg" => 600.0,
-        "speed_m_s" | "from_deg" | "w_m_s" => 60.0,
+        "speed_m_s" | "w_m_s" => 60.0,
+        "from_deg" => 300.0,
         _ => 5.0,
     }
 }

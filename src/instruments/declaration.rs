@@ -127,3 +127,15 @@ pub enum DirectionFormatFile {
     #[serde(rename = "0_360")]
     ZeroTo360,
 }
+
+/// The ship's heading and motion over ground: what turns a true-wind anemometer into the wind relative to the
+/// ship, and back.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShipFile {
+    /// The bow's true heading, degrees clockwise from north, when the MRU writes no `heading_deg` channel.
+    pub heading_deg: Option<f64>,
+    /// Speed over ground, m/s, and its course, degrees clockwise from north.
+    pub speed_m_s: Option<f64>,
+    pub course_deg: Option<f64>,
+}

@@ -3,7 +3,8 @@
 //! `docs/trial-conventions.md`.
 
 pub use crate::instruments::declaration::{
-    AnemometerFile, DirectionFormatFile, MruAxes, MruFile, MruLinear, SpeedUnit, WindReference,
+    AnemometerFile, DirectionFormatFile, MruAxes, MruFile, MruLinear, ShipFile, SpeedUnit,
+    WindReference,
 };
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -53,17 +54,6 @@ pub struct LoadingFile {
 pub struct PlacementFile {
     #[serde(default)]
     pub heading_deg: f64,
-}
-
-/// The ship's motion over ground, needed only to turn a true-wind anemometer into the wind relative to the ship.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ShipFile {
-    /// The bow's true heading, degrees clockwise from north, when the MRU writes no `heading_deg` channel.
-    pub heading_deg: Option<f64>,
-    /// Speed over ground, m/s, and its course, degrees clockwise from north.
-    pub speed_m_s: Option<f64>,
-    pub course_deg: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -420,3 +420,112 @@ fn a_bad_viewer_url_exits_2() {
         o.stderr
     );
 }
+
+/// Writes a still deck's MRU record (2 Hz, a last digit of noise on every channel, the bow at 100°) and an
+/// anemometer's (4 Hz, 30 kt ± 0.1 relative, ± 1° about 30° off the bow for the first 300 s, from 20° off the port bow
+/// after), `seconds` long, with an HMS file whose `[hms]` table is `hms_table`.
+fn steady_records(dir: &Path, seconds: usize, hms_table: &str) -> std::path::PathBuf {
+    let mut mru = String::from(
+        "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,heading_deg,heave_m,heave_rate_m_s\n",
+    );
+    for k in 0..=2 * seconds {
+        let e = if k % 2 == 0 { 0.001 } else { -0.001 };
+        mru += &format!(
+            "{},{e},{e},{},{e},{e},{e},{e},{e},{},{e},{e}\n",
+            k as f64 / 2.0,
+            -9.81 + e,
+            100.0 + e
+        );
+    }
+    let mut wind = String::from("time_s,speed_m_s,from_deg,w_m_s\n");
+    for k in 0..=4 * seconds {
+        let t = k as f64 / 4.0;
+        let e = if k % 2 == 0 { 0.1 } else { -0.1 };
+        // The direction's noise in quadrature with the speed's, so that the vector mean keeps its direction.
+        let d = if (k / 2) % 2 == 0 { 1.0 } else { -1.0 };
+        let from = if t < 300.0 { 30.0 } else { -20.0 } + d;
+        wind += &format!("{t},{},{from},0\n", 30.0 + e);
+    }
+    std::fs::write(dir.join("mru.csv"), mru).unwrap();
+    std::fs::write(dir.join("anemometer.csv"), wind).unwrap();
+    let path = dir.join("steady.toml");
+    std::fs::write(
+        &path,
+        format!(
+            "[mru]\nfile = \"mru.csv\"\nlever_arm_deck_m = [0.0, 0.0, 0.0]\n\n\
+             [anemometer]\nfile = \"anemometer.csv\"\nlever_arm_deck_m = [0.0, 0.0, 0.0]\nspeed_unit = \"knots\"\n\
+             height_m = 20.0\n\n[hms]\nhelideck_height_m = 30.0\n{hms_table}\n"
+        ),
+    )
+    .unwrap();
+    path
+}
+
+fn rows_at(csv: &Path, times: &[f64]) -> Vec<Vec<(String, String)>> {
+    let text = std::fs::read_to_string(csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows: Vec<&str> = lines.collect();
+    times
+        .iter()
+        .map(|t| {
+            let line = rows
+                .iter()
+                .find(|l| l.starts_with(&format!("{t},")))
+                .unwrap();
+            header
+                .iter()
+                .cloned()
+                .zip(line.split(',').map(String::from))
+                .collect()
+        })
+        .collect()
+}
+
+fn text_cell(row: &[(String, String)], name: &str) -> String {
+    row.iter().find(|(c, _)| c == name).unwrap().1.clone()
+}
+
+/// A steady 30 kt wind read at 20 m is 30·(40/20)^0.13 kt at a 30 m helideck + 10 m, and WSI is 100 × that / 43 kt;
+/// the on-deck status of a helicopter that touched down heading 125° magnetic (130° true with +5° of declination),
+/// 30° to starboard of the bow: the wind from 30° off the bow is on its nose (blue); from 20° off the port bow it is
+/// 50° off the nose at 32.8 kt (red, r ≥ 45° and V ≥ 20 kt); off after the lift-off.
+#[test]
+fn a_steady_wind_gives_its_power_law_wsi_and_the_on_deck_status_turns_with_the_wind() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = steady_records(
+        dir.path(),
+        700,
+        "touchdown = { t_s = 100.0, heading_deg = 125.0, reference = \"magnetic\", lift_off_s = 650.0 }\n\
+         magnetic_declination_deg = 5.0",
+    );
+    let out = dir.path().join("out");
+    let o = helistab(&[
+        "hms".as_ref(),
+        path.as_os_str(),
+        "--out".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let rows = rows_at(&out.join("hms.csv"), &[250.0, 500.0, 640.0, 660.0]);
+    let v10 = 30.0 * (40.0f64 / 20.0).powf(0.13);
+    let wsi = cell(&rows[2], "wsi_pct");
+    assert!(
+        (wsi - 100.0 * v10 / 43.0).abs() < 1e-6,
+        "WSI {wsi} against {}",
+        100.0 * v10 / 43.0
+    );
+    assert!((cell(&rows[2], "wind_mean_10min_kt") - v10).abs() < 1e-6);
+    assert_eq!(text_cell(&rows[0], "on_deck_status"), "blue");
+    assert!((cell(&rows[0], "wind_from_2min_deg") - 30.0).abs() < 1e-9);
+    assert_eq!(text_cell(&rows[1], "on_deck_status"), "red");
+    assert_eq!(text_cell(&rows[3], "on_deck_status"), "off");
+    let s = read_json(&out.join("hms_summary.json"));
+    assert!(
+        (s["touchdown"]["nose_from_bow_deg"].as_f64().unwrap() - 30.0).abs() < 1e-2,
+        "{s}"
+    );
+    // Shorter than the 20-min window: the landing status stays off, and says why.
+    assert_eq!(text_cell(&rows[2], "landing_status"), "off");
+    assert!(text_cell(&rows[2], "off_reason").contains("motion window"));
+}

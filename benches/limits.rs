@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use helistab::limits::{compute, file, Parts};
-use helistab_analytic::envelope::{least_critical_mms, LimitMode, WindLoads};
+use helistab_analytic::envelope::{least_critical_mms, LimitMode, Loads};
 use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
@@ -37,7 +37,7 @@ fn bench(c: &mut Criterion) {
         let t = Instant::now();
         for &rwd in spec.rwd.iter().step_by(4) {
             for &u in spec.wind.iter().step_by(4) {
-                let ext = wind.loads(rwd, u);
+                let ext = Loads::of_wind(&s, &wind, rwd, u);
                 std::hint::black_box(least_critical_mms(&s, mode, &ext, &spec.theta_h));
             }
         }

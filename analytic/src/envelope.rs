@@ -11,6 +11,11 @@
 //!   MMS_unload is the least tipping limit (beyond it a wheel has unloaded and sliding is undefined), brackets the
 //!   zero, refined by [`bracketed_root`]. The least over θ_h caps each orientation's search at the least so far:
 //!   one evaluation at the cap says whether there is a smaller zero — a cut, not a coarsening.
+//! - **Two readings of a motion severity** ([`DeckModel`]): the paper's, a deck accelerating with its normal
+//!   specific force a_z held and the wind loads of a level deck; or a deck at the effective inclination atan(MMS) in
+//!   the direction θ_h (|f| held, a_z = |f|·cos β) with the wind loads of a helicopter tilted with it, which is what
+//!   a quasi-static tilt is and what the simulation sees. In the second the loads change with MMS, so a tipping limit
+//!   is the fixed point of the closed form, and a sliding one is bracketed on the ROS as before.
 //! - Nothing is assumed monotonic in the wind speed: MPOG lift relieves the weight (Eq. 14) while drag grows with
 //!   U², so the wind limits are found by bracketing the least ROS over θ_h as a function of U ([`wind_limit`]).
 
@@ -21,7 +26,8 @@ use crate::sliding_exact::ros_slide_exact;
 use crate::sliding_pivot::ros_slide_pivot;
 use crate::sliding_translation::ros_slide_translation;
 use crate::tipping::ros_direct;
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
+use std::borrow::Cow;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The modes of the envelope.
@@ -69,18 +75,85 @@ pub struct ExternalLoads {
     pub moments_body: Vec<Vector3<f64>>,
 }
 
-/// The aerodynamic loads on the helicopter at rest on a level deck, for a wind of speed `speed` (m/s) from the
-/// relative direction `rwd` (rad, from the nose, > 0 from starboard).
+/// The aerodynamic loads on a helicopter at rest, for a horizontal wind of speed `speed` (m/s) from the relative
+/// direction `rwd` (rad, from the nose, > 0 from starboard, in the level frame).
 pub trait WindLoads: Sync {
-    fn loads(&self, rwd: f64, speed: f64) -> ExternalLoads;
+    /// With the helicopter turned by `q_body_level` from level (the air's velocity in the body frame is
+    /// `q_body_level` times the level one).
+    fn loads_tilted(
+        &self,
+        rwd: f64,
+        speed: f64,
+        q_body_level: &UnitQuaternion<f64>,
+    ) -> ExternalLoads;
+
+    /// On a level deck.
+    fn loads(&self, rwd: f64, speed: f64) -> ExternalLoads {
+        self.loads_tilted(rwd, speed, &UnitQuaternion::identity())
+    }
 }
 
 /// No wind loads at all (still air, rotors stationary).
 pub struct NoLoads;
 
 impl WindLoads for NoLoads {
-    fn loads(&self, _rwd: f64, _speed: f64) -> ExternalLoads {
+    fn loads_tilted(&self, _rwd: f64, _speed: f64, _q: &UnitQuaternion<f64>) -> ExternalLoads {
         ExternalLoads::default()
+    }
+}
+
+/// What a motion severity MMS in orientation θ_h means for the specific force and the wind loads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DeckModel {
+    /// A deck at the effective inclination β = atan(MMS) towards θ_h: the specific force keeps its magnitude
+    /// (the setting's `a_z`, g at rest) and its deck-normal part is a_z·cos β; the helicopter, tilted with the deck
+    /// about the horizontal axis across θ_h, meets the horizontal wind at that attitude. A quasi-static tilt.
+    #[default]
+    Tilted,
+    /// The paper's form (Eq. 2): the deck-normal specific force held at `a_z` whatever the MMS, and the loads of a
+    /// level deck. Optimistic on a tilted deck: its weight's normal part is smaller, and the wind meets the
+    /// helicopter at other angles.
+    Accelerating,
+}
+
+/// The rotation from level to a helicopter on a deck whose specific force points along `f_body` (body frame): the
+/// least rotation taking the level "down" onto f̂ (about the horizontal axis across the tilt's direction).
+pub fn q_body_level(f_body: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between(&Vector3::new(0.0, 0.0, -1.0), f_body)
+        .unwrap_or_else(UnitQuaternion::identity)
+}
+
+/// The external loads of an evaluation: fixed, or the wind's at the deck attitude each (MMS, θ_h) implies.
+pub enum Loads<'a> {
+    Fixed(ExternalLoads),
+    Wind {
+        wind: &'a dyn WindLoads,
+        rwd: f64,
+        speed: f64,
+    },
+}
+
+impl<'a> Loads<'a> {
+    /// The wind's loads as `s.deck` reads them: computed once for a level deck, per evaluation on a tilted one.
+    pub fn of_wind(s: &Setting, wind: &'a dyn WindLoads, rwd: f64, speed: f64) -> Self {
+        match s.deck {
+            DeckModel::Accelerating => Loads::Fixed(wind.loads(rwd, speed)),
+            DeckModel::Tilted => Loads::Wind { wind, rwd, speed },
+        }
+    }
+
+    fn is_fixed(&self) -> bool {
+        matches!(self, Loads::Fixed(_))
+    }
+
+    /// The loads with the specific force `f_body`.
+    fn at(&self, f_body: &Vector3<f64>) -> Cow<'_, ExternalLoads> {
+        match self {
+            Loads::Fixed(e) => Cow::Borrowed(e),
+            Loads::Wind { wind, rwd, speed } => {
+                Cow::Owned(wind.loads_tilted(*rwd, *speed, &q_body_level(f_body)))
+            }
+        }
     }
 }
 
@@ -89,13 +162,25 @@ impl WindLoads for NoLoads {
 pub struct Setting<'g> {
     pub geometry: &'g Geometry,
     pub mass: f64,
-    /// Deck-normal specific force, m/s² (> 0).
+    /// Deck-normal specific force, m/s² (> 0): held at every MMS in the paper's [`DeckModel::Accelerating`], the
+    /// magnitude of the specific force (a_z at MMS 0) on a [`DeckModel::Tilted`] deck.
     pub a_z: f64,
+    pub deck: DeckModel,
     pub mu: f64,
     /// The sliding searches end here when no wheel unloads before (MMS, –).
     pub mms_max: f64,
     /// Counts the ROS evaluations, when given.
     pub evaluations: Option<&'g AtomicU64>,
+}
+
+impl Setting<'_> {
+    /// The deck-normal specific force at motion severity `mms`, m/s².
+    pub fn a_z_at(&self, mms: f64) -> f64 {
+        match self.deck {
+            DeckModel::Accelerating => self.a_z,
+            DeckModel::Tilted => self.a_z / mms.hypot(1.0),
+        }
+    }
 }
 
 /// The ROS of `mode` with specific force `f_specific_body` and external loads `ext` (`None`: undefined, e.g.
@@ -126,39 +211,38 @@ pub fn mode_ros(
     }
 }
 
-/// The ROS of `mode` at motion severity `mms` in orientation `theta_h` (rad) with external loads `ext`.
-pub fn ros_at(
-    s: &Setting,
-    mode: LimitMode,
-    ext: &ExternalLoads,
-    mms: f64,
-    theta_h: f64,
-) -> Option<f64> {
-    mode_ros(s, mode, ext, specific_force(mms, theta_h, s.a_z))
+/// The ROS of `mode` at motion severity `mms` in orientation `theta_h` (rad) with the `loads` there.
+pub fn ros_at(s: &Setting, mode: LimitMode, loads: &Loads, mms: f64, theta_h: f64) -> Option<f64> {
+    let f = specific_force(mms, theta_h, s.a_z_at(mms));
+    mode_ros(s, mode, &loads.at(&f), f)
 }
 
 /// The MMS at which the first wheel unloads in orientation `theta_h` (the least tipping limit), `None` if none does.
-fn unload_mms(s: &Setting, ext: &ExternalLoads, theta_h: f64) -> Option<f64> {
+fn unload_mms(s: &Setting, loads: &Loads, theta_h: f64) -> Option<f64> {
     TipAxis::ALL
         .iter()
-        .filter_map(|&a| critical_mms_tip_ext(s, a, ext, theta_h))
+        .filter_map(|&a| critical_mms_tip_at(s, a, loads, theta_h))
         .reduce(f64::min)
 }
 
-fn critical_mms_tip_ext(
+/// Eq. (9) solved for MMS with the loads and a_z of motion severity `at`.
+fn tip_closed_form(
     s: &Setting,
     axis: TipAxis,
-    ext: &ExternalLoads,
+    loads: &Loads,
     theta_h: f64,
+    at: f64,
 ) -> Option<f64> {
     if let Some(n) = s.evaluations {
         n.fetch_add(1, Ordering::Relaxed);
     }
+    let a_z = s.a_z_at(at);
+    let ext = loads.at(&specific_force(at, theta_h, a_z));
     critical_mms_tip(
         s.geometry,
         axis,
         theta_h,
-        s.a_z,
+        a_z,
         s.mass,
         &ext.forces,
         &ext.moments_body,
@@ -167,7 +251,38 @@ fn critical_mms_tip_ext(
     .flatten()
 }
 
-/// Critical MMS of `mode` in orientation `theta_h` with external loads `ext`, searched in [0, `cap`] for the
+/// The tipping limit about `axis`. With loads and a_z fixed, Eq. (9)'s closed form MMS*; on a tilted deck the fixed
+/// point m = MMS*(loads and a_z at m), found by secant steps on MMS*(m) − m (the loads change slowly with the
+/// tilt, so three or four steps reach 1e-12), with the ROS's first zero as the fallback should they not converge.
+fn critical_mms_tip_at(s: &Setting, axis: TipAxis, loads: &Loads, theta_h: f64) -> Option<f64> {
+    let m0 = tip_closed_form(s, axis, loads, theta_h, 0.0)?;
+    if loads.is_fixed() && s.deck == DeckModel::Accelerating {
+        return Some(m0);
+    }
+    let h = |m: f64| Some(tip_closed_form(s, axis, loads, theta_h, m.clamp(0.0, s.mms_max))? - m);
+    let (mut a, mut ha) = (0.0, m0);
+    let mut b = m0;
+    for _ in 0..50 {
+        let hb = h(b)?;
+        if hb.abs() <= 1e-11 * b.max(1.0) {
+            return Some((b + hb).max(0.0));
+        }
+        let next = if hb != ha {
+            b - hb * (b - a) / (hb - ha)
+        } else {
+            b + hb
+        };
+        (a, ha, b) = (b, hb, next);
+    }
+    crate::limits::first_zero(
+        |x| ros_at(s, LimitMode::Tip(axis), loads, x, theta_h),
+        0.0,
+        s.mms_max,
+        256,
+    )
+}
+
+/// Critical MMS of `mode` in orientation `theta_h` with the `loads` there, searched in [0, `cap`] for the
 /// sliding modes (`f64::INFINITY`: no cap). `None` where motion in that orientation does not drive the mode (for
 /// sliding: no zero before a wheel unloads, or below `mms_max`/`cap`); `Some(0.0)` where the loads alone have
 /// already failed it. Tipping: Eq. (9) solved for MMS.
@@ -177,22 +292,31 @@ fn critical_mms_tip_ext(
 /// functions of MMS — quasi-convex — and each of the paper's modes is linear-fractional (pivots) or a norm over a
 /// constant (translation). The safe set {ROS > 0} is therefore one interval containing 0: the ROS at the top of
 /// the search says whether there is a zero below it, and [0, top] brackets it.
+///
+/// On a [`DeckModel::Tilted`] deck the loads move with MMS too (the attitude, a_z·cos β): the same bracketing is
+/// used, the safe set taken to be one interval still (the loads change slowly with the tilt;
+/// `tests/it/limits.rs` checks it against a dense scan on the S-76 at MPOG).
 pub fn critical_mms(
     s: &Setting,
     mode: LimitMode,
-    ext: &ExternalLoads,
+    loads: &Loads,
     theta_h: f64,
     cap: f64,
 ) -> Option<f64> {
     match mode {
-        LimitMode::Tip(axis) => critical_mms_tip_ext(s, axis, ext, theta_h),
+        LimitMode::Tip(axis) => critical_mms_tip_at(s, axis, loads, theta_h),
         LimitMode::SlideExact | LimitMode::SlidePaper => {
+            let f = |m: f64| ros_at(s, mode, loads, m, theta_h);
+            // Safe at the cap, with every wheel loaded (the ROS is defined): no zero below it, and the wheels'
+            // unloading need not be found.
+            if cap < s.mms_max && f(cap).is_some_and(|r| r > 0.0) {
+                return None;
+            }
             let mut hi = s.mms_max.min(cap);
-            if let Some(u) = unload_mms(s, ext, theta_h) {
+            if let Some(u) = unload_mms(s, loads, theta_h) {
                 // Just short of the unloading: sliding is undefined from there on.
                 hi = hi.min(u * (1.0 - 1e-12));
             }
-            let f = |m: f64| ros_at(s, mode, ext, m, theta_h);
             if !(hi > 0.0) {
                 return f(0.0).filter(|&r| r <= 0.0).map(|_| 0.0);
             }
@@ -266,13 +390,13 @@ pub struct Least {
 pub fn least_critical_mms(
     s: &Setting,
     mode: LimitMode,
-    ext: &ExternalLoads,
+    loads: &Loads,
     thetas: &[f64],
 ) -> Option<Least> {
     let mut best: Option<Least> = None;
     for &th in thetas {
         let cap = best.map_or(f64::INFINITY, |b| b.mms);
-        if let Some(m) = critical_mms(s, mode, ext, th, cap) {
+        if let Some(m) = critical_mms(s, mode, loads, th, cap) {
             if best.is_none_or(|b| m < b.mms) {
                 best = Some(Least {
                     mms: m,
@@ -288,13 +412,13 @@ pub fn least_critical_mms(
 pub fn least_ros(
     s: &Setting,
     mode: LimitMode,
-    ext: &ExternalLoads,
+    loads: &Loads,
     mms: f64,
     thetas: &[f64],
 ) -> Option<f64> {
     thetas
         .iter()
-        .filter_map(|&th| ros_at(s, mode, ext, mms, th))
+        .filter_map(|&th| ros_at(s, mode, loads, mms, th))
         .reduce(f64::min)
 }
 
@@ -316,7 +440,7 @@ pub fn wind_limit(
     speeds: &[f64],
     least: Option<&[Option<f64>]>,
 ) -> Option<f64> {
-    let g = |u: f64| least_ros(s, mode, &wind.loads(rwd, u), mms, thetas);
+    let g = |u: f64| least_ros(s, mode, &Loads::of_wind(s, wind, rwd, u), mms, thetas);
     if let Some(least) = least.filter(|l| l.len() == speeds.len()) {
         let fails = |k: usize| least[k].is_some_and(|c| c <= mms);
         match (0..speeds.len()).find(|&k| fails(k)) {
@@ -365,6 +489,7 @@ mod tests {
             geometry: g,
             mass: 5000.0,
             a_z: G,
+            deck: DeckModel::Accelerating,
             mu,
             mms_max: 5.0,
             evaluations: None,
@@ -377,7 +502,7 @@ mod tests {
     fn still_air_tipping_about_ns_has_its_closed_forms() {
         let g = reference();
         let s = setting(&g, 0.65);
-        let ext = ExternalLoads::default();
+        let ext = Loads::Fixed(ExternalLoads::default());
         let m0 = critical_mms(&s, LimitMode::Tip(TipAxis::NS), &ext, 0.0, f64::INFINITY).unwrap();
         let (fr, ly, cgx, cgy, cgz) = (5.0, 1.22, 4.0, 0.0, 1.6);
         assert!(
@@ -422,7 +547,7 @@ mod tests {
         let g = Geometry::tricycle(5.0, 1.22, 4.0, 0.0, 0.2).unwrap();
         let mu = 0.3;
         let s = setting(&g, mu);
-        let ext = ExternalLoads::default();
+        let ext = Loads::Fixed(ExternalLoads::default());
         for k in 0..12 {
             let th = (k as f64 * 30.0).to_radians();
             for mode in [LimitMode::SlideExact, LimitMode::SlidePaper] {
@@ -439,7 +564,7 @@ mod tests {
     /// reported speed is a root: ROS ≈ 0 there and positive just below.
     struct SideWind;
     impl WindLoads for SideWind {
-        fn loads(&self, rwd: f64, u: f64) -> ExternalLoads {
+        fn loads_tilted(&self, rwd: f64, u: f64, _q: &UnitQuaternion<f64>) -> ExternalLoads {
             let q = 0.5 * 1.225 * u * u * 30.0;
             ExternalLoads {
                 forces: vec![PointForce {
@@ -465,7 +590,7 @@ mod tests {
                 let least: Vec<Option<f64>> = speeds
                     .iter()
                     .map(|&v| {
-                        least_critical_mms(&s, mode, &SideWind.loads(rwd, v), &thetas)
+                        least_critical_mms(&s, mode, &Loads::Fixed(SideWind.loads(rwd, v)), &thetas)
                             .map(|l| l.mms)
                     })
                     .collect();
@@ -497,9 +622,22 @@ mod tests {
                     other => panic!("{} at {rwd_deg}: {other:?}", mode.name()),
                 }
                 if let Some(u) = u.filter(|&u| u > 0.0) {
-                    let r = least_ros(&s, mode, &SideWind.loads(rwd, u), mms, &thetas).unwrap();
+                    let r = least_ros(
+                        &s,
+                        mode,
+                        &Loads::Fixed(SideWind.loads(rwd, u)),
+                        mms,
+                        &thetas,
+                    )
+                    .unwrap();
                     assert!(r <= 0.0 && r > -1e-9, "{}: {r}", mode.name());
-                    let below = least_ros(&s, mode, &SideWind.loads(rwd, u - 1e-6), mms, &thetas);
+                    let below = least_ros(
+                        &s,
+                        mode,
+                        &Loads::Fixed(SideWind.loads(rwd, u - 1e-6)),
+                        mms,
+                        &thetas,
+                    );
                     assert!(below.unwrap() > 0.0);
                 }
             }
@@ -516,5 +654,85 @@ mod tests {
             None,
         );
         assert!(u.is_some());
+    }
+
+    /// A lift fixed to the body along its z through the CoG, 0.3·m·g. Tipping about N–S at θ_h = 0, worked by hand:
+    /// the lift takes L off the weight's normal part, so MMS·a_z·m·CGZ = (m·a_z − L)·(LY·CGX − FR·CGY)/FR, i.e.
+    /// MMS* = (1 − L/(m·a_z))·0.61. The paper's deck holds a_z = g: MMS* = 0.7 × 0.61. On a deck tilted β,
+    /// a_z = g·cos β, so tan β = (1 − 0.3/cos β)·0.61, solved here by bisection on that equation.
+    struct BodyLift;
+    impl WindLoads for BodyLift {
+        fn loads_tilted(&self, _rwd: f64, _u: f64, _q: &UnitQuaternion<f64>) -> ExternalLoads {
+            ExternalLoads {
+                forces: vec![PointForce {
+                    force_body: Vector3::new(0.0, 0.0, 0.3 * 5000.0 * G),
+                    p_body: Vector3::new(4.0, 0.0, 2.6),
+                }],
+                moments_body: vec![],
+            }
+        }
+    }
+
+    #[test]
+    fn a_tilted_deck_carries_the_lift_against_g_cos_beta() {
+        let g = reference();
+        let paper = setting(&g, 0.65);
+        let tilted = Setting {
+            deck: DeckModel::Tilted,
+            ..paper
+        };
+        let axis = LimitMode::Tip(TipAxis::NS);
+        let m_paper = critical_mms(
+            &paper,
+            axis,
+            &Loads::of_wind(&paper, &BodyLift, 0.0, 0.0),
+            0.0,
+            f64::INFINITY,
+        )
+        .unwrap();
+        assert!((m_paper - 0.7 * 0.61).abs() < 1e-12, "{m_paper}");
+        let m_tilted = critical_mms(
+            &tilted,
+            axis,
+            &Loads::of_wind(&tilted, &BodyLift, 0.0, 0.0),
+            0.0,
+            f64::INFINITY,
+        )
+        .unwrap();
+        let (mut lo, mut hi) = (0.0f64, 0.61f64.atan());
+        for _ in 0..200 {
+            let b = 0.5 * (lo + hi);
+            if b.tan() < (1.0 - 0.3 / b.cos()) * 0.61 {
+                lo = b;
+            } else {
+                hi = b;
+            }
+        }
+        assert!(
+            (m_tilted - lo.tan()).abs() < 1e-10,
+            "{m_tilted} against {}",
+            lo.tan()
+        );
+        assert!(m_tilted < m_paper);
+        // With no loads but the weight the two decks agree: the tipping limit is a ratio, whatever a_z.
+        let none = Loads::Fixed(ExternalLoads::default());
+        let a = critical_mms(&paper, axis, &none, 0.7, f64::INFINITY).unwrap();
+        let b = critical_mms(&tilted, axis, &none, 0.7, f64::INFINITY).unwrap();
+        assert!((a - b).abs() < 1e-12, "{a} {b}");
+    }
+
+    /// The tilt's rotation takes the level "down" onto the specific force and leaves the horizontal axis across the
+    /// tilt's direction where it is.
+    #[test]
+    fn the_tilt_turns_about_the_horizontal_axis_across_its_direction() {
+        for (beta_deg, th_deg) in [(10.0f64, 0.0f64), (25.0, 90.0), (5.0, 233.0)] {
+            let (b, th) = (beta_deg.to_radians(), th_deg.to_radians());
+            let f = specific_force(b.tan(), th, G * b.cos());
+            let q = q_body_level(&f);
+            assert!((q * Vector3::new(0.0, 0.0, -1.0) - f.normalize()).norm() < 1e-12);
+            let across = Vector3::new(th.cos(), -th.sin(), 0.0);
+            assert!((q * across - across).norm() < 1e-12, "{beta_deg} {th_deg}");
+            assert!((f.norm() - G).abs() < 1e-12);
+        }
     }
 }

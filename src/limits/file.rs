@@ -54,12 +54,26 @@ pub struct GridFile {
     pub wind_m_s: RangeFile,
     /// Orientations θ_h of the in-plane specific force, degrees from +y (starboard) towards +x (aft).
     pub theta_h_deg: RangeFile,
-    /// Deck-normal specific force in g (default 1).
+    /// Deck-normal specific force in g (default 1): at every MMS on an `accelerating` deck, at MMS 0 (the specific
+    /// force's magnitude) on a `tilted` one.
     #[serde(default = "default_a_z_g")]
     pub a_z_g: f64,
+    /// What a motion severity means: `tilted` (default; a deck at the effective inclination atan(MMS), the loads at
+    /// that attitude) or `accelerating` (the paper's form: a_z held, the loads of a level deck).
+    #[serde(default)]
+    pub deck: DeckFile,
     /// The motion severities at which the wind limits are given.
     #[serde(default)]
     pub mms_levels: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+pub enum DeckFile {
+    #[default]
+    #[serde(rename = "tilted")]
+    Tilted,
+    #[serde(rename = "accelerating")]
+    Accelerating,
 }
 
 /// A range `{from, to, step}` (both ends included when `to − from` is a whole number of steps) or a list.
@@ -138,6 +152,7 @@ pub struct LimitsSpec {
     pub theta_h: Vec<f64>,
     pub theta_h_deg: Vec<f64>,
     pub a_z_g: f64,
+    pub deck: helistab_analytic::envelope::DeckModel,
     pub mms_levels: Vec<f64>,
 }
 
@@ -235,6 +250,10 @@ pub fn load(file: &Path) -> Result<LimitsSpec, HarnessError> {
         theta_h: theta_deg.iter().map(|d| d.to_radians()).collect(),
         theta_h_deg: theta_deg,
         a_z_g,
+        deck: match grid.deck {
+            DeckFile::Tilted => helistab_analytic::envelope::DeckModel::Tilted,
+            DeckFile::Accelerating => helistab_analytic::envelope::DeckModel::Accelerating,
+        },
         mms_levels: grid.mms_levels.clone(),
     })
 }

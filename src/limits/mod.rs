@@ -1,8 +1,9 @@
 //! `helistab limits`: the operating envelope of a helicopter on a deck (section 4) — per relative wind direction
 //! and speed the critical motion severity of every mode and the governing one, the wind limits at given motion
 //! severities, and the still-air motion polar. The statics are `helistab_analytic::envelope`; this module reads
-//! the file ([`file`]), feeds the analytic model with the type's aerodynamic loads (section 5) for a level deck and
-//! a helicopter at rest, and writes the outputs ([`output`], [`plots`]).
+//! the file ([`file`]), feeds the analytic model with the type's aerodynamic loads (section 5) for a helicopter at
+//! rest on the deck — tilted to the effective inclination of each motion severity, or level in the paper's form —
+//! and writes the outputs ([`output`], [`plots`]).
 
 pub mod file;
 pub mod output;
@@ -10,17 +11,20 @@ pub mod plots;
 
 use file::LimitsSpec;
 use helistab_analytic::envelope::{
-    critical_mms, least_critical_mms, wind_limit, ExternalLoads, LimitMode, Setting, WindLoads,
+    critical_mms, least_critical_mms, wind_limit, ExternalLoads, LimitMode, Loads, Setting,
+    WindLoads,
 };
 use helistab_models::forces::relative_wind::RelativeWind;
 use helistab_models::{HelicopterModel, RotorState};
+use nalgebra::UnitQuaternion;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The sliding searches stop at this MMS when no wheel unloads before (–): a deck tilted atan(5) ≈ 79°.
 pub const MMS_MAX: f64 = 5.0;
 
-/// The type's aerodynamic loads for a helicopter at rest on a level deck: the relative wind is the wind.
+/// The type's aerodynamic loads for a helicopter at rest on the deck: the relative wind is the wind, turned into the
+/// body frame by the deck's tilt.
 pub struct AeroWind<'a> {
     pub model: &'a HelicopterModel,
     pub air_density: f64,
@@ -28,10 +32,16 @@ pub struct AeroWind<'a> {
 }
 
 impl WindLoads for AeroWind<'_> {
-    fn loads(&self, rwd: f64, speed: f64) -> ExternalLoads {
+    fn loads_tilted(
+        &self,
+        rwd: f64,
+        speed: f64,
+        q_body_level: &UnitQuaternion<f64>,
+    ) -> ExternalLoads {
         match &self.model.aero {
             Some(aero) if speed > 0.0 || self.rotors.mpog => {
-                let wind = RelativeWind::from_body(RelativeWind::v_air_body_of(speed, rwd));
+                let v_air_body = q_body_level * RelativeWind::v_air_body_of(speed, rwd);
+                let wind = RelativeWind::from_body(v_air_body);
                 let l = aero.loads(&wind, self.air_density, &self.rotors);
                 ExternalLoads {
                     forces: l.forces.to_vec(),
@@ -133,6 +143,7 @@ impl LimitsSpec {
             geometry: self.model.geometry(),
             mass: self.model.mass,
             a_z: self.a_z_g * self.g,
+            deck: self.deck,
             mu: self.mu,
             mms_max: MMS_MAX,
             evaluations,
@@ -156,7 +167,7 @@ pub fn compute(spec: &LimitsSpec, parts: Parts) -> Limits {
     let s = spec.setting(Some(&evaluations));
     let wind = spec.wind_loads();
     let motion_polar = if parts.polar {
-        let still = wind.loads(0.0, 0.0);
+        let still = Loads::of_wind(&s, &wind, 0.0, 0.0);
         spec.theta_h
             .par_iter()
             .zip(&spec.theta_h_deg)
@@ -178,7 +189,7 @@ pub fn compute(spec: &LimitsSpec, parts: Parts) -> Limits {
                 spec.wind
                     .iter()
                     .map(|&u| {
-                        let ext = wind.loads(rwd, u);
+                        let ext = Loads::of_wind(&s, &wind, rwd, u);
                         EnvelopeRow {
                             rwd_deg,
                             wind_m_s: u,

@@ -65,6 +65,10 @@ pub fn to_json(spec: &LimitsSpec, l: &Limits) -> Value {
         "mu": spec.mu,
         "rotors": spec.rotors_name(),
         "a_z_g": spec.a_z_g,
+        "deck": match spec.deck {
+            helistab_analytic::envelope::DeckModel::Tilted => "tilted",
+            helistab_analytic::envelope::DeckModel::Accelerating => "accelerating",
+        },
         "modes": names,
         "motion_polar": polar,
         "envelope": envelope,

@@ -1,13 +1,14 @@
 //! The `limits` envelope at a sweep point (`[report] envelope = true`): the critical deck tilt that the envelope
 //! gives for the point's wind and downhill direction, against the simulated onset's. The envelope is what
-//! `helistab limits` computes — the paper's point-mass statics, a deck-normal specific force of 1 g, and the
-//! aerodynamic loads of a helicopter at rest on a *level* deck — evaluated at the relative wind and the in-plane
-//! direction θ_h the point has at its simulated onset.
+//! `helistab limits` computes by default — the paper's point-mass statics on a deck at the effective inclination,
+//! the aerodynamic loads of a helicopter at rest tilted with it — evaluated at the relative wind and the in-plane
+//! direction θ_h the point has at its simulated onset; beside it the paper's form (a deck-normal specific force of
+//! 1 g and the loads of a level deck).
 
 use crate::comparison::inclination;
 use crate::limits::{AeroWind, MMS_MAX};
 use crate::scenario::Scenario;
-use helistab_analytic::envelope::{critical_mms, LimitMode, Setting, WindLoads};
+use helistab_analytic::envelope::{critical_mms, DeckModel, LimitMode, Loads, Setting};
 use helistab_models::forces::relative_wind::RelativeWind;
 use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
@@ -25,11 +26,9 @@ pub struct EnvelopeRecord {
     /// The envelope's governing mode and its critical tilt atan(MMS), degrees; null: no limit in that orientation.
     pub mode: Option<String>,
     pub critical_tilt_deg: Option<f64>,
-    /// The same statics and level-deck loads on a deck actually tilted by φ, whose normal specific force is
-    /// g·cos φ rather than the envelope's 1 g: φ = atan(MMS_crit(a_z = g·cos φ)), degrees. The difference from
-    /// `critical_tilt_deg` is what the envelope's fixed a_z costs; the rest of `dtilt_deg` is the tilted deck's
-    /// aerodynamics (and any dynamics).
-    pub static_tilt_deg: Option<f64>,
+    /// The paper's form of the envelope (`[grid] deck = "accelerating"`: a_z held at 1 g, the loads of a level
+    /// deck): its critical tilt, degrees. Its difference from `critical_tilt_deg` is what that form over-states.
+    pub paper_tilt_deg: Option<f64>,
     /// The deck's inclination at the simulated onset, degrees.
     pub sim_onset_tilt_deg: Option<f64>,
     /// sim − envelope, degrees.
@@ -51,27 +50,27 @@ pub fn at(
         .as_ref()
         .map_or_else(Vector3::zeros, |w| w.v_air_world(t));
     let wind = RelativeWind::new(&v_air_world, &Vector3::zeros(), &iso_deck_body.rotation);
-    let loads = AeroWind {
+    let aero = AeroWind {
         model,
         air_density: env.air_density,
         rotors: env.rotors.at(t, 0.0),
-    }
-    .loads(wind.beta, wind.speed);
+    };
     // θ_h of the deck's tilt: the specific force of a helicopter at rest, g, in the body frame.
     let deck = scenario.deck_motion.state(t);
     let f_body =
         (deck.iso_world_deck.rotation * iso_deck_body.rotation).inverse() * scenario.g_world;
     let theta_h = f_body.x.atan2(f_body.y);
-    let g = scenario.g_world.norm();
-    let governing_at = |a_z: f64| {
+    let governing_on = |deck: DeckModel| {
         let setting = Setting {
             geometry: model.geometry(),
             mass: model.mass,
-            a_z,
+            a_z: scenario.g_world.norm(),
+            deck,
             mu: scenario.mu,
             mms_max: MMS_MAX,
             evaluations: None,
         };
+        let loads = Loads::of_wind(&setting, &aero, wind.beta, wind.speed);
         LimitMode::ALL
             .into_iter()
             .filter_map(|m| {
@@ -82,20 +81,10 @@ pub fn at(
             })
             .min_by(|a, b| a.1.total_cmp(&b.1))
     };
-    let governing = governing_at(g);
+    let governing = governing_on(DeckModel::Tilted);
     let critical_tilt_deg = governing.map(|(_, mms)| mms.atan().to_degrees());
-    // A fixed point: the loads do not change with φ, and a_z = g·cos φ only a little, so it converges in a few steps.
-    let static_tilt_deg = governing.and_then(|(_, mms)| {
-        let mut phi = mms.atan();
-        for _ in 0..100 {
-            let next = governing_at(g * phi.cos())?.1.atan();
-            if (next - phi).abs() < 1e-12 {
-                return Some(next.to_degrees());
-            }
-            phi = next;
-        }
-        None
-    });
+    let paper_tilt_deg =
+        governing_on(DeckModel::Accelerating).map(|(_, mms)| mms.atan().to_degrees());
     let sim_onset_tilt_deg =
         t_sim_onset.map(|t| inclination(&scenario.deck_motion.state(t).attitude()).to_degrees());
     EnvelopeRecord {
@@ -105,7 +94,7 @@ pub fn at(
         theta_h_deg: theta_h.to_degrees(),
         mode: governing.map(|(m, _)| m.name().to_string()),
         critical_tilt_deg,
-        static_tilt_deg,
+        paper_tilt_deg,
         sim_onset_tilt_deg,
         dtilt_deg: sim_onset_tilt_deg
             .zip(critical_tilt_deg)

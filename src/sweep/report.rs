@@ -395,7 +395,7 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                 "theta_h_deg",
                 "mode",
                 "critical_tilt_deg",
-                "static_tilt_deg",
+                "paper_tilt_deg",
                 "sim_onset_tilt_deg",
                 "dtilt_deg",
             ]
@@ -465,7 +465,7 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                         row.push(e.mode.clone().unwrap_or_default());
                         row.extend([
                             num(e.critical_tilt_deg),
-                            num(e.static_tilt_deg),
+                            num(e.paper_tilt_deg),
                             num(e.sim_onset_tilt_deg),
                             num(e.dtilt_deg),
                         ]);

@@ -57,16 +57,22 @@ impl Type {
         }
     }
 
-    /// A `ros --cases` case: MMS `mms` in orientation `theta_deg`, wind `u` from `rwd_deg` (level deck, at rest).
+    /// A `ros --cases` case: MMS `mms` in orientation `theta_deg`, wind `u` from `rwd_deg`, the helicopter at rest
+    /// on a deck at the effective inclination β = atan(MMS) (limits' default): the specific force of magnitude
+    /// a_z, a_z·cos β normal to the deck, the air's velocity turned into the tilted body frame.
     fn case(&self, mms: f64, theta_deg: f64, rwd_deg: f64, u: f64) -> Value {
         let g = self.model.geometry();
         let th = theta_deg.to_radians();
-        let a_h = mms * self.a_z;
+        let a_z = self.a_z / mms.hypot(1.0);
+        let a_h = mms * a_z;
+        let f_body = nalgebra::Vector3::new(a_h * th.sin(), a_h * th.cos(), -a_z);
         let (mut forces, mut moments) = (vec![], vec![]);
         if let Some(aero) = &self.model.aero {
             if u > 0.0 || self.mpog {
-                let wind =
-                    RelativeWind::from_body(RelativeWind::v_air_body_of(u, rwd_deg.to_radians()));
+                let q = helistab_analytic::envelope::q_body_level(&f_body);
+                let wind = RelativeWind::from_body(
+                    q * RelativeWind::v_air_body_of(u, rwd_deg.to_radians()),
+                );
                 let rotors = RotorState {
                     mpog: self.mpog,
                     ..RotorState::default()
@@ -85,7 +91,7 @@ impl Type {
         }
         json!({"geometry": {"FR": g.fr(), "LY": g.ly(), "CGX": g.cgx(), "CGY": g.cgy(), "CGZ": g.cgz()},
                "mass": self.model.mass, "mu": self.mu,
-               "specific_force": [a_h * th.sin(), a_h * th.cos(), -self.a_z],
+               "specific_force": [f_body.x, f_body.y, f_body.z],
                "forces": forces, "moments": moments})
     }
 }
@@ -421,5 +427,41 @@ fn bad_limits_files_are_exit_2_naming_file_line_and_key() {
         assert!(o.stderr.contains(key), "{name}: {}", o.stderr);
         assert!(o.stderr.contains(line), "{name}: {}", o.stderr);
         assert!(!o.stderr.contains("panicked"), "{name}: {}", o.stderr);
+    }
+}
+
+/// On the tilted deck the loads move with the MMS, so the envelope's searches take each mode's safe set in MMS to be
+/// one interval from 0 still. Checked where it matters, on the S-76 at MPOG: at every envelope point of three wind
+/// directions and five speeds, the ROS (through `ros --cases`, on the deck tilted to each MMS) is positive at 200
+/// equal steps from 0 up to the critical MMS — no earlier zero that the bracket could have stepped over.
+#[test]
+fn on_the_tilted_deck_no_zero_lies_below_the_critical_mms() {
+    let (j, _out) = run(&repo("scenarios/limits/s76_mpog.toml"));
+    assert_eq!(j["deck"], "tilted");
+    let t = Type::new(
+        "scenarios/helicopters/s76.urdf",
+        Some("scenarios/helicopters/s76.toml"),
+        0.65,
+        1.0,
+        true,
+    );
+    let points = envelope_points(&j, &[0.0, 90.0, 225.0], &[0.0, 7.0, 20.0, 33.0, 40.0]);
+    let steps = 200;
+    let mut cases = vec![];
+    for &(_, mms, th, rwd, u) in &points {
+        for k in 0..steps {
+            cases.push(t.case(mms * k as f64 / steps as f64, th, rwd, u));
+        }
+    }
+    let results = evaluate(&cases);
+    for (p, &(mode, mms, th, rwd, u)) in points.iter().enumerate() {
+        for k in 0..steps {
+            let r = mode_ros(&results[p * steps + k], mode);
+            assert!(
+                r.is_some_and(|r| r > 0.0),
+                "{mode} at RWD {rwd} U {u} θ {th}: ROS {r:?} at MMS {} below the critical {mms}",
+                mms * k as f64 / steps as f64
+            );
+        }
     }
 }

@@ -122,22 +122,26 @@ fn sea_state_monte_carlo_verdicts_agree_and_the_simulated_onset_never_leads() {
     );
 }
 
-/// The envelope check: the `limits` envelope over-states the critical tilt for two reasons, both of which the
-/// simulation shows — its fixed deck-normal 1 g (on a deck tilted φ it is g·cos φ, so the rotor's lift and the
-/// wind weigh more against the weight: a tenth of a degree in still air), and its level-deck aerodynamics (in a
-/// 20 m/s head wind the tilted rotor and fuselage meet the wind at other angles: degrees). In still air, with the
-/// first removed, the simulation is within 0.02° of the envelope's statics.
+/// The envelope check: on a deck tilting at 0.5°/s the simulated onset must not come earlier than the `limits`
+/// envelope's critical tilt by more than the simulation's resolution on the ramp, 0.02° (measured: still air
+/// −0.011°, a 20 m/s head wind −0.014°; the rigid-body model and the simulation agree to 0.02° on a tipping
+/// onset). The envelope takes the deck at the effective inclination and the loads at that attitude; the paper's
+/// form (a_z held at 1 g, level-deck loads) over-states the tilt: by 0.12° in still air, 3.3° in the head wind.
 #[test]
-fn envelope_check_the_envelope_overstates_the_tilt_by_its_fixed_a_z_and_its_level_deck_aerodynamics(
-) {
+fn envelope_check_the_simulated_onset_is_not_below_the_envelope() {
     let (_tmp, out) = study("scenarios/sweeps/ci/envelope_check.toml");
     let points = records(&out);
     let tilt = |p: &serde_json::Value, k: &str| p["envelope"][k].as_f64().unwrap();
     for p in &points {
-        let (envelope, statics) = (tilt(p, "critical_tilt_deg"), tilt(p, "static_tilt_deg"));
+        let (envelope, sim) = (tilt(p, "critical_tilt_deg"), tilt(p, "sim_onset_tilt_deg"));
         assert!(
-            statics < envelope - 0.05,
-            "point {}: {statics}° against {envelope}°",
+            sim >= envelope - 0.02,
+            "point {}: the simulation tips at {sim}°, the envelope says {envelope}°",
+            p["index"]
+        );
+        assert!(
+            (sim - envelope).abs() <= 0.02,
+            "point {}: {sim}° against {envelope}°",
             p["index"]
         );
         let a = &p["agreement"]["rigid_body"]["tip_PS"];
@@ -145,16 +149,16 @@ fn envelope_check_the_envelope_overstates_the_tilt_by_its_fixed_a_z_and_its_leve
     }
     let still = &points[0];
     assert_eq!(still["parameters"]["wind.speed_m_s"], 0.0);
-    let d = tilt(still, "sim_onset_tilt_deg") - tilt(still, "static_tilt_deg");
+    let over = tilt(still, "paper_tilt_deg") - tilt(still, "critical_tilt_deg");
     assert!(
-        d.abs() <= 0.02,
-        "still air: the simulation {d}° from the envelope's statics at g·cos φ"
+        over > 0.1,
+        "still air: the paper's form over-states by {over}°"
     );
     let head = &points[1];
-    let d = tilt(head, "sim_onset_tilt_deg") - tilt(head, "static_tilt_deg");
+    let over = tilt(head, "paper_tilt_deg") - tilt(head, "critical_tilt_deg");
     assert!(
-        d < -1.0,
-        "20 m/s head wind: the tilted deck's aerodynamics move the onset by {d}°"
+        over > 3.0,
+        "20 m/s head wind: the paper's form over-states by {over}°"
     );
 }
 

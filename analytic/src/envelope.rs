@@ -20,7 +20,7 @@
 //!   U², so the wind limits are found by bracketing the least ROS over θ_h as a function of U ([`wind_limit`]).
 
 use crate::geometry::{Geometry, TipAxis};
-use crate::limits::{critical_mms_tip, specific_force};
+use crate::limits::specific_force;
 use crate::loads::{LoadState, PointForce};
 use crate::sliding_exact::ros_slide_exact;
 use crate::sliding_pivot::ros_slide_pivot;
@@ -166,6 +166,8 @@ pub struct Setting<'g> {
     /// magnitude of the specific force (a_z at MMS 0) on a [`DeckModel::Tilted`] deck.
     pub a_z: f64,
     pub deck: DeckModel,
+    /// The ROS a limit is taken at: 0, the mode's failure, or a margin in [0, 1) as a safety factor on ROS.
+    pub ros_margin: f64,
     pub mu: f64,
     /// The sliding searches end here when no wheel unloads before (MMS, –).
     pub mms_max: f64,
@@ -221,24 +223,25 @@ pub fn ros_at(s: &Setting, mode: LimitMode, loads: &Loads, mms: f64, theta_h: f6
 fn unload_mms(s: &Setting, loads: &Loads, theta_h: f64) -> Option<f64> {
     TipAxis::ALL
         .iter()
-        .filter_map(|&a| critical_mms_tip_at(s, a, loads, theta_h))
+        .filter_map(|&a| critical_mms_tip_at(s, a, loads, theta_h, 0.0))
         .reduce(f64::min)
 }
 
-/// Eq. (9) solved for MMS with the loads and a_z of motion severity `at`.
+/// Eq. (9) solved for the MMS at which ROS = `margin`, with the loads and a_z of motion severity `at`.
 fn tip_closed_form(
     s: &Setting,
     axis: TipAxis,
     loads: &Loads,
     theta_h: f64,
     at: f64,
+    margin: f64,
 ) -> Option<f64> {
     if let Some(n) = s.evaluations {
         n.fetch_add(1, Ordering::Relaxed);
     }
     let a_z = s.a_z_at(at);
     let ext = loads.at(&specific_force(at, theta_h, a_z));
-    critical_mms_tip(
+    crate::limits::critical_mms_tip_at_ros(
         s.geometry,
         axis,
         theta_h,
@@ -246,20 +249,31 @@ fn tip_closed_form(
         s.mass,
         &ext.forces,
         &ext.moments_body,
+        margin,
     )
     .ok()
     .flatten()
 }
 
-/// The tipping limit about `axis`. With loads and a_z fixed, Eq. (9)'s closed form MMS*; on a tilted deck the fixed
-/// point m = MMS*(loads and a_z at m), found by secant steps on MMS*(m) − m (the loads change slowly with the
-/// tilt, so three or four steps reach 1e-12), with the ROS's first zero as the fallback should they not converge.
-fn critical_mms_tip_at(s: &Setting, axis: TipAxis, loads: &Loads, theta_h: f64) -> Option<f64> {
-    let m0 = tip_closed_form(s, axis, loads, theta_h, 0.0)?;
+/// The MMS at which the tipping ROS about `axis` falls to `margin`. With loads and a_z fixed, Eq. (9)'s closed
+/// form MMS*; on a tilted deck the fixed point m = MMS*(loads and a_z at m), found by secant steps on MMS*(m) − m
+/// (the loads change slowly with the tilt, so three or four steps reach 1e-11), with the ROS's first crossing as
+/// the fallback should they not converge.
+fn critical_mms_tip_at(
+    s: &Setting,
+    axis: TipAxis,
+    loads: &Loads,
+    theta_h: f64,
+    margin: f64,
+) -> Option<f64> {
+    let m0 = tip_closed_form(s, axis, loads, theta_h, 0.0, margin)?;
     if loads.is_fixed() && s.deck == DeckModel::Accelerating {
         return Some(m0);
     }
-    let h = |m: f64| Some(tip_closed_form(s, axis, loads, theta_h, m.clamp(0.0, s.mms_max))? - m);
+    let h = |m: f64| {
+        let at = m.clamp(0.0, s.mms_max);
+        Some(tip_closed_form(s, axis, loads, theta_h, at, margin)? - m)
+    };
     let (mut a, mut ha) = (0.0, m0);
     let mut b = m0;
     for _ in 0..50 {
@@ -275,7 +289,7 @@ fn critical_mms_tip_at(s: &Setting, axis: TipAxis, loads: &Loads, theta_h: f64) 
         (a, ha, b) = (b, hb, next);
     }
     crate::limits::first_zero(
-        |x| ros_at(s, LimitMode::Tip(axis), loads, x, theta_h),
+        |x| Some(ros_at(s, LimitMode::Tip(axis), loads, x, theta_h)? - margin),
         0.0,
         s.mms_max,
         256,
@@ -304,9 +318,9 @@ pub fn critical_mms(
     cap: f64,
 ) -> Option<f64> {
     match mode {
-        LimitMode::Tip(axis) => critical_mms_tip_at(s, axis, loads, theta_h),
+        LimitMode::Tip(axis) => critical_mms_tip_at(s, axis, loads, theta_h, s.ros_margin),
         LimitMode::SlideExact | LimitMode::SlidePaper => {
-            let f = |m: f64| ros_at(s, mode, loads, m, theta_h);
+            let f = |m: f64| Some(ros_at(s, mode, loads, m, theta_h)? - s.ros_margin);
             // Safe at the cap, with every wheel loaded (the ROS is defined): no zero below it, and the wheels'
             // unloading need not be found.
             if cap < s.mms_max && f(cap).is_some_and(|r| r > 0.0) {
@@ -490,6 +504,7 @@ mod tests {
             mass: 5000.0,
             a_z: G,
             deck: DeckModel::Accelerating,
+            ros_margin: 0.0,
             mu,
             mms_max: 5.0,
             evaluations: None,

@@ -36,6 +36,31 @@ pub fn critical_mms_tip(
     forces: &[PointForce],
     moments_body: &[Vector3<f64>],
 ) -> Result<Option<f64>, StateError> {
+    critical_mms_tip_at_ros(
+        geometry,
+        axis,
+        theta_h,
+        a_z,
+        mass,
+        forces,
+        moments_body,
+        0.0,
+    )
+}
+
+/// As [`critical_mms_tip`], the MMS at which the tipping ROS falls to `margin` (a safety margin on ROS, in
+/// [0, 1)): ROS is 1 + T_other − MMS·O_f·f_grav, so MMS = (1 + T_other − margin)/(O_f·f_grav).
+#[allow(clippy::too_many_arguments)] // the load state's parts, as `critical_mms_tip` takes them, and the margin
+pub fn critical_mms_tip_at_ros(
+    geometry: &Geometry,
+    axis: TipAxis,
+    theta_h: f64,
+    a_z: f64,
+    mass: f64,
+    forces: &[PointForce],
+    moments_body: &[Vector3<f64>],
+    margin: f64,
+) -> Result<Option<f64>, StateError> {
     let load = LoadState {
         mass,
         f_specific_body: Vector3::new(0.0, 0.0, -a_z),
@@ -43,7 +68,7 @@ pub fn critical_mms_tip(
         moments_body,
     };
     let others = ros_terms(geometry, &load, axis, &mut [], &mut [])?;
-    let reserve = 1.0 + others.forces_total + others.moments_total;
+    let reserve = 1.0 + others.forces_total + others.moments_total - margin;
     if reserve <= 0.0 {
         return Ok(Some(0.0));
     }

@@ -40,6 +40,30 @@ impl Froya {
         self.u0 * (1.0 + c * (z_m / 10.0).ln())
     }
 
+    /// The turbulence intensity at height `z_m`: I_u = 0.06·(1 + 0.043·U₀)·(z/10)^(−0.22).
+    pub fn intensity_at(&self, z_m: f64) -> f64 {
+        0.06 * (1.0 + 0.043 * self.u0) * (z_m / 10.0).powf(-0.22)
+    }
+
+    /// The mean over `t_s` seconds at height `z_m`, m/s: the 1-hour mean × (1 − 0.41·I_u·ln(t/3600)).
+    pub fn mean_over(&self, t_s: f64, z_m: f64) -> f64 {
+        self.mean_at(z_m) * (1.0 - 0.41 * self.intensity_at(z_m) * (t_s / 3600.0).ln())
+    }
+
+    /// The gust over `gust_s` seconds that comes with a 10-min mean of `v10` (m/s) at height `z_m`, as a factor on
+    /// `v10` (1 in still air). U₀ is found so that the model's 10-min mean at `z_m` is `v10` (fixed-point
+    /// iteration: the mean is nearly proportional to U₀).
+    pub fn gust_factor(v10: f64, z_m: f64, gust_s: f64) -> f64 {
+        if !(v10 > 0.0) {
+            return 1.0;
+        }
+        let mut m = Froya { u0: v10 };
+        for _ in 0..60 {
+            m.u0 *= v10 / m.mean_over(600.0, z_m);
+        }
+        m.mean_over(gust_s, z_m) / m.mean_over(600.0, z_m)
+    }
+
     /// The model whose mean at height `z_m` is `u_z` (m/s): the inverse of [`Froya::mean_at`], by fixed-point
     /// iteration (a contraction: the profile factor varies slowly with U₀).
     pub fn with_mean_at(u_z: f64, z_m: f64) -> Self {
@@ -121,5 +145,29 @@ impl GaussianNoise {
         let u1: f64 = self.0.random::<f64>().max(1e-300);
         let u2: f64 = self.0.random();
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+#[cfg(test)]
+mod froya_tests {
+    use super::*;
+
+    /// The Frøya gust worked by hand for U₀ = 20 m/s at z = 35 m: C = 0.0573·√3.96 = 0.11403, the 1-h mean
+    /// 20·(1 + C·ln 3.5) = 22.857; I_u = 0.06·1.86·3.5^(−0.22) = 0.08472; the 10-min mean is the 1-h mean ×
+    /// (1 + 0.41·I_u·ln 6) and the 3-s gust × (1 + 0.41·I_u·ln 1200), so the factor is
+    /// (1 + 0.034734·7.0901)/(1 + 0.034734·1.7918) = 1.17325.
+    #[test]
+    fn the_froya_gust_factor_is_worked_by_hand() {
+        let m = Froya { u0: 20.0 };
+        assert!(
+            (m.mean_at(35.0) - 22.857).abs() < 1e-3,
+            "{}",
+            m.mean_at(35.0)
+        );
+        assert!((m.intensity_at(35.0) - 0.08472).abs() < 1e-5);
+        let v10 = m.mean_over(600.0, 35.0);
+        let g = Froya::gust_factor(v10, 35.0, 3.0);
+        assert!((g - 1.17325).abs() < 1e-5, "{g}");
+        assert_eq!(Froya::gust_factor(0.0, 35.0, 3.0), 1.0);
     }
 }

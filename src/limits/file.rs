@@ -32,6 +32,63 @@ pub struct LimitsFile {
     #[serde(default)]
     pub rotors: RotorsFile,
     pub grid: GridFile,
+    /// The type-specific MSI/WSI limit curves, when asked for.
+    pub msi_wsi: Option<MsiWsiFile>,
+}
+
+/// `[msi_wsi]`: the type-specific MSI/WSI limit (docs/limits.md).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MsiWsiFile {
+    /// Half-widths of the relative wind direction sectors about the nose the curves are for, degrees.
+    #[serde(default = "default_sectors")]
+    pub sectors_deg: Vec<f64>,
+    /// The 10-min mean wind speeds at helideck height + 10 m the curve is given at, kt.
+    #[serde(default = "default_curve_wind")]
+    pub wind_kt: RangeFile,
+    /// The gust the loads come from: `"froya"` (the Frøya model's gust of `gust_s` over the 10-min mean at
+    /// helideck height + 10 m, the default) or a factor ≥ 1.
+    #[serde(default)]
+    pub gust_factor: GustFile,
+    /// The gust's averaging time, s (Frøya).
+    #[serde(default = "default_gust_s")]
+    pub gust_s: f64,
+    /// The helideck above the sea, m: the Frøya gust is taken at this + 10 m.
+    #[serde(default = "default_helideck_height")]
+    pub helideck_height_m: f64,
+    /// The ROS the curve is taken at (a safety margin on ROS, in [0, 1)).
+    #[serde(default)]
+    pub ros_margin: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum GustFile {
+    Model(String),
+    Factor(f64),
+}
+
+impl Default for GustFile {
+    fn default() -> Self {
+        GustFile::Model("froya".into())
+    }
+}
+
+fn default_sectors() -> Vec<f64> {
+    vec![30.0]
+}
+fn default_curve_wind() -> RangeFile {
+    RangeFile::Range(StepRange {
+        from: 0.0,
+        to: 60.0,
+        step: 2.0,
+    })
+}
+fn default_gust_s() -> f64 {
+    3.0
+}
+fn default_helideck_height() -> f64 {
+    25.0
 }
 
 fn default_gravity() -> f64 {
@@ -74,6 +131,89 @@ pub enum DeckFile {
     Tilted,
     #[serde(rename = "accelerating")]
     Accelerating,
+}
+
+/// The checked `[msi_wsi]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MsiWsiSpec {
+    pub sectors_deg: Vec<f64>,
+    pub wind_kt: Vec<f64>,
+    /// None: the Frøya gust of `gust_s` at helideck height + 10 m; else the declared factor.
+    pub gust_factor: Option<f64>,
+    pub gust_s: f64,
+    pub helideck_height_m: f64,
+    pub ros_margin: f64,
+}
+
+impl MsiWsiSpec {
+    fn checked(
+        m: &MsiWsiFile,
+        c: &Check,
+        rwd_deg: &[f64],
+        has_params: bool,
+    ) -> Result<Self, HarnessError> {
+        if m.sectors_deg.is_empty() {
+            return Err(c.bad("msi_wsi.sectors_deg", "needs at least one sector".into()));
+        }
+        for &w in &m.sectors_deg {
+            c.in_range("msi_wsi.sectors_deg", w, 0.0, 180.0)?;
+            let within = rwd_deg.iter().any(|&r| wrap180(r).abs() <= w + 1e-9);
+            if !within {
+                return Err(c.bad(
+                    "msi_wsi.sectors_deg",
+                    format!("±{w}° holds no relative wind direction of grid.rwd_deg"),
+                ));
+            }
+        }
+        let wind_kt = m.wind_kt.values(c, "msi_wsi.wind_kt")?;
+        if wind_kt.iter().any(|&v| !(0.0..=150.0).contains(&v))
+            || wind_kt.windows(2).any(|w| w[1] <= w[0])
+        {
+            return Err(c.bad(
+                "msi_wsi.wind_kt",
+                "speeds must be in [0, 150] kt and increase".into(),
+            ));
+        }
+        if wind_kt.iter().any(|&v| v > 0.0) && !has_params {
+            return Err(c.bad(
+                "msi_wsi.wind_kt",
+                "wind speeds > 0 need helicopter_params (the force models' parameters)".into(),
+            ));
+        }
+        let gust_factor = match &m.gust_factor {
+            GustFile::Model(name) if name == "froya" => None,
+            GustFile::Model(name) => {
+                return Err(c.bad(
+                    "msi_wsi.gust_factor",
+                    format!("is \"froya\" or a factor ≥ 1 (got {name:?})"),
+                ))
+            }
+            GustFile::Factor(f) => Some(c.in_range("msi_wsi.gust_factor", *f, 1.0, 3.0)?),
+        };
+        Ok(MsiWsiSpec {
+            sectors_deg: m.sectors_deg.clone(),
+            wind_kt,
+            gust_factor,
+            gust_s: c.in_range("msi_wsi.gust_s", m.gust_s, 0.5, 600.0)?,
+            helideck_height_m: c.in_range(
+                "msi_wsi.helideck_height_m",
+                m.helideck_height_m,
+                0.0,
+                500.0,
+            )?,
+            ros_margin: c.in_range("msi_wsi.ros_margin", m.ros_margin, 0.0, 0.99)?,
+        })
+    }
+}
+
+/// An angle in (−180°, 180°].
+pub fn wrap180(d: f64) -> f64 {
+    let w = (d + 180.0).rem_euclid(360.0) - 180.0;
+    if w == -180.0 {
+        180.0
+    } else {
+        w
+    }
 }
 
 /// A range `{from, to, step}` (both ends included when `to − from` is a whole number of steps) or a list.
@@ -154,6 +294,7 @@ pub struct LimitsSpec {
     pub a_z_g: f64,
     pub deck: helistab_analytic::envelope::DeckModel,
     pub mms_levels: Vec<f64>,
+    pub msi_wsi: Option<MsiWsiSpec>,
 }
 
 impl LimitsSpec {
@@ -235,6 +376,11 @@ pub fn load(file: &Path) -> Result<LimitsSpec, HarnessError> {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "limits".into());
+    let msi_wsi = raw
+        .msi_wsi
+        .as_ref()
+        .map(|m| MsiWsiSpec::checked(m, &c, &rwd_deg, raw.helicopter_params.is_some()))
+        .transpose()?;
     Ok(LimitsSpec {
         name,
         file: file.to_path_buf(),
@@ -255,5 +401,6 @@ pub fn load(file: &Path) -> Result<LimitsSpec, HarnessError> {
             DeckFile::Accelerating => helistab_analytic::envelope::DeckModel::Accelerating,
         },
         mms_levels: grid.mms_levels.clone(),
+        msi_wsi,
     })
 }

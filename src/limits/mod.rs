@@ -6,6 +6,7 @@
 //! and writes the outputs ([`output`], [`plots`]).
 
 pub mod file;
+pub mod msi_wsi;
 pub mod output;
 pub mod plots;
 
@@ -111,6 +112,8 @@ pub struct Limits {
     pub motion_polar: Vec<PolarRow>,
     pub envelope: Vec<EnvelopeRow>,
     pub wind_limits: Vec<WindLimitRow>,
+    /// The type-specific MSI/WSI limit curves, one per sector (none without `[msi_wsi]`).
+    pub msi_wsi: Vec<msi_wsi::Curve>,
     pub evaluations: u64,
     pub wall_s: f64,
 }
@@ -144,6 +147,7 @@ impl LimitsSpec {
             mass: self.model.mass,
             a_z: self.a_z_g * self.g,
             deck: self.deck,
+            ros_margin: 0.0,
             mu: self.mu,
             mms_max: MMS_MAX,
             evaluations,
@@ -245,10 +249,15 @@ pub fn compute(spec: &LimitsSpec, parts: Parts) -> Limits {
         })
         .collect();
     let (envelope, wind_limits): (Vec<_>, Vec<_>) = per_rwd.into_iter().unzip();
+    let msi_wsi = match (&spec.msi_wsi, parts.envelope) {
+        (Some(m), true) => msi_wsi::curves(spec, m, &s),
+        _ => Vec::new(),
+    };
     Limits {
         motion_polar,
         envelope: envelope.into_iter().flatten().collect(),
         wind_limits: wind_limits.into_iter().flatten().collect(),
+        msi_wsi,
         evaluations: evaluations.load(Ordering::Relaxed),
         wall_s: start.elapsed().as_secs_f64(),
     }

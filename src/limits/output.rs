@@ -73,6 +73,22 @@ pub fn to_json(spec: &LimitsSpec, l: &Limits) -> Value {
         "motion_polar": polar,
         "envelope": envelope,
         "wind_limits": wind,
+        "msi_wsi_limit": spec.msi_wsi.as_ref().map(|m| json!({
+            "gust": match m.gust_factor {
+                None => json!({"model": "froya", "gust_s": m.gust_s, "height_m": m.helideck_height_m + 10.0}),
+                Some(f) => json!({"factor": f}),
+            },
+            "ros_margin": m.ros_margin,
+            "wsi_limit_kt": super::msi_wsi::WSI_LIMIT_KT,
+            "sectors": l.msi_wsi.iter().map(|c| json!({
+                "half_width_deg": c.half_width_deg,
+                "points": c.points.iter().map(|p| json!({
+                    "wind_kt": p.wind_kt, "wsi_pct": p.wsi_pct, "gust_factor": p.gust_factor,
+                    "gust_m_s": p.gust_m_s, "mms": p.mms, "msi": p.msi, "mode": p.mode,
+                    "rwd_deg": p.rwd_deg, "theta_h_deg": p.theta_h_deg,
+                })).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+        })),
         "evaluations": l.evaluations,
         "wall_s": l.wall_s,
     })

@@ -3,7 +3,9 @@
 //!   MMS level, each point coloured by its governing mode;
 //! - `envelope.svg`: critical MMS against wind speed for the cardinal RWDs (head, beam starboard, tail, beam port),
 //!   one panel each, one line per mode;
-//! - `motion_polar.svg`: the still-air critical MMS against θ_h, one line per mode.
+//! - `motion_polar.svg`: the still-air critical MMS against θ_h, one line per mode;
+//! - `msi_wsi_limit.svg`: the type's MSI/WSI limit curve per relative wind sector against the generic line
+//!   MSI/91 + WSI/100 = 1.
 
 use super::file::LimitsSpec;
 use super::output::mode_names;
@@ -46,7 +48,79 @@ pub fn write_all(dir: &Path, spec: &LimitsSpec, l: &Limits) -> Result<(), Harnes
             motion_polar(a, spec, l)
         })?;
     }
+    if !l.msi_wsi.is_empty() {
+        write(&dir.join("msi_wsi_limit.svg"), (900, 700), |a| {
+            msi_wsi_limit(a, spec, l)
+        })?;
+    }
     Ok(())
+}
+
+fn msi_wsi_limit(root: &Area<'_>, spec: &LimitsSpec, l: &Limits) -> Result<(), String> {
+    let msi_top = l
+        .msi_wsi
+        .iter()
+        .flat_map(|c| c.points.iter().filter_map(|p| p.msi))
+        .fold(100.0f64, f64::max)
+        * 1.05;
+    let wsi_top = l
+        .msi_wsi
+        .iter()
+        .flat_map(|c| c.points.iter().map(|p| p.wsi_pct))
+        .fold(100.0f64, f64::max);
+    let margin = spec.msi_wsi.as_ref().map_or(0.0, |m| m.ros_margin);
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!(
+                "{}: type-specific MSI/WSI limit (ROS = {margin}) per relative wind sector, and the generic limit",
+                spec.name
+            ),
+            ("sans-serif", 15),
+        )
+        .margin(20)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..wsi_top, 0.0..msi_top)
+        .map_err(s)?;
+    chart
+        .configure_mesh()
+        .x_desc("WSI, % (100 × the 10-min mean wind at helideck + 10 m / 43 kt)")
+        .y_desc("MSI (10·atan(MMS), degrees)")
+        .draw()
+        .map_err(s)?;
+    chart
+        .draw_series(LineSeries::new(
+            [(0.0, 91.0), (100.0, 0.0)],
+            BLACK.stroke_width(2),
+        ))
+        .map_err(s)?
+        .label("generic limit: MSI/91 + WSI/100 = 1")
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(2)));
+    for (k, c) in l.msi_wsi.iter().enumerate() {
+        let col = LEVEL_COLOURS[(k + 2) % LEVEL_COLOURS.len()];
+        let pts: Vec<(f64, f64)> = c
+            .points
+            .iter()
+            .filter_map(|p| Some((p.wsi_pct, p.msi?)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), col.stroke_width(2)))
+            .map_err(s)?
+            .label(format!(
+                "{}: RWD within ±{}° of the nose",
+                spec.name, c.half_width_deg
+            ))
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
+        chart
+            .draw_series(pts.into_iter().map(|p| Circle::new(p, 2, col.filled())))
+            .map_err(s)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()
+        .map_err(s)
 }
 
 fn wind_limits(root: &Area<'_>, spec: &LimitsSpec, l: &Limits) -> Result<(), String> {

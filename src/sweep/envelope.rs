@@ -66,6 +66,7 @@ pub fn at(
             mass: model.mass,
             a_z: scenario.g_world.norm(),
             deck,
+            ros_margin: 0.0,
             mu: scenario.mu,
             mms_max: MMS_MAX,
             evaluations: None,

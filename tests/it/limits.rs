@@ -465,3 +465,95 @@ fn on_the_tilted_deck_no_zero_lies_below_the_critical_mms() {
         }
     }
 }
+
+/// The type-specific MSI/WSI limit of the S-76 at MPOG: each point's MSI is 10·atan(MMS) in degrees and its WSI
+/// 100·V/43 kt; its gust is the Frøya 3-s gust at helideck + 10 m; each is a root of its governing mode's ROS at the
+/// gust speed on the tilted deck (through `ros --cases`); the sector of any direction is never above the ±30° one;
+/// at V = 0 the curve is the still-air envelope's governing limit. With a margin of 0.2 on ROS the points are where
+/// that mode's ROS is 0.2, and the curve lies below.
+#[test]
+fn the_msi_wsi_limit_points_are_roots_at_their_gust() {
+    let (j, _out) = run(&repo("scenarios/limits/s76_mpog.toml"));
+    let m = &j["msi_wsi_limit"];
+    assert_eq!(m["gust"]["model"], "froya");
+    let t = Type::new(
+        "scenarios/helicopters/s76.urdf",
+        Some("scenarios/helicopters/s76.toml"),
+        0.65,
+        1.0,
+        true,
+    );
+    let sectors = m["sectors"].as_array().unwrap();
+    let (narrow, wide) = (&sectors[0], &sectors[1]);
+    assert_eq!(narrow["half_width_deg"], 30.0);
+    let mut roots = vec![];
+    let kt = 1852.0 / 3600.0;
+    for (p, q) in narrow["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(wide["points"].as_array().unwrap())
+    {
+        let (v, mms, msi) = (
+            p["wind_kt"].as_f64().unwrap(),
+            p["mms"].as_f64().unwrap(),
+            p["msi"].as_f64().unwrap(),
+        );
+        assert!((msi - 10.0 * mms.atan().to_degrees()).abs() < 1e-9);
+        assert!((p["wsi_pct"].as_f64().unwrap() - 100.0 * v / 43.0).abs() < 1e-9);
+        let g = helistab_models::Froya::gust_factor(v * kt, 35.0, 3.0);
+        assert!((p["gust_m_s"].as_f64().unwrap() - g * v * kt).abs() < 1e-9);
+        assert!(p["rwd_deg"].as_f64().unwrap().abs() <= 30.0 + 1e-9);
+        assert!(q["msi"].as_f64().unwrap() <= msi + 1e-9, "{q} above {p}");
+        let mode = match p["mode"].as_str().unwrap() {
+            "tip_NS" => "tip_NS",
+            "tip_NP" => "tip_NP",
+            "tip_PS" => "tip_PS",
+            "slide_exact" => "slide_exact",
+            _ => "slide_paper",
+        };
+        roots.push((
+            mode,
+            mms,
+            p["theta_h_deg"].as_f64().unwrap(),
+            p["rwd_deg"].as_f64().unwrap(),
+            p["gust_m_s"].as_f64().unwrap(),
+        ));
+    }
+    assert_roots(&t, &roots);
+    let still = j["envelope"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["rwd_deg"] == 0.0 && r["wind_m_s"] == 0.0)
+        .unwrap();
+    let gov = still["governing"].as_str().unwrap();
+    let at0 = &narrow["points"][0];
+    assert!(
+        (at0["mms"].as_f64().unwrap() - still["critical"][gov]["mms"].as_f64().unwrap()).abs()
+            < 1e-12
+    );
+
+    // A margin of 0.2 on ROS.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(repo("scenarios/limits/s76_mpog.toml")).unwrap();
+    let text = text
+        .replace(
+            "\"../helicopters/",
+            &format!("\"{}/", repo("scenarios/helicopters").display()),
+        )
+        .replace("[msi_wsi]", "[msi_wsi]\nros_margin = 0.2");
+    let path = dir.path().join("s76_margin.toml");
+    std::fs::write(&path, text).unwrap();
+    let (jm, _o) = run(&path);
+    let p = &jm["msi_wsi_limit"]["sectors"][0]["points"][5];
+    let case = t.case(
+        p["mms"].as_f64().unwrap(),
+        p["theta_h_deg"].as_f64().unwrap(),
+        p["rwd_deg"].as_f64().unwrap(),
+        p["gust_m_s"].as_f64().unwrap(),
+    );
+    let r = mode_ros(&evaluate(&[case])[0], p["mode"].as_str().unwrap()).unwrap();
+    assert!((r - 0.2).abs() < 1e-9, "ROS {r} at the margin's curve");
+    assert!(p["msi"].as_f64().unwrap() < narrow["points"][5]["msi"].as_f64().unwrap());
+}

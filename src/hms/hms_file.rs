@@ -37,6 +37,8 @@ pub struct HmsTable {
     /// The helideck's height above the sea, m: the WSI's wind is at this height + 10 m.
     pub helideck_height_m: Option<f64>,
     pub touchdown: Option<TouchdownTable>,
+    /// A type's own MSI/WSI limit instead of the generic line.
+    pub type_limit: Option<TypeLimitTable>,
     /// East of true north is positive, degrees: a magnetic touchdown heading is turned to true by adding it.
     #[serde(default)]
     pub magnetic_declination_deg: f64,
@@ -52,6 +54,7 @@ impl Default for HmsTable {
             r_factor: 1.0,
             helideck_height_m: None,
             touchdown: None,
+            type_limit: None,
             magnetic_declination_deg: 0.0,
         }
     }
@@ -74,6 +77,20 @@ pub struct LimitsTable {
     pub pitch_deg: f64,
     pub inclination_deg: f64,
     pub shr_m_s: f64,
+}
+
+/// `type_limit = { file, sector_deg }`: the curve of a `limits.json` (as `helistab limits` wrote it) or of a limits
+/// file (computed here), for relative winds within ±`sector_deg` of the nose.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TypeLimitTable {
+    pub file: std::path::PathBuf,
+    #[serde(default = "thirty")]
+    pub sector_deg: f64,
+}
+
+fn thirty() -> f64 {
+    30.0
 }
 
 #[derive(Debug, Deserialize)]

@@ -15,6 +15,7 @@ pub mod deck;
 pub mod feed;
 pub mod hms_file;
 pub mod monitor;
+pub mod msi_wsi_limit;
 pub mod plots;
 pub mod quality;
 pub mod quantities;

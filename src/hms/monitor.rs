@@ -1,7 +1,8 @@
 //! The HMS's rolling quantities, updated from streamed motion and wind samples in constant memory (each window holds
 //! its own span of samples, never the record).
 
-use super::quantities::{generic_limit_exceeded, inclination_deg, msi_instant, round1, wsi_pct};
+use super::msi_wsi_limit::MsiWsiLimit;
+use super::quantities::{inclination_deg, msi_instant, round1, wsi_pct};
 use super::status::{Light, Persistent, ShrLimit};
 use super::window::TrailingWindow;
 use serde::Serialize;
@@ -146,6 +147,7 @@ pub struct HmsMonitor {
     shr_limit: ShrLimit,
     /// Whether a wind is being monitored (without one WSI is taken as 0, as on a still day).
     has_wind: bool,
+    limit: MsiWsiLimit,
 }
 
 impl HmsMonitor {
@@ -170,8 +172,19 @@ impl HmsMonitor {
             exceeded: Persistent::new(s.exceedance_hold_s),
             shr_limit: ShrLimit::default(),
             has_wind,
+            limit: MsiWsiLimit::Generic { msi_max: s.msi_max },
             s,
         }
+    }
+
+    /// The same, testing against `limit` instead of the generic line.
+    pub fn with_limit(mut self, limit: MsiWsiLimit) -> Self {
+        self.limit = limit;
+        self
+    }
+
+    pub fn limit(&self) -> &MsiWsiLimit {
+        &self.limit
     }
 
     pub fn settings(&self) -> &HmsSettings {
@@ -288,9 +301,7 @@ impl HmsMonitor {
         let shr_2min = self.shr_2min.min().unwrap_or(shr);
         let shr_10min = round1(self.shr_10min.mean().unwrap_or(shr));
         let shr_over = self.shr_limit.update(shr, shr_2min, shr_10min, l.shr_m_s);
-        let exceeded = self
-            .exceeded
-            .update(r.t_s, generic_limit_exceeded(msi, wsi, self.s.msi_max));
+        let exceeded = self.exceeded.update(r.t_s, self.limit.exceeded(msi, wsi));
         if roll > l.roll_deg || pitch > l.pitch_deg || incl > l.inclination_deg || shr_over {
             Light::Red
         } else if exceeded {

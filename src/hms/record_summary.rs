@@ -2,8 +2,8 @@
 //! limit, the maxima, and the spans of data kept out (with why).
 
 use super::monitor::{HmsRow, HmsSettings};
+use super::msi_wsi_limit::MsiWsiLimit;
 use super::quality::QualitySpan;
-use super::quantities::generic_limit_exceeded;
 use super::status::Light;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -42,10 +42,12 @@ pub struct Tally {
     pub maxima: BTreeMap<&'static str, f64>,
     #[serde(skip)]
     settings: HmsSettings,
+    #[serde(skip)]
+    limit: MsiWsiLimit,
 }
 
 impl Tally {
-    pub fn new(settings: &HmsSettings) -> Self {
+    pub fn new(settings: &HmsSettings, limit: &MsiWsiLimit) -> Self {
         Tally {
             updates: 0,
             first_update_s: None,
@@ -55,6 +57,7 @@ impl Tally {
             first_exceedance_s: BTreeMap::new(),
             maxima: BTreeMap::new(),
             settings: *settings,
+            limit: limit.clone(),
         }
     }
 
@@ -75,9 +78,7 @@ impl Tally {
             ("shr_m_s", r.shr_m_s.map(|v| v >= l.shr_m_s)),
             (
                 "msi_wsi",
-                r.msi
-                    .zip(r.wsi_pct)
-                    .map(|(m, w)| generic_limit_exceeded(m, w, self.settings.msi_max)),
+                r.msi.zip(r.wsi_pct).map(|(m, w)| self.limit.exceeded(m, w)),
             ),
         ];
         for (k, o) in over {
@@ -119,6 +120,8 @@ pub struct Touchdown {
 pub struct RecordSummary {
     pub hms_file: String,
     pub settings: HmsSettings,
+    /// The MSI/WSI limit tested against: the generic line, or a type's curve.
+    pub msi_wsi_limit: MsiWsiLimit,
     pub update_s: f64,
     pub anemometer_height_m: f64,
     pub helideck_height_m: f64,
@@ -149,6 +152,7 @@ impl RecordSummary {
         RecordSummary {
             hms_file: file.display().to_string(),
             settings: *settings,
+            msi_wsi_limit: tally.limit.clone(),
             update_s,
             anemometer_height_m,
             helideck_height_m,

@@ -529,3 +529,68 @@ fn a_steady_wind_gives_its_power_law_wsi_and_the_on_deck_status_turns_with_the_w
     assert_eq!(text_cell(&rows[2], "landing_status"), "off");
     assert!(text_cell(&rows[2], "off_reason").contains("motion window"));
 }
+
+/// With the S-76 at MPOG's own MSI/WSI limit (docs/limits.md) the shipped example's deck — MSI 43.7, WSI 67 %,
+/// past the generic line and amber there — is blue: the type's curve at that WSI is near 200. The curve read from
+/// the `limits.json` that `helistab limits` writes gives the same display as the one computed from the limits file.
+#[test]
+fn a_type_specific_limit_replaces_the_generic_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |file: &Path, out: &Path| {
+        let o = helistab(&[
+            "hms".as_ref(),
+            file.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ]);
+        assert_eq!(o.code, 0, "{}", o.stderr);
+        read_json(&out.join("hms_summary.json"))
+    };
+    let generic = run(&repo("scenarios/hms/hms.toml"), &dir.path().join("generic"));
+    assert_eq!(generic["msi_wsi_limit"]["kind"], "generic");
+    assert!(generic["landing_status_s"]["amber"].as_f64().unwrap() > 4000.0);
+    let typed = run(
+        &repo("scenarios/hms/hms_s76.toml"),
+        &dir.path().join("typed"),
+    );
+    assert_eq!(typed["msi_wsi_limit"]["kind"], "type");
+    assert_eq!(typed["landing_status_s"]["amber"], 0.0);
+    assert_eq!(
+        typed["landing_status_s"]["blue"],
+        generic["landing_status_s"]["amber"].as_f64().unwrap() + 30.0
+    );
+    // From limits.json.
+    let limits_out = dir.path().join("limits");
+    let o = helistab(&[
+        "limits".as_ref(),
+        repo("scenarios/limits/s76_mpog.toml").as_os_str(),
+        "--out".as_ref(),
+        limits_out.as_os_str(),
+    ]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let text = std::fs::read_to_string(repo("scenarios/hms/hms_s76.toml"))
+        .unwrap()
+        .replace(
+            "../limits/s76_mpog.toml",
+            &limits_out.join("limits.json").display().to_string(),
+        )
+        .replace(
+            "\"mru.csv\"",
+            &format!("{:?}", repo("scenarios/hms/mru.csv").display().to_string()),
+        )
+        .replace(
+            "\"anemometer.csv\"",
+            &format!(
+                "{:?}",
+                repo("scenarios/hms/anemometer.csv").display().to_string()
+            ),
+        );
+    let file = dir.path().join("from_json.toml");
+    std::fs::write(&file, text).unwrap();
+    let from_json = run(&file, &dir.path().join("json"));
+    assert_eq!(from_json["landing_status_s"], typed["landing_status_s"]);
+    assert_eq!(
+        from_json["msi_wsi_limit"]["points"],
+        typed["msi_wsi_limit"]["points"]
+    );
+}

@@ -2,6 +2,7 @@
 //! relative wind direction and speed the critical motion severity of every mode, the wind limits at given motion
 //! severities, the still-air motion polar (section 4). Writes `limits.json`, `limits.csv`, `plots/*.svg`.
 
+use crate::cli::stdout::out;
 use crate::error::HarnessError;
 use crate::limits::{self, output, plots, Parts};
 use std::path::PathBuf;
@@ -34,7 +35,7 @@ pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
     if args.json {
         super::print_json(&json)
     } else {
-        print!("{}", output::table(&spec, &result));
+        out!("{}", output::table(&spec, &result));
         Ok(ExitCode::SUCCESS)
     }
 }

@@ -7,8 +7,10 @@ mod limits;
 mod mpog_lift;
 pub mod ros;
 pub mod run;
+pub(crate) mod stdout;
 mod sweep;
 mod trial;
+use stdout::outln;
 pub mod validate;
 
 use crate::error::HarnessError;
@@ -103,7 +105,7 @@ fn print_finite_json<T: serde::Serialize>(
 
 /// Prints `value` as pretty JSON on stdout.
 fn print_json<T: serde::Serialize>(value: &T) -> Result<ExitCode, HarnessError> {
-    println!(
+    outln!(
         "{}",
         serde_json::to_string_pretty(value).expect("results serialise")
     );

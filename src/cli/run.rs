@@ -1,5 +1,6 @@
 //! `helistab run`: one scenario end to end, outputs written even when the run stops early.
 
+use crate::cli::stdout::{out, outln};
 use crate::error::HarnessError;
 use crate::pipeline::{run_scenario, RunOptions};
 use crate::summary;
@@ -34,13 +35,13 @@ pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
         no_rrd: args.no_rrd,
     })?;
     if args.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&outcome.summary).expect("the summary serialises")
         );
     } else {
-        print!("{}", summary::table(&outcome.summary));
-        println!("outputs in {}", outcome.out_dir.display());
+        out!("{}", summary::table(&outcome.summary));
+        outln!("outputs in {}", outcome.out_dir.display());
     }
     match outcome.failure {
         Some(e) => Err(HarnessError::Stopped(Box::new(e))),

@@ -1,6 +1,7 @@
 //! `helistab sweep`: a parameter study or Monte Carlo over a base scenario (`docs/sweep-format.md`), run here in
 //! parallel, as one shard of a job array, or merged from shards; `sweep slurm` writes the job array's scripts.
 
+use crate::cli::stdout::outln;
 use crate::error::HarnessError;
 use crate::sweep::{self, slurm, ShardId, SweepOptions, SweepOutcome};
 use clap::Subcommand;
@@ -104,37 +105,48 @@ fn default_out(name: &str) -> PathBuf {
 
 fn report(o: &SweepOutcome) {
     let r = &o.report;
-    println!(
+    outln!(
         "sweep {}: {} of {} points; {} completed ({} passed, {} failed their tolerances), {} counted, {} stopped \
          early without a verdict",
         r.sweep, r.finished, r.points, r.completed, r.passed, r.failed, r.counted, r.errors
     );
     for e in &r.error_points {
-        println!("  point {}: {}", e.index, e.failure);
+        outln!("  point {}: {}", e.index, e.failure);
     }
     for (name, s) in &r.metrics {
-        println!(
+        outln!(
             "  {name}: min {:.4e}  median {:.4e}  max {:.4e}  ({} points)",
-            s.min, s.median, s.max, s.n
+            s.min,
+            s.median,
+            s.max,
+            s.n
         );
     }
     if let Some(p) = &r.onset_probability {
         for (side, q) in p {
-            println!(
+            outln!(
                 "  P(onset) {side}: {:.3} [{:.3}, {:.3}] ({} of {})",
-                q.p, q.low, q.high, q.onsets, q.n
+                q.p,
+                q.low,
+                q.high,
+                q.onsets,
+                q.n
             );
         }
     }
     if let Some(p) = &r.outcome_probability {
         for (what, q) in p.iter().filter(|(_, q)| q.onsets > 0) {
-            println!(
+            outln!(
                 "  P({what}): {:.3} [{:.3}, {:.3}] ({} of {})",
-                q.p, q.low, q.high, q.onsets, q.n
+                q.p,
+                q.low,
+                q.high,
+                q.onsets,
+                q.n
             );
         }
     }
-    println!("outputs in {}", o.dir.display());
+    outln!("outputs in {}", o.dir.display());
 }
 
 fn absolute(p: &Path) -> Result<PathBuf, HarnessError> {
@@ -194,7 +206,7 @@ fn write_slurm(
         cpus_per_task,
         job_name: s.name.clone(),
     })?;
-    println!(
+    outln!(
         "{} points in {tasks} array tasks; scripts in {}\nsubmit with: bash {}",
         s.point_count(),
         dir.display(),

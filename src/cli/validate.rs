@@ -6,6 +6,7 @@
 //! Scenarios run in parallel (rayon, one per core by default) without
 //! recordings; each one's summary and time series go to `<out>/<scenario>/`.
 
+use crate::cli::stdout::{out, outln};
 use crate::error::HarnessError;
 use crate::io::write_atomic;
 use crate::pipeline::{run_scenario, RunOptions};
@@ -35,7 +36,7 @@ pub struct Args {
 pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
     let v = validate(&args.dir, &args.out, args.jobs)?;
     let table = markdown(&v);
-    print!("{table}");
+    out!("{table}");
     // Exit 2 always says why on stderr: the scenarios that could not be read.
     for s in v.scenarios.iter().filter(|s| s.bad_input) {
         for p in &s.problems {
@@ -45,7 +46,7 @@ pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
     if let Some(file) = args.update_table {
         update_marked_table(&file, &table)?;
     }
-    println!("reports in {}", args.out.display());
+    outln!("reports in {}", args.out.display());
     Ok(ExitCode::from(exit_code(&v)))
 }
 

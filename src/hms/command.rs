@@ -15,6 +15,7 @@ use super::quality::Quality;
 use super::quantities::KT_PER_M_S;
 use super::record_summary::{RecordSummary, Tally};
 use super::status::{on_deck, Light};
+use crate::cli::stdout::outln;
 use crate::error::HarnessError;
 use crate::instruments::declaration::WindReference;
 use crate::instruments::{AnemometerStream, MruStream};
@@ -296,7 +297,7 @@ pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessEr
                 points.push(&row);
                 recording.push(&row, deck_light);
                 if follow {
-                    println!("{}", status_line(&row, deck_light));
+                    outln!("{}", status_line(&row, deck_light));
                 }
                 next_update = Some(u + update_s);
                 continue;

@@ -1,6 +1,6 @@
 //! `helistab run`'s options through the command line: `--json` prints the summary that summary.json holds,
 //! `--rrd PATH` puts the recording at PATH, `--no-rrd` writes none, and the default stdout table says what
-//! summary.json says (one row per mode).
+//! summary.json says (one row per mode); a reader that closes stdout early is not an error.
 
 use crate::util::{read_json, repo};
 use std::path::{Path, PathBuf};
@@ -300,4 +300,32 @@ fn the_stdout_table_says_what_summary_json_says() {
         rows[5].analytic_t.unwrap() > rows[0].analytic_t.unwrap(),
         "{rows:?}"
     );
+}
+
+/// A reader that has closed standard output (`helistab … | head`) is not an error: the command finishes with its
+/// outputs written and exit 0, and says nothing on stderr (it used to panic, exit 101). The pipe's read end is
+/// closed before the command starts, so its first write meets a broken pipe.
+#[test]
+fn a_closed_standard_output_is_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    for args in [
+        vec!["limits", "scenarios/limits/reference_still.toml", "--out"],
+        vec!["hms", "scenarios/hms/hms.toml", "--out"],
+    ] {
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let out = dir.path().join(args[0]);
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_helistab"))
+            .args(&args)
+            .arg(&out)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(writer)
+            .stderr(std::process::Stdio::piped())
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {stderr}");
+        assert!(stderr.is_empty(), "{args:?}: {stderr}");
+        assert!(std::fs::read_dir(&out).unwrap().count() > 0);
+    }
 }

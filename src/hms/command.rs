@@ -110,32 +110,12 @@ pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessEr
         }
         .into());
     }
-    let ship = &raw.ship;
-    let speed = ship
-        .speed_m_s
-        .map(|v| check.in_range("ship.speed_m_s", v, 0.0, 30.0))
-        .transpose()?
-        .unwrap_or(0.0);
-    let course = ship
-        .course_deg
-        .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
-        .transpose()?;
-    if speed > 0.0 && course.is_none() {
-        return Err(check.bad(
-            "ship.course_deg",
-            "the ship's velocity needs its course too".into(),
-        ));
-    }
-    let declared_heading = ship
-        .heading_deg
-        .map(|v| check.in_range("ship.heading_deg", v, -360.0, 360.0))
-        .transpose()?;
-    if declared_heading.is_some() && mru.has_heading() {
-        return Err(check.bad(
-            "ship.heading_deg",
-            "the MRU record has a heading_deg channel: the heading is that, not a constant".into(),
-        ));
-    }
+    let ship = raw.ship.checked(&check, mru.has_heading())?;
+    let (speed, course, declared_heading) = (
+        ship.speed_m_s.unwrap_or(0.0),
+        ship.course_deg,
+        ship.heading_deg,
+    );
     let true_wind = raw.anemometer.reference == WindReference::True;
     let sog = if speed < SOG_FLOOR_M_S { 0.0 } else { speed };
     let needs_heading = true_wind || sog > 0.0 || h.touchdown.is_some();

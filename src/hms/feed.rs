@@ -15,6 +15,7 @@ use super::monitor::MotionSample;
 use super::quality::{Quality, StuckWatch};
 use super::quantities::KT_PER_M_S;
 use crate::error::HarnessError;
+use crate::instruments::wind_axes::{air_over_ground_ship, ne_to_ship};
 use crate::instruments::{AnemometerStream, MruSample, MruStream, Streamed, WindSample};
 use helistab_analytic::point_acceleration;
 use helistab_models::DeckAttitude;
@@ -216,22 +217,15 @@ pub fn wind_at_centre(
     heading_deg: f64,
 ) -> WindAt {
     let psi = heading_deg.to_radians();
-    // North/east into the ship's horizontal axes (forward, starboard).
-    let to_ship = |n: f64, e: f64| {
-        (
-            n * psi.cos() + e * psi.sin(),
-            -n * psi.sin() + e * psi.cos(),
-        )
-    };
     let [vn, ve] = frame.ship_velocity_ne;
-    let ship = to_ship(vn, ve);
-    let (u, from) = (s.speed_m_s, s.from_deg.to_radians());
-    // The air's velocity over ground in ship axes: it blows towards where it does not come from.
-    let over_ground = if frame.true_wind {
-        to_ship(-u * from.cos(), -u * from.sin())
-    } else {
-        (-u * from.cos() + ship.0, -u * from.sin() + ship.1)
-    };
+    let ship = ne_to_ship(vn, ve, psi);
+    let over_ground = air_over_ground_ship(
+        s.speed_m_s,
+        s.from_deg.to_radians(),
+        frame.true_wind,
+        psi,
+        ship,
+    );
     let k = frame.height_factor;
     let (fwd, stbd) = (k * over_ground.0 - ship.0, k * over_ground.1 - ship.1);
     // Deck axes (x aft, y starboard), then the deck's rotation between the anemometer and the centre.

@@ -101,19 +101,7 @@ impl AnemometerStream {
                 ));
             }
         }
-        let t = v[0] + self.time_offset_s;
-        if let Some(prev) = self.last_t {
-            if t <= prev {
-                return Err(fault(
-                    0,
-                    format!(
-                        "must be strictly increasing (got {} after {})",
-                        v[0],
-                        prev - self.time_offset_s
-                    ),
-                ));
-            }
-        }
+        let t = super::fault::next_time(v[0], self.time_offset_s, self.last_t, line)?;
         Ok(WindSample {
             line,
             t,

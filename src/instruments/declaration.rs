@@ -139,3 +139,56 @@ pub struct ShipFile {
     pub speed_m_s: Option<f64>,
     pub course_deg: Option<f64>,
 }
+
+/// `[ship]` checked: its values in range, the velocity given whole, no constant heading beside an MRU heading
+/// channel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ship {
+    pub speed_m_s: Option<f64>,
+    pub course_deg: Option<f64>,
+    pub heading_deg: Option<f64>,
+}
+
+impl ShipFile {
+    pub(crate) fn checked(
+        &self,
+        check: &crate::io::Check,
+        mru_has_heading: bool,
+    ) -> Result<Ship, crate::error::HarnessError> {
+        let speed = self
+            .speed_m_s
+            .map(|v| check.in_range("ship.speed_m_s", v, 0.0, 30.0))
+            .transpose()?;
+        let course = self
+            .course_deg
+            .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
+            .transpose()?;
+        if speed.is_some() != course.is_some() {
+            let key = if speed.is_some() {
+                "ship.course_deg"
+            } else {
+                "ship.speed_m_s"
+            };
+            return Err(check.bad(
+                key,
+                "the ship's velocity needs both speed_m_s and course_deg".into(),
+            ));
+        }
+        let heading = self
+            .heading_deg
+            .map(|v| check.in_range("ship.heading_deg", v, -360.0, 360.0))
+            .transpose()?;
+        if heading.is_some() && mru_has_heading {
+            return Err(check.bad(
+                "ship.heading_deg",
+                "the MRU record has a heading_deg channel: the heading is that, not a constant"
+                    .into(),
+            ));
+        }
+        Ok(Ship {
+            speed_m_s: speed,
+            course_deg: course,
+            heading_deg: heading,
+        })
+    }
+}

@@ -24,6 +24,28 @@ impl Fault {
     }
 }
 
+/// A row's time `written` (its file's clock) on the reference clock (`offset_s` added), or the fault of a clock
+/// that does not move on from the last good row's `prev` (reference clock).
+pub(crate) fn next_time(
+    written: f64,
+    offset_s: f64,
+    prev: Option<f64>,
+    line: u64,
+) -> Result<f64, Fault> {
+    let t = written + offset_s;
+    match prev {
+        Some(prev) if t <= prev => Err(Fault {
+            line,
+            column: "time_s".into(),
+            message: format!(
+                "must be strictly increasing (got {written} after {})",
+                prev - offset_s
+            ),
+        }),
+        _ => Ok(t),
+    }
+}
+
 /// A streamed record's next item.
 #[derive(Debug, Clone)]
 pub enum Streamed<T> {

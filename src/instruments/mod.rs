@@ -6,6 +6,7 @@ pub mod anemometer;
 pub mod declaration;
 pub mod fault;
 pub mod mru;
+pub mod wind_axes;
 
 pub use anemometer::{read_anemometer, Anemometer, AnemometerStream, WindSample};
 pub use fault::{Fault, Streamed};

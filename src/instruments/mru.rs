@@ -230,19 +230,7 @@ impl MruStream {
                 return Err(fault(k, format!("must be {what} (got {x})")));
             }
         }
-        let t = v[0] + self.conv.time_offset_s;
-        if let Some(prev) = self.last_t {
-            if t <= prev {
-                return Err(fault(
-                    0,
-                    format!(
-                        "must be strictly increasing (got {} after {})",
-                        v[0],
-                        prev - self.conv.time_offset_s
-                    ),
-                ));
-            }
-        }
+        let t = super::fault::next_time(v[0], self.conv.time_offset_s, self.last_t, line)?;
         let c = &self.conv;
         let angle = |k: Option<usize>| k.map_or(0.0, |k| v[k].to_radians());
         let q_level_deck = self.roll.map(|_| {

@@ -10,6 +10,7 @@
 //!   wind over ground is carried to the CoG's height by the Frøya mean profile (DNV-RP-C205 §2.3.2).
 
 use super::resample::vectors_at;
+use crate::instruments::wind_axes::{air_over_ground_ship, ne_to_ship};
 use crate::instruments::{Anemometer, Mru};
 use helistab_analytic::point_acceleration;
 use nalgebra::Vector3;
@@ -59,32 +60,16 @@ pub struct WindFrame<'a> {
 /// Frøya height factor applied (1 without a declared height).
 pub fn air_at_anemometer(wind: &Anemometer, frame: &WindFrame) -> (Vec<Vector3<f64>>, f64) {
     let n = wind.t.len();
+    let psi = |j: usize| frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
     // The ship's velocity in its own horizontal axes (forward, starboard) at sample j.
     let ship_fs = |j: usize| {
-        let psi = frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
         let [vn, ve] = frame.ship_velocity_ne;
-        (
-            vn * psi.cos() + ve * psi.sin(),
-            -vn * psi.sin() + ve * psi.cos(),
-        )
+        ne_to_ship(vn, ve, psi(j))
     };
-    // The air's horizontal velocity over ground, ship axes (forward, starboard).
     let over_ground: Vec<(f64, f64)> = (0..n)
         .map(|j| {
             let (u, from) = (wind.speed_m_s[j], wind.from_deg[j].to_radians());
-            if frame.true_wind {
-                let psi = frame.heading_deg.map_or(0.0, |h| h[j].to_radians());
-                // Blowing towards −(cos, sin) of where it comes from, north and east; then into ship axes.
-                let (n_, e) = (-u * from.cos(), -u * from.sin());
-                (
-                    n_ * psi.cos() + e * psi.sin(),
-                    -n_ * psi.sin() + e * psi.cos(),
-                )
-            } else {
-                // From the bow, > 0 from starboard: blowing aft and to port.
-                let (fs, ss) = ship_fs(j);
-                (-u * from.cos() + fs, -u * from.sin() + ss)
-            }
+            air_over_ground_ship(u, from, frame.true_wind, psi(j), ship_fs(j))
         })
         .collect();
     let factor = frame.heights_m.map_or(1.0, |(z_a, z_g)| {

@@ -35,27 +35,9 @@ pub(crate) fn wind_frame(
     wind: &Anemometer,
     check: &crate::io::Check,
 ) -> Result<CheckedWindFrame, HarnessError> {
-    let ship = &raw.ship;
+    let ship = raw.ship.checked(check, mru.heading_deg.is_some())?;
     let true_wind = raw.anemometer.reference == WindReference::True;
-    let speed = ship
-        .speed_m_s
-        .map(|v| check.in_range("ship.speed_m_s", v, 0.0, 30.0))
-        .transpose()?;
-    let course = ship
-        .course_deg
-        .map(|v| check.in_range("ship.course_deg", v, -360.0, 360.0))
-        .transpose()?;
-    if speed.is_some() != course.is_some() {
-        let key = if speed.is_some() {
-            "ship.course_deg"
-        } else {
-            "ship.speed_m_s"
-        };
-        return Err(check.bad(
-            key,
-            "the ship's velocity needs both speed_m_s and course_deg".into(),
-        ));
-    }
+    let (speed, course) = (ship.speed_m_s, ship.course_deg);
     if true_wind && speed.is_none() {
         return Err(check.bad(
             "anemometer.reference",
@@ -64,16 +46,7 @@ pub(crate) fn wind_frame(
                 .into(),
         ));
     }
-    let declared_heading = ship
-        .heading_deg
-        .map(|v| check.in_range("ship.heading_deg", v, -360.0, 360.0))
-        .transpose()?;
-    if declared_heading.is_some() && mru.heading_deg.is_some() {
-        return Err(check.bad(
-            "ship.heading_deg",
-            "the MRU record has a heading_deg channel: the heading is that, not a constant".into(),
-        ));
-    }
+    let declared_heading = ship.heading_deg;
     let heights_m = raw
         .anemometer
         .height_m

@@ -167,7 +167,9 @@ pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessEr
         None => MsiWsiLimit::Generic {
             msi_max: settings.msi_max,
         },
-        Some(t) => type_limit(&base.join(&t.file), t.sector_deg, &check)?,
+        Some(t) => MsiWsiLimit::of_type(&base.join(&t.file), t.sector_deg, &|key, m| {
+            check.bad(&format!("hms.type_limit.{key}"), m)
+        })?,
     };
     let wind = AnemometerStream::open(&wind_path, &raw.anemometer, follow)?;
 
@@ -333,72 +335,6 @@ pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessEr
     write_plots(&out_dir.join("plots"), &points, &settings)?;
     recording.close()?;
     Ok(summary)
-}
-
-/// A type's MSI/WSI curve for the sector ±`sector_deg`: from a `limits.json`, or computed from a limits file.
-fn type_limit(path: &Path, sector_deg: f64, check: &Check) -> Result<MsiWsiLimit, HarnessError> {
-    let key = "hms.type_limit.file";
-    let points: Vec<(f64, f64)> = if path.extension().is_some_and(|e| e == "json") {
-        let text = crate::io::read_text(path)?;
-        let j: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| check.bad(key, format!("{} is not a limits.json: {e}", path.display())))?;
-        let sectors = j["msi_wsi_limit"]["sectors"].as_array().ok_or_else(|| {
-            check.bad(
-                key,
-                format!(
-                    "{} has no msi_wsi_limit (its limits file has no [msi_wsi])",
-                    path.display()
-                ),
-            )
-        })?;
-        let sector = sectors
-            .iter()
-            .find(|s| s["half_width_deg"].as_f64() == Some(sector_deg))
-            .ok_or_else(|| {
-                check.bad(
-                    "hms.type_limit.sector_deg",
-                    format!("{} has no ±{sector_deg}° curve", path.display()),
-                )
-            })?;
-        sector["points"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter_map(|p| Some((p["wsi_pct"].as_f64()?, p["msi"].as_f64()?)))
-            .collect()
-    } else {
-        let mut spec = crate::limits::file::load(path)?;
-        let Some(m) = spec.msi_wsi.as_mut() else {
-            return Err(check.bad(key, format!("{} has no [msi_wsi] table", path.display())));
-        };
-        m.sectors_deg = vec![sector_deg];
-        let parts = crate::limits::Parts {
-            polar: false,
-            envelope: true,
-            wind_limits: false,
-        };
-        // The curve alone: the envelope's own grid reduced to one speed.
-        spec.wind = vec![0.0];
-        crate::limits::compute(&spec, parts).msi_wsi[0]
-            .points
-            .iter()
-            .filter_map(|p| Some((p.wsi_pct, p.msi?)))
-            .collect()
-    };
-    if points.len() < 2 {
-        return Err(check.bad(
-            key,
-            format!(
-                "{}'s ±{sector_deg}° curve has fewer than two points",
-                path.display()
-            ),
-        ));
-    }
-    Ok(MsiWsiLimit::Type {
-        source: path.display().to_string(),
-        sector_half_width_deg: sector_deg,
-        points,
-    })
 }
 
 fn wrap180(d: f64) -> f64 {

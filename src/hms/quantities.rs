@@ -34,12 +34,6 @@ pub fn wsi_pct(v10_kt: f64, wsi_limit_kt: f64) -> f64 {
     100.0 * v10_kt / wsi_limit_kt
 }
 
-/// Whether (MSI, WSI) lies past the generic limit: MSI > 100, or WSI > 100 − 100·MSI/MSI_max (the line
-/// MSI/MSI_max + V̄₁₀/WSI_limit = 1).
-pub fn generic_limit_exceeded(msi: f64, wsi: f64, msi_max: f64) -> bool {
-    msi > 100.0 || wsi > 100.0 - 100.0 * msi / msi_max
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -60,15 +54,11 @@ mod tests {
     }
 
     #[test]
-    fn the_power_law_and_the_generic_line() {
+    fn the_power_law_the_wsi_and_the_inclination() {
         // 30 kt at 25 m is 30·(35/25)^0.13 = 30·e^(0.13·0.33647) = 31.341 kt at 35 m.
         assert!((wind_at_height(30.0, 25.0, 35.0) - 31.3414).abs() < 1e-3);
         assert_eq!(wsi_pct(43.0, 43.0), 100.0);
         // On the line MSI/91 + WSI/100 = 1 it is not exceeded; just past it, it is.
-        assert!(!generic_limit_exceeded(45.5, 50.0, 91.0));
-        assert!(generic_limit_exceeded(45.5, 50.1, 91.0));
-        assert!(!generic_limit_exceeded(91.0, 0.0, 91.0));
-        assert!(generic_limit_exceeded(91.1, 0.0, 91.0));
         // atan(√(tan²4° + tan²3°)) = atan(0.087382) = 4.9942°.
         assert!((inclination_deg(3f64.to_radians(), 4f64.to_radians()) - 4.9942).abs() < 1e-3);
     }

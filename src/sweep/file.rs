@@ -86,6 +86,49 @@ struct ReportFile {
     metrics: Vec<String>,
     record: Vec<usize>,
     envelope: bool,
+    limit_check: Option<LimitCheckFile>,
+}
+
+/// `[report.limit_check]`: each point's HMS MSI and WSI tested against the generic limit and its type's curve.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LimitCheckFile {
+    #[serde(default = "default_msi_max")]
+    msi_max: f64,
+    #[serde(default, rename = "type")]
+    types: Vec<TypeLimitFile>,
+}
+
+fn default_msi_max() -> f64 {
+    crate::hms::monitor::HmsSettings::default().msi_max
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TypeLimitFile {
+    /// The URDF of the points this curve is for, relative to the sweep file.
+    helicopter: PathBuf,
+    /// A limits file with `[msi_wsi]`, or its `limits.json`, relative to the sweep file.
+    file: PathBuf,
+    sector_deg: f64,
+}
+
+/// What `[report.limit_check]` asks for (`super::limit_check`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LimitCheckSpec {
+    /// The generic line's MSI at WSI 0 (91 in CAP 437).
+    pub msi_max: f64,
+    pub types: Vec<TypeLimitSpec>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct TypeLimitSpec {
+    /// The points' `helicopter` this curve applies to, and the curve's source, both resolved against the sweep file.
+    pub helicopter: PathBuf,
+    pub file: PathBuf,
+    pub sector_deg: f64,
+    /// The key of `file` in the sweep file (`report.limit_check.type[2].file`), for errors in the curve's source.
+    pub key: String,
 }
 
 /// A parameter's distribution in a sampled design; sampled through its inverse CDF (see `super::design`).
@@ -270,6 +313,8 @@ pub struct Sweep {
     pub record: Vec<usize>,
     /// Read the `limits` envelope at every point (`super::envelope`).
     pub envelope: bool,
+    /// Test every point's MSI and WSI against the generic limit and its type's curve (`super::limit_check`).
+    pub limit_check: Option<LimitCheckSpec>,
 }
 
 /// Reads and validates a sweep file (the base scenario is read; the points are built by `super::points`).
@@ -366,6 +411,12 @@ fn parse(file: &Path, text: &str, raw: SweepFile) -> Result<Sweep, HarnessError>
             Ok(metric)
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let limit_check = raw
+        .report
+        .limit_check
+        .as_ref()
+        .map(|l| limit_check(&c, l))
+        .transpose()?;
     let sweep = Sweep {
         name: file
             .file_stem()
@@ -381,6 +432,7 @@ fn parse(file: &Path, text: &str, raw: SweepFile) -> Result<Sweep, HarnessError>
         metrics,
         record: raw.report.record,
         envelope: raw.report.envelope,
+        limit_check,
     };
     let points = sweep.point_count();
     if let Some((i, &r)) = sweep.record.iter().enumerate().find(|(_, &r)| r >= points) {
@@ -390,6 +442,37 @@ fn parse(file: &Path, text: &str, raw: SweepFile) -> Result<Sweep, HarnessError>
         ));
     }
     Ok(sweep)
+}
+
+fn limit_check(c: &Check, l: &LimitCheckFile) -> Result<LimitCheckSpec, HarnessError> {
+    c.positive("report.limit_check.msi_max", l.msi_max)?;
+    let mut types: Vec<TypeLimitSpec> = Vec::new();
+    for (i, t) in l.types.iter().enumerate() {
+        let at = |k: &str| format!("report.limit_check.type[{i}].{k}");
+        let helicopter = c.input_file(&at("helicopter"), &t.helicopter)?;
+        if types.iter().any(|u| same_file(&u.helicopter, &helicopter)) {
+            let why = format!("{} has a curve already", t.helicopter.display());
+            return Err(c.bad(&at("helicopter"), why));
+        }
+        types.push(TypeLimitSpec {
+            helicopter,
+            file: c.input_file(&at("file"), &t.file)?,
+            sector_deg: c.in_range(&at("sector_deg"), t.sector_deg, 0.0, 180.0)?,
+            key: at("file"),
+        });
+    }
+    Ok(LimitCheckSpec {
+        msi_max: l.msi_max,
+        types,
+    })
+}
+
+/// Whether two paths name the same file (however each was written).
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    }
 }
 
 fn parameter(

@@ -9,6 +9,7 @@
 pub mod design;
 pub mod envelope;
 pub mod file;
+pub mod limit_check;
 pub mod plots;
 pub mod points;
 mod progress;
@@ -148,6 +149,7 @@ pub struct SweepOutcome {
 /// Runs the points of the sweep (or of one shard) that are not done yet, then writes the tables and plots.
 pub fn run(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepOutcome, HarnessError> {
     let points = points::build_all(sweep)?;
+    let limits = load_limits(sweep)?;
     let dir = match opts.shard {
         Some(s) => opts.out.join(s.dir_name()),
         None => opts.out.clone(),
@@ -216,7 +218,7 @@ pub fn run(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepOutcome, HarnessEr
                 if interrupt::requested() || first_error.lock().expect("not poisoned").is_some() {
                     return None;
                 }
-                let outcome = run_point(sweep, p, &dir);
+                let outcome = run_point(sweep, p, &dir, limits.as_ref());
                 // A point the interrupt cut short is not a result; it runs again on --resume.
                 if interrupt::requested() {
                     return None;
@@ -243,7 +245,7 @@ pub fn run(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepOutcome, HarnessEr
     records.extend(fresh);
     records.sort_by_key(|r| r.index);
     let remaining = mine - records.len();
-    let report = write_outputs(sweep, &dir, &records)?;
+    let report = write_outputs(sweep, &dir, &records, limits.as_ref())?;
     if let Some(e) = first_error.into_inner().expect("not poisoned") {
         return Err(e);
     }
@@ -255,7 +257,21 @@ pub fn run(sweep: &Sweep, opts: &SweepOptions) -> Result<SweepOutcome, HarnessEr
 }
 
 /// One point: its scenario simulated and compared; with its full outputs and a recording when the sweep file asks.
-fn run_point(sweep: &Sweep, point: &Point, dir: &Path) -> Result<PointRecord, HarnessError> {
+/// The limits of `[report.limit_check]`, each type's curve computed once for the whole sweep.
+fn load_limits(sweep: &Sweep) -> Result<Option<limit_check::Limits>, HarnessError> {
+    sweep
+        .limit_check
+        .as_ref()
+        .map(|spec| limit_check::Limits::load(sweep, spec))
+        .transpose()
+}
+
+fn run_point(
+    sweep: &Sweep,
+    point: &Point,
+    dir: &Path,
+    limits: Option<&limit_check::Limits>,
+) -> Result<PointRecord, HarnessError> {
     let started = Instant::now();
     let mut scenario = point.scenario(sweep)?;
     scenario.name = format!("{}_point_{}", sweep.name, point.index);
@@ -272,6 +288,9 @@ fn run_point(sweep: &Sweep, point: &Point, dir: &Path) -> Result<PointRecord, Ha
     if sweep.envelope {
         record.envelope = Some(envelope::at(&scenario, &model, record.onset_t(None)));
     }
+    if let Some(l) = limits {
+        record.limit_check = l.check(&scenario.helicopter_urdf, &record);
+    }
     record.wall_s = started.elapsed().as_secs_f64();
     Ok(record)
 }
@@ -281,11 +300,16 @@ fn write_outputs(
     sweep: &Sweep,
     dir: &Path,
     records: &[PointRecord],
+    limits: Option<&limit_check::Limits>,
 ) -> Result<SweepReport, HarnessError> {
     report::write_csv(sweep, records, &dir.join("points.csv"))?;
     let report = report::build(sweep, records);
     report::write_json(&report, &dir.join("sweep.json"))?;
     plots::write_all(&dir.join("plots"), sweep, records)?;
+    if let Some(l) = limits {
+        let counted: Vec<&PointRecord> = records.iter().filter(|r| r.has_verdict()).collect();
+        limit_check::write_plots(&dir.join("plots"), &counted, l)?;
+    }
     Ok(report)
 }
 
@@ -431,7 +455,8 @@ pub fn merge(dirs: &[PathBuf], out: Option<&Path>) -> Result<SweepOutcome, Harne
     }
     crate::io::write_atomic(&dir.join("points.jsonl"), lines.as_bytes())?;
     merged.write(&dir)?;
-    let report = write_outputs(&sweep, &dir, &records)?;
+    let limits = load_limits(&sweep)?;
+    let report = write_outputs(&sweep, &dir, &records, limits.as_ref())?;
     Ok(SweepOutcome {
         dir,
         report,

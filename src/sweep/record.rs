@@ -3,6 +3,7 @@
 
 use super::envelope::EnvelopeRecord;
 use super::file::{Metric, MetricField};
+use super::limit_check::LimitCheckRecord;
 use crate::error::HarnessError;
 use crate::summary::{OnsetJson, Summary, ZeroCrossingJson};
 use serde::{Deserialize, Serialize};
@@ -33,6 +34,9 @@ pub struct PointRecord {
     /// The `limits` envelope at the point, when the sweep asks for it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub envelope: Option<EnvelopeRecord>,
+    /// The point's MSI and WSI against the limits, when the sweep asks for it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limit_check: Option<LimitCheckRecord>,
     /// Wall time of the point, s (the one field that differs between two runs of the same point).
     pub wall_s: f64,
 }
@@ -94,6 +98,7 @@ impl PointRecord {
             },
             agreement,
             envelope: None,
+            limit_check: None,
             wall_s,
         }
     }

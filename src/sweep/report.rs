@@ -48,6 +48,9 @@ pub struct SweepReport {
     pub confusion: BTreeMap<String, Confusion>,
     /// Per analytic model: sim − model first onset time, s, where both have one.
     pub onset_dt_s: BTreeMap<String, Option<Spread>>,
+    /// `[report.limit_check]`: per type, the points inside and outside the generic limit and the type's curve.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit_check: Option<super::limit_check::LimitCheckReport>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -344,6 +347,10 @@ pub fn build(sweep: &Sweep, records: &[PointRecord]) -> SweepReport {
         onset_to_outcome: onset_to_outcome(&completed),
         confusion,
         onset_dt_s,
+        limit_check: sweep
+            .limit_check
+            .as_ref()
+            .map(|l| super::limit_check::report(l.msi_max, &completed)),
     }
 }
 

@@ -398,3 +398,37 @@ distribution = {{ kind = "uniform", low = 0.3, high = 0.7 }}
     assert_eq!(n("tipped_over") + n("slid"), 6, "{o}");
     assert!(n("tipped_over") > 0 && n("slid") > 0, "{o}");
 }
+
+#[test]
+fn a_type_limit_without_a_curve_is_refused_before_any_runs_naming_its_key() {
+    let tmp = tempfile::tempdir().unwrap();
+    let urdf = repo("scenarios/helicopters/reference.urdf");
+    let still = repo("scenarios/limits/reference_still.toml");
+    let sweep = small_sweep(
+        tmp.path(),
+        &format!(
+            "\n[report.limit_check]\ntype = [\n    {{ helicopter = \"{}\", file = \"{}\", sector_deg = 30.0 }},\n]\n",
+            urdf.display(),
+            still.display()
+        ),
+    );
+    let out = tmp.path().join("out");
+    let o = helistab(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    for part in [
+        "small.toml",
+        "report.limit_check.type[0].file",
+        "has no [msi_wsi] table",
+    ] {
+        assert!(o.stderr.contains(part), "no {part:?} in: {}", o.stderr);
+    }
+    assert!(
+        !out.exists(),
+        "nothing is written before the limits are read"
+    );
+}

@@ -258,3 +258,139 @@ fn onset_to_outcome_every_onset_has_an_outcome_and_no_failure_without_negative_r
     };
     assert!(harmonic("tipped_over").is_some_and(|n| n > 0), "{kinds:?}");
 }
+
+/// The type's MSI at `wsi` on a `limits.json` curve (linear between points), None past its end.
+fn curve_msi(curve: &[(f64, f64)], wsi: f64) -> Option<f64> {
+    curve.windows(2).find_map(|w| {
+        let ((w0, m0), (w1, m1)) = (w[0], w[1]);
+        (w0..=w1)
+            .contains(&wsi)
+            .then(|| m0 + (m1 - m0) * (wsi - w0) / (w1 - w0))
+    })
+}
+
+/// Study 5: every point's MSI and WSI are tested against the generic line MSI/91 + WSI/100 = 1 (MSI ≤ 100) and
+/// against its type's ±30° curve as `helistab limits` writes it in limits.json, both evaluated here on their own;
+/// sweep.json's counts are those of the points; and the sweep cut in two shards and merged reports the same.
+#[test]
+fn generic_limit_check_verdicts_are_the_limits_and_the_counts_those_of_the_points() {
+    let (tmp, out) = study("scenarios/sweeps/ci/generic_limit_check.toml");
+    let mut curves = std::collections::BTreeMap::new();
+    for t in ["reference", "s76"] {
+        let dir = tmp.path().join(format!("limits_{t}"));
+        let o = helistab(&[
+            "limits",
+            repo(&format!("scenarios/limits/{t}_mpog.toml"))
+                .to_str()
+                .unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert_eq!(o.code, 0, "{}", o.stderr);
+        let j: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("limits.json")).unwrap())
+                .unwrap();
+        let sector = j["msi_wsi_limit"]["sectors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["half_width_deg"] == 30.0)
+            .unwrap()
+            .clone();
+        let curve: Vec<(f64, f64)> = sector["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|p| Some((p["wsi_pct"].as_f64()?, p["msi"].as_f64()?)))
+            .collect();
+        curves.insert(t.to_string(), curve);
+    }
+    let points = records(&out);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    let mut expected: std::collections::BTreeMap<(String, &str, bool, bool), u64> =
+        Default::default();
+    for p in &points {
+        let l = &p["limit_check"];
+        let t = l["helicopter"].as_str().unwrap().to_string();
+        let (msi, wsi) = (
+            p["hms"]["msi"].as_f64().unwrap(),
+            p["hms"]["wsi_pct"].as_f64().unwrap(),
+        );
+        assert_eq!(
+            (l["msi"].as_f64(), l["wsi_pct"].as_f64()),
+            (Some(msi), Some(wsi))
+        );
+        let generic = (91.0 * (1.0 - wsi / 100.0)).min(100.0);
+        let generic_inside = msi / 91.0 + wsi / 100.0 <= 1.0 && msi <= 100.0;
+        assert_eq!(l["generic"]["inside"], generic_inside, "{l}");
+        assert!((l["generic"]["margin_msi"].as_f64().unwrap() - (generic - msi)).abs() < 1e-9);
+        let own = curve_msi(&curves[&t], wsi);
+        assert_eq!(
+            l["type_limit"]["inside"],
+            own.is_some_and(|m| msi <= m),
+            "{l}"
+        );
+        match own {
+            Some(m) => {
+                let margin = l["type_limit"]["margin_msi"].as_f64().unwrap();
+                assert!((margin - (m - msi)).abs() < 1e-9, "{l}: {m}");
+            }
+            None => assert!(l["type_limit"]["margin_msi"].is_null(), "{l}"),
+        }
+        let onset = !p["sim"]["zero_crossings"].as_array().unwrap().is_empty();
+        for (limit, inside) in [
+            ("generic", generic_inside),
+            ("type_limit", own.is_some_and(|m| msi <= m)),
+        ] {
+            *expected
+                .entry((t.clone(), limit, inside, onset))
+                .or_default() += 1;
+        }
+    }
+    let types = report["limit_check"]["types"].as_object().unwrap();
+    assert_eq!(types.keys().collect::<Vec<_>>(), ["reference", "s76"]);
+    for (t, r) in types {
+        for limit in ["generic", "type_limit"] {
+            let c = &r[limit]["confusion"];
+            let n = |inside, onset| {
+                expected
+                    .get(&(t.clone(), limit, inside, onset))
+                    .copied()
+                    .unwrap_or(0)
+            };
+            assert_eq!(c["inside_onset"], n(true, true), "{t} {limit}");
+            assert_eq!(c["inside_no_onset"], n(true, false), "{t} {limit}");
+            assert_eq!(c["outside_onset"], n(false, true), "{t} {limit}");
+            assert_eq!(c["outside_no_onset"], n(false, false), "{t} {limit}");
+            assert_eq!(
+                r[limit]["inside"]["onset"]["onsets"],
+                n(true, true),
+                "{t} {limit}"
+            );
+        }
+        assert!(out.join(format!("plots/limit_check_{t}.svg")).is_file());
+    }
+    // Cut in two shards and merged: the same limit_check, the type curves computed again by the merge.
+    let sharded = tmp.path().join("sharded");
+    for shard in ["0/2", "1/2"] {
+        let o = helistab(&[
+            "sweep",
+            repo("scenarios/sweeps/ci/generic_limit_check.toml")
+                .to_str()
+                .unwrap(),
+            "--out",
+            sharded.to_str().unwrap(),
+            "--shard",
+            shard,
+        ]);
+        assert_eq!(o.code, 0, "{}", o.stderr);
+    }
+    let o = helistab(&["sweep", "merge", sharded.to_str().unwrap()]);
+    assert_eq!(o.code, 0, "{}", o.stderr);
+    let merged: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(sharded.join("sweep.json")).unwrap())
+            .unwrap();
+    assert_eq!(merged["limit_check"], report["limit_check"]);
+    assert!(sharded.join("plots/limit_check_s76.svg").is_file());
+}

@@ -18,7 +18,7 @@ const MRU_DISPLACEMENT_COLUMNS: [&str; 7] = [
 use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
 use helistab_models::forces::lift_fluctuation::LiftFluctuation;
 use helistab_models::signal::{
-    Channel, CubicSpline, Drift, Harmonic, Harmonics, Signal, Sum, Zero,
+    Channel, Constant, CubicSpline, Drift, Harmonic, Harmonics, Signal, Sum, Zero,
 };
 use helistab_models::wind::{load_wind_csv, TurbulentWind, WindSource};
 use helistab_models::{jonswap, Froya};
@@ -664,4 +664,57 @@ fn wind_csv_refuses_mixed_direction_formats_and_replays_both_alike() {
         let (a, b) = (signed.v_air_world(t), wrapped.v_air_world(t));
         assert!((a - b).norm() < 1e-9, "t {t}: {a} {b}");
     }
+}
+
+/// A sea state's six motions sampled once (the run's form) are its direct sums to 1e-6 of each DOF's own RMS, in
+/// value, rate and acceleration, over a 20-min realisation; and a turbulent wind's tabulated speed is its direct one.
+#[test]
+fn tabulated_sea_state_and_gusts_are_their_direct_sums() {
+    use helistab_models::deck_motion::Dof6;
+    let table = wide_table();
+    let sea = SeaState {
+        hs_m: 6.0,
+        tp_s: 11.0,
+        gamma: 3.3,
+        components: 200,
+        seed: 5,
+    };
+    let direct = sea.vessel_motion(&table);
+    let sampled = sea.vessel_motion(&table).tabulated(0.0, 1200.0);
+    let times: Vec<f64> = (0..120_000).map(|k| k as f64 * 0.01 + 0.003).collect();
+    for d in [2, 3] {
+        let (mut rms, mut err) = ([0.0f64; 3], [0.0f64; 3]);
+        for &t in &times {
+            let (a, b) = (direct.at(t)[d], sampled.at(t)[d]);
+            for (k, (x, y)) in [(a.value, b.value), (a.rate, b.rate), (a.accel, b.accel)]
+                .into_iter()
+                .enumerate()
+            {
+                rms[k] += x * x / times.len() as f64;
+                err[k] = err[k].max((x - y).abs());
+            }
+        }
+        for k in 0..3 {
+            assert!(
+                err[k] < 1e-6 * rms[k].sqrt(),
+                "DOF {d}: {err:?} against RMS² {rms:?}"
+            );
+        }
+    }
+    let wind = |tabulate: bool| {
+        let w = TurbulentWind::froya(20.0, 40.0, Box::new(Constant(0.5)), 0.0, 600.0, 200, 1.0, 3);
+        if tabulate {
+            w.tabulated(1200.0)
+        } else {
+            w
+        }
+    };
+    let (direct, sampled) = (wind(false), wind(true));
+    let worst = times
+        .iter()
+        .map(|&t| (direct.speed(t) - sampled.speed(t)).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-6 * direct.sigma_u, "{worst} m/s");
+    // Past the table the direct sum answers.
+    assert_eq!(direct.speed(1300.0), sampled.speed(1300.0));
 }

@@ -3,7 +3,7 @@
 use crate::error::HarnessError;
 use crate::io::Check;
 use helistab_models::deck_motion::mru_replay::load_mru_csv_holding;
-use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState};
+use helistab_models::deck_motion::sea_state::{ResponseTable, SeaState, TabulatedMotion};
 use helistab_models::deck_motion::{Dof6, WithYaw};
 use helistab_models::signal::{Drift, Harmonic, Harmonics, Pulse, Signal, Zero};
 use helistab_models::{AngleProfile, DeckMotion, SingleAxisRotation, SixDof, VesselMotion};
@@ -266,6 +266,15 @@ fn harmonics(
 }
 
 /// Adds the drift (if any) to the yaw.
+/// A sea state's motions, sampled once over the run (and a margin past its end).
+fn sea_motion(sea: &SeaState, table: &ResponseTable, duration_s: f64) -> TabulatedMotion {
+    sea.vessel_motion(table)
+        .tabulated(0.0, duration_s + TABLE_MARGIN_S)
+}
+
+/// How far past a run's planned end its sampled sources reach, s (beyond, they are summed directly).
+pub(crate) const TABLE_MARGIN_S: f64 = 1.0;
+
 fn with_drift(
     c: &Check,
     dof: Box<dyn Dof6>,
@@ -332,11 +341,13 @@ impl DeckMotionFile {
         })
     }
 
-    /// The source, with `p_n_deck` the default pivot; also the time span a recording covers (if it is one).
+    /// The source, with `p_n_deck` the default pivot, for a run of `duration_s`; also the time span a recording
+    /// covers (if it is one).
     pub(crate) fn build(
         self,
         c: &Check,
         p_n_deck: Vector3<f64>,
+        duration_s: f64,
     ) -> Result<(Box<dyn DeckMotion>, Option<f64>), HarnessError> {
         let pivot = |p: Option<[f64; 3]>| match p {
             None => Ok(p_n_deck),
@@ -488,7 +499,11 @@ impl DeckMotionFile {
                 (
                     Box::new(VesselMotion {
                         p_centre_deck: c.deck_point("deck_motion.centre_deck_m", centre_deck_m)?,
-                        dof: with_drift(c, Box::new(sea.vessel_motion(&table)), &yaw_drift)?,
+                        dof: with_drift(
+                            c,
+                            Box::new(sea_motion(&sea, &table, duration_s)),
+                            &yaw_drift,
+                        )?,
                         jumps: Vec::new(),
                     }),
                     None,

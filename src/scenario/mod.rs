@@ -310,7 +310,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     let p_n_deck = placement.p_n_deck;
     let deck_accelerates = raw.deck_motion.accelerates();
     let notes = raw.deck_motion.notes();
-    let (deck_motion, deck_span) = raw.deck_motion.build(&c, p_n_deck)?;
+    let (deck_motion, deck_span) = raw.deck_motion.build(&c, p_n_deck, duration_s)?;
     if let Some(span) = deck_span {
         if duration_s > span {
             return Err(bad(
@@ -401,7 +401,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     let wind = match raw.wind {
         None => None,
         Some(w) => {
-            let (source, span) = w.build(&c)?;
+            let (source, span) = w.build(&c, duration_s)?;
             if let Some(span) = span {
                 if duration_s > span {
                     return Err(bad(

@@ -97,10 +97,11 @@ impl WindFile {
         })
     }
 
-    /// The source and the time span a recording covers (if it is one).
+    /// The source for a run of `duration_s`, and the time span a recording covers (if it is one).
     pub(crate) fn build(
         self,
         c: &Check,
+        duration_s: f64,
     ) -> Result<(Box<dyn WindSource>, Option<f64>), HarnessError> {
         Ok(match self {
             WindFile::Ramp(RampWindFile {
@@ -152,17 +153,20 @@ impl WindFile {
                     ));
                 }
                 (
-                    Box::new(TurbulentWind::froya(
-                        c.positive("wind.mean_speed_m_s", mean_speed_m_s)?,
-                        c.in_range("wind.height_m", height_m, 1.0, 300.0)?,
-                        from,
-                        c.in_range("wind.updraft_deg", updraft_deg, -30.0, 30.0)?
-                            .to_radians(),
-                        c.in_range("wind.longest_period_s", longest_period_s, 1.0, 3600.0)?,
-                        components,
-                        c.non_negative("wind.gust_scale", gust_scale)?,
-                        seed,
-                    )),
+                    Box::new(
+                        TurbulentWind::froya(
+                            c.positive("wind.mean_speed_m_s", mean_speed_m_s)?,
+                            c.in_range("wind.height_m", height_m, 1.0, 300.0)?,
+                            from,
+                            c.in_range("wind.updraft_deg", updraft_deg, -30.0, 30.0)?
+                                .to_radians(),
+                            c.in_range("wind.longest_period_s", longest_period_s, 1.0, 3600.0)?,
+                            components,
+                            c.non_negative("wind.gust_scale", gust_scale)?,
+                            seed,
+                        )
+                        .tabulated(duration_s + super::deck_motion_file::TABLE_MARGIN_S),
+                    ),
                     None,
                 )
             }

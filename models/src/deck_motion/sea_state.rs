@@ -12,7 +12,7 @@
 use super::vessel::Dof6;
 use crate::csv_table::read_table;
 use crate::error::ModelError;
-use crate::signal::{Channel, Harmonic, Harmonics};
+use crate::signal::{step_for, Channel, Harmonic, Harmonics, Tabulated};
 use crate::spectra::{jonswap, realise, stream, Spacing};
 use std::path::Path;
 
@@ -169,5 +169,37 @@ impl Dof6 for SpectralMotion {
             }
         }
         out
+    }
+}
+
+impl SpectralMotion {
+    /// These motions sampled once over [t₀, t₁] at the step their fastest component needs
+    /// ([`crate::signal::Tabulated`]); evaluated directly outside it.
+    pub fn tabulated(self, t0: f64, t1: f64) -> TabulatedMotion {
+        let omega_max = self.omega.iter().copied().fold(0.0, f64::max);
+        let components = (0..self.omega.len())
+            .map(|i| {
+                (
+                    self.omega[i],
+                    self.phase[i],
+                    std::array::from_fn(|d| self.coef[d][i]),
+                )
+            })
+            .collect();
+        let table = Tabulated::of_components(components, t0, t1, step_for(omega_max));
+        TabulatedMotion { table, exact: self }
+    }
+}
+
+/// A sea state's six motions read from their table where it covers the time.
+#[derive(Debug)]
+pub struct TabulatedMotion {
+    table: Tabulated<6>,
+    exact: SpectralMotion,
+}
+
+impl Dof6 for TabulatedMotion {
+    fn at(&self, t: f64) -> [Channel; 6] {
+        self.table.at(t).unwrap_or_else(|| self.exact.at(t))
     }
 }

@@ -8,12 +8,14 @@ mod drift;
 mod harmonics;
 mod pulse;
 mod spline;
+mod tabulated;
 
 pub use angles::{unwrap_degrees, DirectionFormat};
 pub use drift::Drift;
 pub use harmonics::{Harmonic, Harmonics};
 pub use pulse::Pulse;
 pub use spline::CubicSpline;
+pub use tabulated::{step_for, Tabulated};
 
 /// A signal's value, rate and second derivative at one instant (units of the signal, per s, per s²).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

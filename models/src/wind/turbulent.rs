@@ -7,7 +7,7 @@
 //! variations are part of the mean.
 
 use super::{air_velocity_world, WindSource};
-use crate::signal::{Harmonics, Signal};
+use crate::signal::{Harmonics, Signal, Tabulated};
 use crate::spectra::{realise, stream, Froya, Spacing};
 use nalgebra::Vector3;
 use std::f64::consts::TAU;
@@ -22,6 +22,8 @@ pub struct TurbulentWind {
     pub updraft: f64,
     /// The gust u′(t), m/s.
     pub gust: Harmonics,
+    /// The gust sampled over the run ([`Self::tabulated`]), read where it covers the time.
+    pub gust_table: Option<Tabulated<1>>,
     /// σ_u of the realisation (√ of its mean square), m/s.
     pub sigma_u: f64,
 }
@@ -56,13 +58,29 @@ impl TurbulentWind {
             from,
             updraft,
             gust,
+            gust_table: None,
             sigma_u,
+        }
+    }
+
+    /// The same wind with its gust sampled once over [0, `t_end`] (s): the run's evaluations then cost one quintic
+    /// each instead of a sine per component ([`Tabulated`]).
+    pub fn tabulated(mut self, t_end: f64) -> Self {
+        self.gust_table = Some(self.gust.tabulated(0.0, t_end));
+        self
+    }
+
+    /// The gust u′(t), m/s.
+    fn gust_at(&self, t: f64) -> f64 {
+        match self.gust_table.as_ref().and_then(|g| g.at(t)) {
+            Some([c]) => c.value,
+            None => self.gust.at(t).value,
         }
     }
 
     /// Horizontal speed at `t`, m/s (never negative).
     pub fn speed(&self, t: f64) -> f64 {
-        (self.mean_speed + self.gust.at(t).value).max(0.0)
+        (self.mean_speed + self.gust_at(t)).max(0.0)
     }
 }
 
@@ -73,7 +91,7 @@ impl WindSource for TurbulentWind {
 
     fn gust_normalised(&self, t: f64) -> f64 {
         if self.sigma_u > 0.0 {
-            self.gust.at(t).value / self.sigma_u
+            self.gust_at(t) / self.sigma_u
         } else {
             0.0
         }

@@ -144,6 +144,8 @@ struct LastStep {
     t: f64,
     iso_deck_body: nalgebra::Isometry3<f64>,
     on: [bool; 3],
+    /// Per wheel: its footprint's displacement since the start (tyres), deck frame.
+    slip_deck: [Vector3<f64>; 3],
 }
 
 /// What the runner should do after a sample.
@@ -182,8 +184,11 @@ pub struct OutcomeTracker<'a> {
     worst: Option<(OutcomeKind, f64, Option<&'static str>, Option<Edge>)>,
     stop_at: Option<f64>,
     last: Option<LastStep>,
-    /// Per wheel: the distance its material point slid over the deck, m.
+    /// Per wheel: the distance it slid over the deck, m.
     slid_path: [f64; 3],
+    /// On tyres a wheel slides where its footprint does: the hub's motion over the deck is mostly the tyre's
+    /// elastic deflection, which comes back.
+    tyres: bool,
     /// Per mode (`Mode::index`): the time with the rigid-body ROS < 0, s, and ∫ −ROS dt over it, s.
     negative_ros: [(f64, f64); 5],
     out: Outcome,
@@ -229,6 +234,7 @@ impl<'a> OutcomeTracker<'a> {
             stop_at: None,
             last: None,
             slid_path: [0.0; 3],
+            tyres: model.tyres.is_some(),
             negative_ros: [(0.0, 0.0); 5],
             out: OutcomeTracker::empty(),
         }
@@ -299,15 +305,20 @@ impl<'a> OutcomeTracker<'a> {
         for w in &r.wheels {
             o.max_wheel_lift_m = o.max_wheel_lift_m.max(w.gap);
         }
-        // Slip: the motion over the deck of the body's material point at each contact, over the step, for a wheel on
-        // the deck at both ends of it (a rolling sphere's contact point moves, its material point does not; a wheel
-        // that hops lands elsewhere without sliding).
+        // Slip over the step, for a wheel on the deck at both ends of it (a wheel that hops lands elsewhere without
+        // sliding): on a rigid wheel the motion over the deck of the body's material point at its contact (a rolling
+        // sphere's contact point moves, its material point does not); on a tyre its footprint's.
         let mut fastest = 0.0f64;
+        let slip_deck = r.wheels.map(|w| w.slip_deck);
         if let Some(last) = &self.last {
             for i in 0..3 {
                 if on[i] && last.on[i] && t > last.t {
-                    let p_body = iso_deck_body.inverse() * nalgebra::Point3::from(contacts[i]);
-                    let mut d = contacts[i] - (last.iso_deck_body * p_body).coords;
+                    let mut d = if self.tyres {
+                        slip_deck[i] - last.slip_deck[i]
+                    } else {
+                        let p_body = iso_deck_body.inverse() * nalgebra::Point3::from(contacts[i]);
+                        contacts[i] - (last.iso_deck_body * p_body).coords
+                    };
                     d.z = 0.0;
                     self.slid_path[i] += d.norm();
                     fastest = fastest.max(d.norm() / (t - last.t));
@@ -324,6 +335,7 @@ impl<'a> OutcomeTracker<'a> {
             t,
             iso_deck_body,
             on,
+            slip_deck,
         });
         if r.body_contact_n > 0.0 && o.body_contact_t_s.is_none() {
             o.body_contact_t_s = Some(t);

@@ -8,9 +8,11 @@
 //! - **lift-off**: the sphere's lowest point rises more than `liftoff_gap_m` (1 mm) above the deck.
 //! - **slip**: the contact point has moved more than `slip_m` (1 mm) along the deck since the start (first time
 //!   only: after a slide the displacement stays). On tyres ([`OnsetDetector::with_slip_wheels`]) a wheel's slip
-//!   is its footprint's, and it counts only once `slip_wheels` (2) footprints have slipped: one tyre slipping
-//!   while the other two hold is partial slip, the helicopter standing on two elastic tyres; every mechanism by
-//!   which it slides (about a wheel, or in translation) drags at least two footprints.
+//!   is its footprint's travel since it last held still (for [`HOLD_S`]), and it counts only once `slip_wheels`
+//!   (2) footprints are past `slip_m` together: one tyre slipping while the other two hold is partial slip, the
+//!   helicopter standing on two elastic tyres; every mechanism by which it slides (about a wheel, or in
+//!   translation) drags at least two footprints at once. Partial slips that ratchet one footprint at a time over
+//!   a long record (the nose tyre in one heave trough, a main tyre in another) are not a slide.
 //!
 //! Unload and lift-off re-arm once the wheel is back (normal force above twice the threshold, gap below half the
 //! lift-off gap), so every excursion — a brief ROS < 0 in a gust, then the next — is an event.
@@ -56,6 +58,10 @@ pub struct OnsetEvent {
     pub p_contact_deck: Vector3<f64>,
 }
 
+/// How long a footprint must stand still before its slip is counted afresh, s (tyres): far longer than a step,
+/// far shorter than the time between two deck-motion extremes.
+pub const HOLD_S: f64 = 0.25;
+
 /// Thresholds, and the state of the detectors.
 #[derive(Debug, Clone)]
 pub struct OnsetDetector {
@@ -71,6 +77,11 @@ pub struct OnsetDetector {
     /// The last `unload_average` normal forces per wheel (ring buffer) and their count.
     recent: [Vec<f64>; 3],
     seen: [[bool; 3]; 3],
+    /// Tyres: per wheel, the footprint's position where it last held, its position at the last reading, and since
+    /// when it has stood still.
+    anchor: [Vector3<f64>; 3],
+    last_slip: [Vector3<f64>; 3],
+    still_since: [Option<f64>; 3],
     n_readings: u64,
     /// Per tipping axis: its direction (body frame; a positive moment presses the lifting wheel down), a point
     /// on it (body frame) and its lifting wheel.
@@ -98,6 +109,9 @@ impl OnsetDetector {
             history: [[(0.0, 0.0); 2]; 3],
             recent: [Vec::new(), Vec::new(), Vec::new()],
             seen: [[false; 3]; 3],
+            anchor: [Vector3::zeros(); 3],
+            last_slip: [Vector3::zeros(); 3],
+            still_since: [None; 3],
             n_readings: 0,
             capsize_axes: Vec::new(),
             p_cog_body: Vector3::zeros(),
@@ -137,11 +151,8 @@ impl OnsetDetector {
 
     /// Feeds one step; pushes any new onsets to `out`.
     pub fn update(&mut self, r: &StepReadout, out: &mut Vec<OnsetEvent>) {
-        let slipped = r
-            .wheels
-            .iter()
-            .filter(|w| w.slip_deck.norm() > self.slip_m)
-            .count();
+        let slip = self.episode_slips(r);
+        let slipped = slip.iter().filter(|s| **s > self.slip_m).count();
         for wheel in Wheel::ALL {
             let i = wheel.index();
             let w = &r.wheels[i];
@@ -151,7 +162,7 @@ impl OnsetDetector {
                 (OnsetKind::Liftoff, w.gap > self.liftoff_gap_m),
                 (
                     OnsetKind::Slip,
-                    w.slip_deck.norm() > self.slip_m && slipped >= self.slip_wheels,
+                    slip[i] > self.slip_m && slipped >= self.slip_wheels,
                 ),
             ];
             // Re-arm unload and lift-off once the wheel is clearly back on the deck.
@@ -204,6 +215,25 @@ impl OnsetDetector {
         self.n_readings += 1;
     }
 
+    /// Per wheel, the slip the slip test reads: its displacement since the start on rigid wheels; on tyres its
+    /// footprint's since it last held still for [`HOLD_S`].
+    fn episode_slips(&mut self, r: &StepReadout) -> [f64; 3] {
+        if self.slip_wheels <= 1 {
+            return r.wheels.map(|w| w.slip_deck.norm());
+        }
+        std::array::from_fn(|i| {
+            let s = r.wheels[i].slip_deck;
+            // A footprint is dragged only past its friction limit; a held one keeps its position exactly.
+            if s != self.last_slip[i] {
+                self.still_since[i] = None;
+            } else if r.t - *self.still_since[i].get_or_insert(r.t) >= HOLD_S {
+                self.anchor[i] = s;
+            }
+            self.last_slip[i] = s;
+            (s - self.anchor[i]).norm()
+        })
+    }
+
     /// The tested normal force of wheel `i`: the moving average including `latest`.
     fn averaged(&mut self, i: usize, latest: f64) -> f64 {
         if self.unload_average <= 1 {
@@ -236,4 +266,78 @@ pub fn extrapolated_crossing((t0, v0): (f64, f64), (t1, v1): (f64, f64), t_found
         return t_found;
     }
     (t1 + v1 * (t1 - t0) / (v0 - v1)).clamp(t1, t_found)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::readout::WheelReading;
+    use nalgebra::Isometry3;
+
+    /// A reading at `t` with each wheel's footprint displaced by `slip_mm[i]` mm along x, fully loaded.
+    fn reading(step: u64, t: f64, slip_mm: [f64; 3]) -> StepReadout {
+        StepReadout {
+            step,
+            t,
+            t_mid: t,
+            iso_world_body: Isometry3::identity(),
+            iso_world_deck: Isometry3::identity(),
+            v_cog_world: Vector3::zeros(),
+            w_body_world: Vector3::zeros(),
+            wheels: slip_mm.map(|s| WheelReading {
+                normal: 1e4,
+                slip_deck: Vector3::new(s * 1e-3, 0.0, 0.0),
+                ..WheelReading::default()
+            }),
+            body_contact_n: 0.0,
+        }
+    }
+
+    /// Feeds `path(t)` at 100 Hz for `seconds`; the slip onsets' wheels and times.
+    fn slips(
+        detector: OnsetDetector,
+        seconds: f64,
+        path: impl Fn(f64) -> [f64; 3],
+    ) -> Vec<(Wheel, f64)> {
+        let mut d = detector;
+        let mut out = Vec::new();
+        for k in 0..(seconds * 100.0) as u64 {
+            let t = k as f64 * 0.01;
+            d.update(&reading(k + 1, t, path(t)), &mut out);
+        }
+        out.iter()
+            .filter(|e| e.kind == OnsetKind::Slip)
+            .map(|e| (e.wheel, e.t))
+            .collect()
+    }
+
+    /// Ramps from 0 to `mm` over [t0, t0 + 0.1 s], then holds.
+    fn ramp(t: f64, t0: f64, mm: f64) -> f64 {
+        mm * ((t - t0) / 0.1).clamp(0.0, 1.0)
+    }
+
+    /// On tyres, footprints that slip 2 mm one at a time, seconds apart, are partial slips; two that slip together
+    /// are a slide, each wheel's onset when it passes 1 mm with the other past it too.
+    #[test]
+    fn tyres_slide_when_two_footprints_slip_together_not_one_after_another() {
+        let tyres = || OnsetDetector::new(0.0, 1e-3, 1e-3).with_slip_wheels(2);
+        let ratchet = |t| [ramp(t, 5.0, 2.0), ramp(t, 1.0, 2.0), ramp(t, 9.0, 2.0)];
+        assert!(slips(tyres(), 12.0, ratchet).is_empty());
+        let together = |t| {
+            [
+                ramp(t, 5.0, 2.0),
+                ramp(t, 1.0, 2.0) + ramp(t, 5.0, 2.0),
+                0.0,
+            ]
+        };
+        let got = slips(tyres(), 8.0, together);
+        assert_eq!(got.len(), 2, "{got:?}");
+        assert!(
+            got.iter().all(|&(_, t)| (5.05..=5.07).contains(&t)),
+            "{got:?}"
+        );
+        // On rigid wheels one wheel's displacement since the start is an onset by itself.
+        let rigid = slips(OnsetDetector::new(0.0, 1e-3, 1e-3), 12.0, ratchet);
+        assert_eq!(rigid.first().map(|s| s.0), Some(Wheel::P), "{rigid:?}");
+    }
 }

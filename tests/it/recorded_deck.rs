@@ -13,7 +13,7 @@ fn scenario(duration_s: f64) -> helistab::scenario::Scenario {
     s
 }
 
-/// Its first two minutes: no footprint moves, every mode's residual is split at the quasi-static band, and the
+/// Its first two minutes: no footprint moves (nor does the outcome say so), every mode's residual is split at the quasi-static band, and the
 /// modes that miss their tolerance are explained in `sim.warnings`.
 #[test]
 fn the_first_minutes_hold_and_their_disagreement_is_explained() {
@@ -27,6 +27,10 @@ fn the_first_minutes_hold_and_their_disagreement_is_explained() {
         .flat_map(|x| x.sim.wheels.iter().map(|w| w.slip_deck.norm()))
         .fold(0.0, f64::max);
     assert!(slip <= 1e-4, "a footprint moved by {slip:.2e} m");
+    // The outcome's slide is the footprints' travel, not the hub's elastic sway over them (3.4 cm in these two
+    // minutes, had it been counted).
+    let slid = summary.outcome.slide_distance_m;
+    assert!(slid <= 1e-4, "the outcome counts a slide of {slid:.2e} m");
     let split = &summary.agreement.residual_split;
     assert_eq!(split.modes.len(), 5, "{:?}", split.modes.keys());
     assert!(

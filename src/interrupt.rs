@@ -17,6 +17,16 @@ pub fn install() {
     });
 }
 
+/// Requests a stop as Ctrl-C would (an embedding host's own interrupt, e.g. Python's `KeyboardInterrupt`).
+pub fn request() {
+    REQUESTED.store(true, Ordering::SeqCst);
+}
+
+/// Forgets a request once the stopped work has ended, so the next can run.
+pub fn clear() {
+    REQUESTED.store(false, Ordering::SeqCst);
+}
+
 /// Whether a stop was requested.
 pub fn requested() -> bool {
     REQUESTED.load(Ordering::Relaxed)

@@ -41,7 +41,7 @@ pub use comparison::{compare, Comparator, Comparison, ModeAgreement, Onset, Zero
 pub use convergence::{CHATTER_MAX, HALF_STEP_CHANGE_MAX};
 pub use environment::{AeroAt, Environment, Rotors};
 pub use error::HarnessError;
-pub use interrupt::install as stop_on_ctrl_c;
+pub use interrupt::{clear as clear_stop, install as stop_on_ctrl_c, request as request_stop};
 pub use modes::{Mode, ModeRos};
 pub use pipeline::{run_scenario, RunOptions, RunOutcome};
 pub use quasi_static::{QuasiStatic, QuasiStaticSample};

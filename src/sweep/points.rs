@@ -6,6 +6,7 @@ use super::file::Sweep;
 use crate::error::HarnessError;
 use crate::scenario::{self, Scenario};
 use std::fmt::Write as _;
+use std::path::Path;
 use toml_edit::{DocumentMut, Item, Table};
 
 /// One point of a sweep.
@@ -151,6 +152,33 @@ pub fn build_all(sweep: &Sweep) -> Result<Vec<Point>, HarnessError> {
         points.push(point);
     }
     Ok(points)
+}
+
+/// The scenario of `file` with `overrides` written at their dotted keys, as a sweep writes its points' values (the
+/// file's comments and line numbers kept, so an error still names its line). Each value is TOML (`"0.6"`,
+/// `"[0.0, 0.0, -10.0]"`, `"'roll'"`).
+pub fn scenario_with(
+    file: &Path,
+    overrides: &[(String, String)],
+) -> Result<Scenario, HarnessError> {
+    let text = crate::io::read_text(file)?;
+    if overrides.is_empty() {
+        return scenario::parse(file, text);
+    }
+    let bad = |message: String| HarnessError::Scenario {
+        file: file.to_path_buf(),
+        message,
+    };
+    let mut doc: DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| bad(e.to_string().trim().replace('\n', " ")))?;
+    for (key, v) in overrides {
+        let value: toml_edit::Value = v
+            .parse()
+            .map_err(|_| bad(format!("override `{key}`: `{v}` is not a TOML value")))?;
+        set(&mut doc, key, value).map_err(|m| bad(format!("override {m}")))?;
+    }
+    scenario::parse(file, doc.to_string())
 }
 
 /// Writes `value` at the dotted `key`, creating the tables on its way; a key of the scenario schema that the base

@@ -125,10 +125,39 @@ def ros(
     return _helistab.ros(heli.urdf, heli.params, f, float(mu), fs, ms, bool(sliding))
 
 
-def limits(file: PathLike, *, out: Optional[PathLike] = None) -> Dict[str, Any]:
+def _toml_document(doc: Mapping[str, Any]) -> str:
+    """A limits file's dict as TOML: its top-level values, then a ``[table]`` per dict (a dict inside a table is an
+    inline table, as ``{ from = 0, to = 355, step = 5 }``). A string naming a file relative to the working folder
+    is made absolute, as the file would have been written there."""
+
+    def value(v: Any) -> str:
+        if isinstance(v, Mapping):
+            return "{ " + ", ".join(f"{k} = {value(x)}" for k, x in v.items()) + " }"
+        if isinstance(v, str) and Path(v).exists():
+            return json.dumps(str(Path(v).resolve()))
+        if isinstance(v, (list, tuple)):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return _toml(v)
+
+    lines = [f"{k} = {value(v)}" for k, v in doc.items() if not isinstance(v, Mapping)]
+    for name, table in doc.items():
+        if isinstance(table, Mapping):
+            lines.append(f"\n[{name}]")
+            lines.extend(f"{k} = {value(v)}" for k, v in table.items())
+    return "\n".join(lines) + "\n"
+
+
+def limits(file: Union[PathLike, Mapping[str, Any]], *, out: Optional[PathLike] = None) -> Dict[str, Any]:
     """``helistab limits FILE``: the content of ``limits.json`` (outputs written into ``out``, by default a
-    temporary folder, its path in the result's ``"out_dir"``)."""
+    temporary folder, its path in the result's ``"out_dir"``). ``file`` is a limits file, or its content as a dict
+    (``docs/limits.md``): a table per dict, relative paths taken from the working folder."""
     d = _out_dir(out, "limits")
+    if isinstance(file, Mapping):
+        name = str(file.get("name", "limits"))
+        written = d / f"{name}.toml"
+        d.mkdir(parents=True, exist_ok=True)
+        written.write_text(_toml_document({k: v for k, v in file.items() if k != "name"}))
+        file = written
     result = json.loads(_helistab.limits(os.fspath(file), os.fspath(d)))
     result["out_dir"] = str(d)
     return result

@@ -5,8 +5,8 @@
 
 use helistab::HarnessError;
 use helistab_analytic::{
-    normal_reactions, ros_direct, ros_slide_exact, ros_slide_pivot, ros_slide_translation,
-    Geometry, LoadState, MotionSeverity, PointForce, TipAxis, Wheel, YawSense,
+    normal_reactions, ros_slide_exact, ros_slide_pivot, ros_slide_translation, Geometry, LoadState,
+    MotionSeverity, PointForce, TipAxis, TipEvaluator, Wheel, YawSense,
 };
 use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
@@ -138,6 +138,8 @@ fn ros_rows(
         slide_translation: Vec::with_capacity(n),
         slide_exact: Vec::with_capacity(n),
     };
+    // The external loads summed once: each state's tipping ROS is then three dot products (Eq. 1).
+    let tip = TipEvaluator::new(geometry, mass, forces, moments);
     for f in f_body {
         let load = LoadState {
             mass,
@@ -151,9 +153,9 @@ fn ros_rows(
         }
         c.mms
             .push(MotionSeverity::from_specific_force(&load.f_specific_body).mms);
-        for axis in TipAxis::ALL {
-            c.tip
-                .push(ros_direct(geometry, &load, axis).unwrap_or(f64::NAN));
+        match tip.ros(&load.f_specific_body) {
+            Ok(r) => c.tip.extend(TipAxis::ALL.map(|a| r.get(a))),
+            Err(_) => c.tip.extend([f64::NAN; 3]),
         }
         if !sliding {
             continue;

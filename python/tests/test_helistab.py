@@ -140,6 +140,46 @@ def test_limits_is_the_cli_limits_json(tmp_path):
     assert got == want
 
 
+def test_limits_from_a_dict_is_its_file_s(tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT / "scenarios" / "limits")
+    doc = {
+        "helicopter": "../helicopters/s76.urdf",
+        "helicopter_params": "../helicopters/s76.toml",
+        "mu": 0.65,
+        "rotors": {"state": "mpog"},
+        "grid": {
+            "rwd_deg": {"from": 0, "to": 90, "step": 30},
+            "wind_m_s": {"from": 0, "to": 20, "step": 10},
+            "theta_h_deg": {"from": 0, "to": 355, "step": 5},
+            "a_z_g": 1.0,
+            "mms_levels": [0.0, 0.1],
+        },
+    }
+    # The same file written by hand next to the shipped ones (its paths relative to it).
+    file = ROOT / "scenarios" / "limits" / "_pytest_s76_small.toml"
+    file.write_text(
+        'helicopter = "../helicopters/s76.urdf"\nhelicopter_params = "../helicopters/s76.toml"\nmu = 0.65\n'
+        '[rotors]\nstate = "mpog"\n[grid]\nrwd_deg = { from = 0, to = 90, step = 30 }\n'
+        "wind_m_s = { from = 0, to = 20, step = 10 }\ntheta_h_deg = { from = 0, to = 355, step = 5 }\n"
+        "a_z_g = 1.0\nmms_levels = [0.0, 0.1]\n"
+    )
+    try:
+        code, _, err = cli("limits", file, "--out", tmp_path / "cli")
+    finally:
+        file.unlink()
+    assert code == 0, err
+    want = cli_json(tmp_path / "cli" / "limits.json")
+    got = helistab.limits(dict(doc, name="_pytest_s76_small"), out=tmp_path / "py")
+    got.pop("out_dir")
+    # Everything but where the file was (the dict's is written into the output folder) and the wall time.
+    assert Path(got.pop("limits_file")).name == Path(want.pop("limits_file")).name
+    for part in (want, got):
+        part.pop("wall_s", None)
+    assert got == want
+    with pytest.raises(helistab.InputError, match="mu"):
+        helistab.limits(dict(doc, mu=-1.0), out=tmp_path / "bad")
+
+
 def test_sweep_points_and_report_are_the_cli_s(tmp_path):
     file = ROOT / "scenarios" / "sweeps" / "ci" / "generic_limit_check.toml"
     code, _, err = cli("sweep", file, "--out", tmp_path / "cli")

@@ -5,8 +5,8 @@
 
 use helistab::HarnessError;
 use helistab_analytic::{
-    normal_reactions, ros_slide_exact, ros_slide_pivot, ros_slide_translation, Geometry, LoadState,
-    MotionSeverity, PointForce, TipAxis, TipEvaluator, Wheel, YawSense,
+    normal_reactions_unchecked, ros_slide_exact, ros_slide_pivot, ros_slide_translation, Geometry,
+    LoadState, PointForce, TipAxis, TipEvaluator, Wheel, YawSense,
 };
 use helistab_models::HelicopterModel;
 use nalgebra::Vector3;
@@ -147,12 +147,16 @@ fn ros_rows(
             forces,
             moments_body: moments,
         };
-        match normal_reactions(geometry, &load) {
-            Ok(r) => c.reactions.extend(Wheel::ALL.map(|w| r.get(w))),
-            Err(_) => c.reactions.extend([f64::NAN; 3]),
+        // The state is valid once its normal load is positive: the inputs were checked finite by the caller.
+        let a_z = -f[2];
+        if a_z > 0.0 {
+            let r = normal_reactions_unchecked(geometry, &load);
+            c.reactions.extend(Wheel::ALL.map(|w| r.get(w)));
+        } else {
+            c.reactions.extend([f64::NAN; 3]);
         }
-        c.mms
-            .push(MotionSeverity::from_specific_force(&load.f_specific_body).mms);
+        // MotionSeverity's MMS, without the direction it also computes.
+        c.mms.push(f[0].hypot(f[1]) / a_z);
         match tip.ros(&load.f_specific_body) {
             Ok(r) => c.tip.extend(TipAxis::ALL.map(|a| r.get(a))),
             Err(_) => c.tip.extend([f64::NAN; 3]),
@@ -215,6 +219,19 @@ fn ros<'py>(
         return Err(PyValueError::new_err(format!(
             "specific_force[{bad}] is not finite: {:?}",
             f[bad]
+        )));
+    }
+    let finite = |v: &[f64; 3]| v.iter().all(|x| x.is_finite());
+    if let Some(i) = forces.iter().position(|(f, p)| !(finite(f) && finite(p))) {
+        return Err(PyValueError::new_err(format!(
+            "forces[{i}] is not finite: {:?}",
+            forces[i]
+        )));
+    }
+    if let Some(i) = moments.iter().position(|m| !finite(m)) {
+        return Err(PyValueError::new_err(format!(
+            "moments[{i}] is not finite: {:?}",
+            moments[i]
         )));
     }
     let forces: Vec<PointForce> = forces

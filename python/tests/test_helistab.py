@@ -76,6 +76,8 @@ def test_vectorised_ros_is_ros_cases_on_1000_random_states(tmp_path, reference):
     assert code == 0, err
     results = json.loads(out)
     axes = ["NS", "NP", "PS"]
+    # The same formulas; the tipping ROS by a different summation (the external loads summed once, TipEvaluator,
+    # against ros_direct's moment sums), so they agree to rounding (~1e-15), not bit for bit: 1e-12 allows that.
     sliding_defined = 0
     for i, r in enumerate(results):
         assert r["error"] is None, r

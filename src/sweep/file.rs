@@ -127,7 +127,7 @@ pub struct TypeLimitSpec {
     pub helicopter: PathBuf,
     pub file: PathBuf,
     pub sector_deg: f64,
-    /// The key of `file` in the sweep file (`report.limit_check.type[2].file`), for errors in the curve's source.
+    /// This entry's key in the sweep file (`report.limit_check.type[2]`), for errors in the curve's source.
     pub key: String,
 }
 
@@ -458,7 +458,7 @@ fn limit_check(c: &Check, l: &LimitCheckFile) -> Result<LimitCheckSpec, HarnessE
             helicopter,
             file: c.input_file(&at("file"), &t.file)?,
             sector_deg: c.in_range(&at("sector_deg"), t.sector_deg, 0.0, 180.0)?,
-            key: at("file"),
+            key: format!("report.limit_check.type[{i}]"),
         });
     }
     Ok(LimitCheckSpec {

@@ -10,6 +10,7 @@ use super::report::{wilson, Proportion};
 use crate::error::HarnessError;
 use crate::hms::msi_wsi_limit::MsiWsiLimit;
 use crate::outcome::OutcomeKind;
+use helistab_analytic::Fidelity;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -32,8 +33,7 @@ impl Limits {
             .types
             .iter()
             .map(|t| {
-                let bad =
-                    |key: &str, m: String| c.bad(&t.key.replace(".file", &format!(".{key}")), m);
+                let bad = |key: &str, m: String| c.bad(&format!("{}.{key}", t.key), m);
                 Ok((
                     t.helicopter.clone(),
                     MsiWsiLimit::of_type(&t.file, t.sector_deg, &bad)?,
@@ -211,7 +211,7 @@ fn stats(
             n: on.len(),
             onset: share(&sim_onset),
             failure: share(&failed),
-            quasi_static_onset: share(&|r| r.onset_t(Some("rigid_body")).is_some()),
+            quasi_static_onset: share(&|r| r.onset_t(Some(Fidelity::RigidBody.name())).is_some()),
         }
     };
     let mut confusion = LimitConfusion::default();

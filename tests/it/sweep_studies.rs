@@ -324,6 +324,7 @@ fn generic_limit_check_verdicts_are_the_limits_and_the_counts_those_of_the_point
         let generic = (91.0 * (1.0 - wsi / 100.0)).min(100.0);
         let generic_inside = msi / 91.0 + wsi / 100.0 <= 1.0 && msi <= 100.0;
         assert_eq!(l["generic"]["inside"], generic_inside, "{l}");
+        // The same arithmetic in another order: rounding on MSI values of order 100 is ~1e-13.
         assert!((l["generic"]["margin_msi"].as_f64().unwrap() - (generic - msi)).abs() < 1e-9);
         let own = curve_msi(&curves[&t], wsi);
         assert_eq!(

@@ -1,7 +1,7 @@
 //! Writes the shipped HMS example records, `scenarios/hms/mru.csv` and `anemometer.csv`: the deck motion and the
 //! wind of `examples/hms_record/generator.toml` as a helideck's instruments write them. The MRU (2 Hz) sits 35 m
 //! forward of, 2 m to port of and 6 m below the helideck centre and writes marine-style channels in helistab's deck
-//! axes: apparent gravity, rates, roll/pitch/heading, heave and heave rate (up). The anemometer (4 Hz) sits 20 m
+//! axes: specific force g − a, rates, roll/pitch/heading, heave and heave rate (up). The anemometer (4 Hz) sits 20 m
 //! forward of and 15 m above the centre and writes the wind relative to the deck, in knots, from the bow, signed.
 //! Rounded as a logger writes (attitude 0.001°, rates 0.001 °/s, linear 0.001 m/s², heave 1 mm, heave rate
 //! 1 mm/s, wind 0.1 kt and 1°).
@@ -103,7 +103,7 @@ fn main() {
         std::io::BufWriter::new(std::fs::File::create(dir.join("anemometer.csv")).unwrap());
     writeln!(
         air,
-        "{note}: Frøya wind, 15 m/s mean at 45 m, relative to the deck.\ntime_s,speed_m_s,from_deg,w_m_s"
+        "{note}: Frøya wind, 15 m/s mean at 45 m, relative to the deck.\ntime_s,speed_kn,from_deg,w_kn"
     )
     .unwrap();
     let p_an = Vector3::from(P_ANEMOMETER_DECK);

@@ -59,11 +59,10 @@ fn main() {
     std::fs::create_dir_all(&out).unwrap();
     let mut noise = GaussianNoise::new(7, 3);
     let (mut loads, mut mru, mut wind, mut truth_ros) = (
-        String::from("time_s,load_N_n,load_P_n,load_S_n\n"),
-        String::from(
-            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s,roll_deg,pitch_deg,heading_deg\n",
-        ),
-        String::from("time_s,speed_m_s,from_deg,w_m_s\n"),
+        // Each logger's own headers, which the trial file maps to helistab's channels.
+        String::from("Time,NoseCell,PortCell,StbdCell\n"),
+        String::from("Time,AccX,AccY,AccZ,RateX,RateY,RateZ,Roll,Pitch,Heading\n"),
+        String::from("Time,WindSpeed_kn,WindDir,WindVert_kn\n"),
         String::from("time_s,ros_NS,ros_NP,ros_PS\n"),
     );
     // From the MRU to the CoG, deck frame: the MRU sits 2 m forward of (x aft) and 1 m below the CoG.
@@ -119,7 +118,7 @@ fn main() {
             let q = deck.iso_world_deck.rotation;
             let iso_world_body = deck.iso_world_deck * sc.placement.iso_deck_body();
             let p_cog_world = iso_world_body * Point3::from(model.p_cog_body);
-            // The deck point at `lever` from the CoG: its apparent gravity and its velocity, deck axes.
+            // The deck point at `lever` from the CoG: its specific force and its velocity, deck axes.
             let point = |lever: &Vector3<f64>| {
                 let r = (p_cog_world - q * lever).coords - deck.iso_world_deck.translation.vector;
                 let a = point_acceleration(
@@ -275,15 +274,23 @@ fn main() {
          # noise, the biases and the clock offsets). `helistab trial` on it must recover truth.json.\n\
          helicopter = \"../../helicopters/s76.urdf\"\n\
          helicopter_params = \"../../helicopters/s76.toml\"\n\n\
-         [loads]\nfile = \"loads.csv\"\ntare_n = [{}]\nscale = [{}]\n\n\
-         [mru]\nfile = \"mru.csv\"\ntime_offset_s = {MRU_OFFSET_S}\nlever_arm_deck_m = [{}]\n\
+         [loads]\nfile = \"loads.csv\"\n\
+         columns = {{ time = \"Time\", load_N = \"NoseCell\", load_P = \"PortCell\", load_S = \"StbdCell\" }}\n\
+         tare = [{}]\nscale = [{}]\n\n\
+         [mru]\nfile = \"mru.csv\"\n\
+         columns = {{ time = \"Time\", f_x = \"AccX\", f_y = \"AccY\", f_z = \"AccZ\", p = \"RateX\", q = \"RateY\", \
+         r = \"RateZ\", roll = \"Roll\", pitch = \"Pitch\", heading = \"Heading\" }}\n\
+         time_offset_s = {MRU_OFFSET_S}\nlever_arm_m = [{}]\n\
          axes = \"x_fwd_y_stbd_z_down\"\nlinear = \"accelerometer\"\nmisalignment_deg = [{}]\n\n\
-         [anemometer]\nfile = \"wind.csv\"\ntime_offset_s = {WIND_OFFSET_S}\nlever_arm_deck_m = [{}]\n\
-         speed_unit = \"knots\"\ndirection_format = \"0_360\"\nreference = \"relative\"\n\n\
+         [anemometer]\nfile = \"wind.csv\"\n\
+         columns = {{ time = \"Time\", speed = \"WindSpeed_kn\", from = \"WindDir\", w = \"WindVert_kn\" }}\n\
+         time_offset_s = {WIND_OFFSET_S}\nlever_arm_deck_m = [{}]\n\
+         speed_unit = \"knots\"\ndirection_format = \"0_360\"\nreference = \"relative\"\nprofile = \"uniform\"\n\n\
          {}\n{}\n{}\n{}",
         list(&TARE),
         list(&SCALE),
-        list(lever.as_slice()),
+        // In the MRU's own (marine) axes, as its installation report gives it.
+        list(&[-lever.x, lever.y, -lever.z]),
         list(&MISALIGNMENT_DEG),
         list(lever_wind.as_slice()),
         interval(0.0, a, "exclude"),

@@ -73,11 +73,22 @@ pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessEr
     let gravity = check.in_range("gravity_m_s2", raw.gravity_m_s2, 9.7, 9.9)?;
     check.finite("mru.time_offset_s", raw.mru.time_offset_s)?;
     check.finite("anemometer.time_offset_s", raw.anemometer.time_offset_s)?;
-    let r_mru_deck = check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
-    let r_anemometer_deck = check.deck_point(
-        "anemometer.lever_arm_deck_m",
-        raw.anemometer.lever_arm_deck_m,
-    )?;
+    let r_mru_deck = raw
+        .mru
+        .lever_arm()
+        .deck("mru", Some(raw.mru.axes), &check)?;
+    let r_anemometer_deck = raw
+        .anemometer
+        .lever_arm()
+        .deck("anemometer", None, &check)?;
+    if raw.anemometer.profile == crate::instruments::declaration::WindProfile::Uniform {
+        return Err(check.bad(
+            "anemometer.profile",
+            "the WSI's wind is at helideck height + 10 m, carried there from the anemometer's height by the \
+             Frøya profile: \"uniform\" does not apply"
+                .into(),
+        ));
+    }
     let Some(z_anemometer) = raw.anemometer.height_m else {
         return Err(check.bad(
             "anemometer.height_m",
@@ -171,7 +182,7 @@ pub fn run_hms(file: &Path, opts: HmsOptions) -> Result<RecordSummary, HarnessEr
             check.bad(&format!("hms.type_limit.{key}"), m)
         })?,
     };
-    let wind = AnemometerStream::open(&wind_path, &raw.anemometer, follow)?;
+    let wind = AnemometerStream::open(&wind_path, &raw.anemometer, &check, follow)?;
 
     let name = file
         .file_stem()

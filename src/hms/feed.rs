@@ -78,7 +78,7 @@ impl MotionFeed {
     }
 
     pub fn has_heave(&self) -> bool {
-        self.stream.has("heave_m") && self.stream.has("heave_rate_m_s")
+        self.stream.has("heave") && self.stream.has("heave_rate")
     }
 
     /// The next motion sample at the centre: `Ok(Some(Ok(s)))`, `Ok(Some(Err(())))` when the record has nothing

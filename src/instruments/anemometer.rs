@@ -2,14 +2,22 @@
 //! from as written (checked against its declared format), times on the reference clock. A row outside what the
 //! instrument can read is a [`Fault`] at its line and column.
 
-use super::declaration::{AnemometerFile, DirectionFormatFile};
+use super::columns::{channel, headers, is_default, Channel};
+use super::declaration::{AnemometerFile, DirectionFormatFile, SpeedUnit};
 use super::fault::{Fault, Streamed};
 use crate::error::HarnessError;
+use crate::io::Check;
 use helistab_models::signal::{unwrap_degrees, DirectionFormat};
 use helistab_models::{CsvStream, Next};
 use std::path::Path;
 
-pub const WIND_COLUMNS: [&str; 4] = ["time_s", "speed_m_s", "from_deg", "w_m_s"];
+/// The anemometer's channels, all required.
+pub const WIND_CHANNELS: [Channel; 4] = [
+    channel("time", "time_s"),
+    channel("speed", "speed_m_s"),
+    channel("from", "from_deg"),
+    channel("w", "w_m_s"),
+];
 
 /// One anemometer row.
 #[derive(Debug, Clone, Copy)]
@@ -32,6 +40,8 @@ fn declared(d: Option<DirectionFormatFile>) -> Option<DirectionFormat> {
 
 pub struct AnemometerStream {
     stream: CsvStream<std::fs::File>,
+    /// The file's header of each channel.
+    headers: Vec<String>,
     unit_m_s: f64,
     time_offset_s: f64,
     format: Option<DirectionFormat>,
@@ -39,9 +49,34 @@ pub struct AnemometerStream {
 }
 
 impl AnemometerStream {
-    pub fn open(path: &Path, file: &AnemometerFile, follow: bool) -> Result<Self, HarnessError> {
+    pub(crate) fn open(
+        path: &Path,
+        file: &AnemometerFile,
+        check: &Check,
+        follow: bool,
+    ) -> Result<Self, HarnessError> {
+        let headers = headers(
+            &WIND_CHANNELS,
+            file.columns.as_ref(),
+            "anemometer.columns",
+            check,
+        )?;
+        // helistab's own headers name their unit: knots under them would be read right and written wrong.
+        let columns = file.columns.as_ref();
+        if matches!(file.speed_unit, SpeedUnit::Knots)
+            && (is_default(columns, "speed") || is_default(columns, "w"))
+        {
+            return Err(check.bad(
+                "anemometer.speed_unit",
+                "\"knots\" beside the columns speed_m_s and w_m_s, whose names say m/s: name the record's own \
+                 columns, [anemometer.columns] speed = \"...\" and w = \"...\""
+                    .into(),
+            ));
+        }
+        let names: Vec<&str> = headers.iter().map(String::as_str).collect();
         Ok(AnemometerStream {
-            stream: CsvStream::open(path, &WIND_COLUMNS, &[], follow)?,
+            stream: CsvStream::open(path, &names, &[], follow)?,
+            headers,
             unit_m_s: file.speed_unit.m_s(),
             time_offset_s: file.time_offset_s,
             format: declared(file.direction_format),
@@ -72,7 +107,7 @@ impl AnemometerStream {
     fn sample(&self, line: u64, v: &[f64]) -> Result<WindSample, Fault> {
         let fault = |k: usize, message: String| Fault {
             line,
-            column: WIND_COLUMNS[k].into(),
+            column: self.headers[k].clone(),
             message,
         };
         if let Some(k) = v.iter().position(|x| x.is_nan()) {
@@ -125,13 +160,17 @@ pub struct Anemometer {
 
 /// Reads the whole record; its first fault is an error. An undeclared direction format is told from all the
 /// values (see `DirectionFormat::check`).
-pub fn read_anemometer(path: &Path, file: &AnemometerFile) -> Result<Anemometer, HarnessError> {
-    let mut stream = AnemometerStream::open(path, file, false)?;
+pub(crate) fn read_anemometer(
+    path: &Path,
+    file: &AnemometerFile,
+    check: &Check,
+) -> Result<Anemometer, HarnessError> {
+    let mut stream = AnemometerStream::open(path, file, check, false)?;
     let rows = super::fault::collect(path, || stream.next_sample())?;
     if rows.len() < 4 {
         return Err(Fault {
             line: stream.stream.header_line(),
-            column: "time_s".into(),
+            column: stream.headers[0].clone(),
             message: format!("needs at least 4 data rows (got {})", rows.len()),
         }
         .into_error(path));
@@ -142,7 +181,7 @@ pub fn read_anemometer(path: &Path, file: &AnemometerFile) -> Result<Anemometer,
         Err((i, why)) => {
             return Err(Fault {
                 line: rows[i].line,
-                column: "from_deg".into(),
+                column: stream.headers[2].clone(),
                 message: format!("{why} (declare anemometer.direction_format)"),
             }
             .into_error(path))

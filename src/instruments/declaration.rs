@@ -2,6 +2,7 @@
 //! share. What each convention means for a channel is in `docs/trial-conventions.md`.
 
 use serde::Deserialize;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 #[derive(Debug, Deserialize)]
@@ -12,20 +13,129 @@ pub struct MruFile {
     /// Added to the record's times to put them on the reference clock, s.
     #[serde(default)]
     pub time_offset_s: f64,
-    /// From the instrument to the point analysed (a trial's CoG, the HMS's helideck centre), deck frame, m.
-    #[serde(deserialize_with = "crate::io::exact")]
-    pub lever_arm_deck_m: [f64; 3],
+    /// From the instrument to the point analysed (a trial's CoG, the HMS's helideck centre), m: in deck axes
+    /// (`lever_arm_deck_m`), or in `lever_arm_axes` (`lever_arm_m`, by default in the channels' `axes`).
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    pub lever_arm_deck_m: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    pub lever_arm_m: Option<[f64; 3]>,
+    #[serde(default)]
+    pub lever_arm_axes: Option<MruAxes>,
     #[serde(default)]
     pub axes: MruAxes,
     #[serde(default)]
     pub linear: MruLinear,
     /// The unit's roll, pitch and yaw relative to the deck, degrees (marine senses: starboard down, bow up, bow to
-    /// starboard); default level and square.
+    /// starboard), composed in `rotation_order`; default level and square.
     #[serde(default, deserialize_with = "crate::io::exact_option")]
     pub misalignment_deg: Option<[f64; 3]>,
+    /// The order in which roll, pitch and yaw compose, for the misalignment and the attitude channels alike.
+    #[serde(default)]
+    pub rotation_order: RotationOrder,
+    /// The file's header for each channel that is not written under helistab's own name.
+    #[serde(default)]
+    pub columns: Option<BTreeMap<String, String>>,
     /// The sense of the `heave_m` and `heave_rate_m_s` channels (default up).
     #[serde(default)]
     pub heave_positive: HeaveSense,
+}
+
+/// A lever arm as declared: in deck axes, or in named axes (x forward, z down from an installation report, say).
+/// Its axes are the deck's directions, not turned by an MRU's misalignment.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct LeverArmFile {
+    pub lever_arm_deck_m: Option<[f64; 3]>,
+    pub lever_arm_m: Option<[f64; 3]>,
+    pub lever_arm_axes: Option<MruAxes>,
+}
+
+impl MruFile {
+    pub fn lever_arm(&self) -> LeverArmFile {
+        LeverArmFile {
+            lever_arm_deck_m: self.lever_arm_deck_m,
+            lever_arm_m: self.lever_arm_m,
+            lever_arm_axes: self.lever_arm_axes,
+        }
+    }
+}
+
+impl AnemometerFile {
+    pub fn lever_arm(&self) -> LeverArmFile {
+        LeverArmFile {
+            lever_arm_deck_m: self.lever_arm_deck_m,
+            lever_arm_m: self.lever_arm_m,
+            lever_arm_axes: self.lever_arm_axes,
+        }
+    }
+}
+
+impl LeverArmFile {
+    /// The lever arm in deck axes; `default_axes` are those of `lever_arm_m` when `lever_arm_axes` is not
+    /// declared (None: it must be). `table` is the instrument's key, `mru` or `anemometer`.
+    pub(crate) fn deck(
+        &self,
+        table: &str,
+        default_axes: Option<MruAxes>,
+        check: &crate::io::Check,
+    ) -> Result<nalgebra::Vector3<f64>, crate::error::HarnessError> {
+        let key = |k: &str| format!("{table}.{k}");
+        match (self.lever_arm_deck_m, self.lever_arm_m) {
+            (Some(_), Some(_)) => Err(check.bad(
+                &key("lever_arm_m"),
+                "declare the lever arm once: lever_arm_deck_m (deck axes) or lever_arm_m (in lever_arm_axes)"
+                    .into(),
+            )),
+            (None, None) => Err(check.bad(
+                &key("lever_arm_m"),
+                "is required (or lever_arm_deck_m): the arm from the instrument to the point analysed, m".into(),
+            )),
+            (Some(p), None) => {
+                if self.lever_arm_axes.is_some() {
+                    return Err(check.bad(
+                        &key("lever_arm_axes"),
+                        "applies to lever_arm_m; lever_arm_deck_m is in deck axes already".into(),
+                    ));
+                }
+                check.deck_point(&key("lever_arm_deck_m"), p)
+            }
+            (None, Some(p)) => {
+                let Some(axes) = self.lever_arm_axes.or(default_axes) else {
+                    return Err(check.bad(
+                        &key("lever_arm_axes"),
+                        "is required beside lever_arm_m: \"x_aft_y_stbd_z_up\" or \"x_fwd_y_stbd_z_down\"".into(),
+                    ));
+                };
+                Ok(axes.to_deck(check.deck_point(&key("lever_arm_m"), p)?))
+            }
+        }
+    }
+}
+
+/// The order in which an attitude's roll φ, pitch θ and yaw ψ compose (intrinsic rotations).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+pub enum RotationOrder {
+    /// Yaw about z, then pitch about the new y, then roll about the newest x: R = R_z(ψ)·R_y(θ)·R_x(φ), the
+    /// Tait–Bryan order of most marine MRUs and of aerospace.
+    #[default]
+    #[serde(rename = "yaw_pitch_roll")]
+    YawPitchRoll,
+    /// Roll first, then pitch, then yaw: R = R_x(φ)·R_y(θ)·R_z(ψ).
+    #[serde(rename = "roll_pitch_yaw")]
+    RollPitchYaw,
+}
+
+impl RotationOrder {
+    /// The rotation of the attitude `a` composed in this order.
+    pub fn rotation(self, a: helistab_models::DeckAttitude) -> nalgebra::UnitQuaternion<f64> {
+        use helistab_models::DeckAttitude as A;
+        let only = |roll, pitch, yaw| A { roll, pitch, yaw }.to_rotation();
+        match self {
+            RotationOrder::YawPitchRoll => a.to_rotation(),
+            RotationOrder::RollPitchYaw => {
+                only(a.roll, 0.0, 0.0) * only(0.0, a.pitch, 0.0) * only(0.0, 0.0, a.yaw)
+            }
+        }
+    }
 }
 
 /// Which way the MRU's heave channels count positive.
@@ -50,14 +160,25 @@ pub enum MruAxes {
     XFwdYStbdZDown,
 }
 
+impl MruAxes {
+    /// A vector written in these axes, in the deck's (x aft, y starboard, z up). Marine axes to the deck's is a
+    /// half turn about y, which maps vectors and angular velocities alike.
+    pub fn to_deck(self, v: nalgebra::Vector3<f64>) -> nalgebra::Vector3<f64> {
+        match self {
+            MruAxes::XAftYStbdZUp => v,
+            MruAxes::XFwdYStbdZDown => nalgebra::Vector3::new(-v.x, v.y, -v.z),
+        }
+    }
+}
+
 /// What the MRU's linear channels `f_x/y/z_m_s2` hold.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
 pub enum MruLinear {
-    /// g − a: the apparent gravity, 9.81 m/s² downwards at rest.
+    /// g − a: the specific force, 9.81 m/s² downwards at rest.
     #[default]
-    #[serde(rename = "apparent_gravity")]
+    #[serde(rename = "specific_force", alias = "apparent_gravity")]
     ApparentGravity,
-    /// a − g: what an accelerometer reads (the navigation literature's specific force), 9.81 m/s² upwards at rest.
+    /// a − g: what an accelerometer reads, 9.81 m/s² upwards at rest (the specific force's opposite).
     #[serde(rename = "accelerometer")]
     Accelerometer,
     /// a: the acceleration with gravity taken out, 0 at rest; gravity then comes from the attitude channels.
@@ -73,9 +194,14 @@ pub struct AnemometerFile {
     /// Added to the record's times to put them on the reference clock, s.
     #[serde(default)]
     pub time_offset_s: f64,
-    /// From the instrument to the point analysed (a trial's CoG, the HMS's helideck centre), deck frame, m.
-    #[serde(deserialize_with = "crate::io::exact")]
-    pub lever_arm_deck_m: [f64; 3],
+    /// From the instrument to the point analysed (a trial's CoG, the HMS's helideck centre), m: in deck axes
+    /// (`lever_arm_deck_m`) or in the declared `lever_arm_axes` (`lever_arm_m`).
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    pub lever_arm_deck_m: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "crate::io::exact_option")]
+    pub lever_arm_m: Option<[f64; 3]>,
+    #[serde(default)]
+    pub lever_arm_axes: Option<MruAxes>,
     /// Told from the values when not declared (see `DirectionFormat::detect`).
     #[serde(default)]
     pub direction_format: Option<DirectionFormatFile>,
@@ -84,9 +210,27 @@ pub struct AnemometerFile {
     pub speed_unit: SpeedUnit,
     #[serde(default)]
     pub reference: WindReference,
-    /// Its height above the sea, m: when given, the horizontal wind is carried to the CoG's height by the Frøya
-    /// mean profile.
+    /// Its height above the sea, m, from which the horizontal wind is carried to the height analysed by the Frøya
+    /// mean profile: required unless `profile = "uniform"`.
     pub height_m: Option<f64>,
+    /// How the mean wind changes with height between the anemometer and the point analysed.
+    #[serde(default)]
+    pub profile: WindProfile,
+    /// The file's header for each channel that is not written under helistab's own name.
+    #[serde(default)]
+    pub columns: Option<BTreeMap<String, String>>,
+}
+
+/// The mean wind's change with height between the anemometer and the point analysed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+pub enum WindProfile {
+    /// The Frøya mean profile (DNV-RP-C205 §2.3.2), which needs the anemometer's height above the sea.
+    #[default]
+    #[serde(rename = "froya")]
+    Froya,
+    /// The same wind at both heights: a synthetic record, or an anemometer at the height analysed.
+    #[serde(rename = "uniform")]
+    Uniform,
 }
 
 #[derive(Debug, Clone, Copy, Default, Deserialize)]

@@ -3,12 +3,14 @@
 //! streams a record, maybe still being written, and marks the spans a fault leaves uncovered).
 
 pub mod anemometer;
+pub mod columns;
 pub mod declaration;
 pub mod fault;
 pub mod mru;
 pub mod wind_axes;
 
-pub use anemometer::{read_anemometer, Anemometer, AnemometerStream, WindSample};
+pub(crate) use anemometer::read_anemometer;
+pub use anemometer::{Anemometer, AnemometerStream, WindSample};
 pub use fault::{Fault, Streamed};
 pub(crate) use mru::read_mru;
 pub use mru::{Mru, MruSample, MruStream};

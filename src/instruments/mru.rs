@@ -1,10 +1,11 @@
 //! The motion reference unit's record, read row by row and put into helistab's conventions: its vectors in deck axes
-//! (x aft, y starboard, z up) as the apparent gravity g − a, whatever its axes, mounting and linear channel; its
+//! (x aft, y starboard, z up) as the specific force g − a, whatever its axes, mounting and linear channel; its
 //! attitude as the deck's in the level frame; heave positive up. Times are on the reference clock (the declared
 //! offset added). A row outside what the instrument can read is a [`Fault`] at its line and column: `trial` stops at
 //! it, `hms` marks the span it leaves uncovered.
 
-use super::declaration::{HeaveSense, MruAxes, MruFile, MruLinear};
+use super::columns::{channel, headers, Channel};
+use super::declaration::{HeaveSense, MruAxes, MruFile, MruLinear, RotationOrder};
 use super::fault::{Fault, Streamed};
 use crate::error::HarnessError;
 use crate::io::Check;
@@ -13,18 +14,29 @@ use helistab_models::{CsvStream, DeckAttitude, Next};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::path::Path;
 
-pub const MRU_COLUMNS: [&str; 7] = [
-    "time_s", "f_x_m_s2", "f_y_m_s2", "f_z_m_s2", "p_deg_s", "q_deg_s", "r_deg_s",
+/// The MRU's channels: the first 7 required, the attitude's and the heave's optional.
+pub const MRU_CHANNELS: [Channel; 12] = [
+    channel("time", "time_s"),
+    channel("f_x", "f_x_m_s2"),
+    channel("f_y", "f_y_m_s2"),
+    channel("f_z", "f_z_m_s2"),
+    channel("p", "p_deg_s"),
+    channel("q", "q_deg_s"),
+    channel("r", "r_deg_s"),
+    channel("roll", "roll_deg"),
+    channel("pitch", "pitch_deg"),
+    channel("heading", "heading_deg"),
+    channel("heave", "heave_m"),
+    channel("heave_rate", "heave_rate_m_s"),
 ];
-pub const ATTITUDE_COLUMNS: [&str; 3] = ["roll_deg", "pitch_deg", "heading_deg"];
-pub const HEAVE_COLUMNS: [&str; 2] = ["heave_m", "heave_rate_m_s"];
+const REQUIRED: usize = 7;
 
 /// One MRU row in helistab's conventions.
 #[derive(Debug, Clone, Copy)]
 pub struct MruSample {
     pub line: u64,
     pub t: f64,
-    /// The apparent gravity g − a at the MRU, deck axes, m/s².
+    /// The specific force g − a at the MRU, deck axes, m/s².
     pub f_deck: Vector3<f64>,
     /// The deck's angular velocity, deck axes, rad/s.
     pub w_deck: Vector3<f64>,
@@ -42,6 +54,7 @@ pub struct MruSample {
 struct Convention {
     axes: MruAxes,
     linear: MruLinear,
+    order: RotationOrder,
     /// The unit's attitude on the deck (its misalignment).
     q_deck_unit: UnitQuaternion<f64>,
     gravity: f64,
@@ -50,31 +63,22 @@ struct Convention {
 }
 
 impl Convention {
-    /// A vector in the unit's axes turned into the deck's. Marine axes (x forward, y starboard, z down) to x aft,
-    /// y starboard, z up is a half turn about y, which maps vectors and angular velocities alike.
+    /// A vector in the unit's axes turned into the deck's.
     fn to_deck(&self, v: Vector3<f64>) -> Vector3<f64> {
-        let v = match self.axes {
-            MruAxes::XAftYStbdZUp => v,
-            MruAxes::XFwdYStbdZDown => Vector3::new(-v.x, v.y, -v.z),
-        };
-        self.q_deck_unit * v
+        self.q_deck_unit * self.axes.to_deck(v)
     }
 }
 
-/// The bounds of what an MRU reads, per column of [`MRU_COLUMNS`], then attitude, then heave.
-fn bounds(name: &str) -> (std::ops::RangeInclusive<f64>, &'static str) {
-    match name {
-        "f_x_m_s2" | "f_y_m_s2" | "f_z_m_s2" => {
-            (-50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)")
-        }
-        "p_deg_s" | "q_deg_s" | "r_deg_s" => {
-            (-360.0..=360.0, "an angular rate, °/s, in [−360, 360]")
-        }
-        "roll_deg" => (-90.0..=90.0, "a roll angle, °, in [−90, 90]"),
-        "pitch_deg" => (-90.0..=90.0, "a pitch angle, °, in [−90, 90]"),
-        "heading_deg" => (-360.0..=360.0, "a heading, °, in [−360, 360]"),
-        "heave_m" => (-50.0..=50.0, "a heave, m, in [−50, 50]"),
-        "heave_rate_m_s" => (-20.0..=20.0, "a heave rate, m/s, in [−20, 20]"),
+/// The bounds of what an MRU reads, per channel of [`MRU_CHANNELS`].
+fn bounds(channel: &str) -> (std::ops::RangeInclusive<f64>, &'static str) {
+    match channel {
+        "f_x" | "f_y" | "f_z" => (-50.0..=50.0, "a linear channel, m/s², in [−50, 50] (5 g)"),
+        "p" | "q" | "r" => (-360.0..=360.0, "an angular rate, °/s, in [−360, 360]"),
+        "roll" => (-90.0..=90.0, "a roll angle, °, in [−90, 90]"),
+        "pitch" => (-90.0..=90.0, "a pitch angle, °, in [−90, 90]"),
+        "heading" => (-360.0..=360.0, "a heading, °, in [−360, 360]"),
+        "heave" => (-50.0..=50.0, "a heave, m, in [−50, 50]"),
+        "heave_rate" => (-20.0..=20.0, "a heave rate, m/s, in [−20, 20]"),
         _ => (f64::NEG_INFINITY..=f64::INFINITY, "a time, s"),
     }
 }
@@ -82,6 +86,8 @@ fn bounds(name: &str) -> (std::ops::RangeInclusive<f64>, &'static str) {
 /// The MRU's record, streamed.
 pub struct MruStream {
     stream: CsvStream<std::fs::File>,
+    /// The channel of each column read, in the order of the stream's names.
+    channels: Vec<&'static str>,
     conv: Convention,
     /// Where each optional channel sits in a row's values.
     roll: Option<usize>,
@@ -103,24 +109,33 @@ impl MruStream {
         check: &Check,
         follow: bool,
     ) -> Result<Self, HarnessError> {
-        let optional: Vec<&str> = ATTITUDE_COLUMNS
+        let headers = headers(&MRU_CHANNELS, file.columns.as_ref(), "mru.columns", check)?;
+        let names: Vec<&str> = headers.iter().map(String::as_str).collect();
+        let stream = CsvStream::open(path, &names[..REQUIRED], &names[REQUIRED..], follow)?;
+        let channels: Vec<&'static str> = stream
+            .names()
             .iter()
-            .chain(&HEAVE_COLUMNS)
-            .copied()
+            .map(|n| MRU_CHANNELS[headers.iter().position(|h| h == n).expect("read")].name)
             .collect();
-        let stream = CsvStream::open(path, &MRU_COLUMNS, &optional, follow)?;
-        let at = |name: &str| stream.names().iter().position(|n| n == name);
-        let (roll, pitch) = (at("roll_deg"), at("pitch_deg"));
+        let at = |name: &str| channels.iter().position(|&c| c == name);
+        let header = |name: &str| {
+            headers[MRU_CHANNELS
+                .iter()
+                .position(|c| c.name == name)
+                .expect("a channel")]
+            .clone()
+        };
+        let (roll, pitch) = (at("roll"), at("pitch"));
         if roll.is_some() != pitch.is_some() {
             let (has, lacks) = if roll.is_some() {
-                ("roll_deg", "pitch_deg")
+                (header("roll"), header("pitch"))
             } else {
-                ("pitch_deg", "roll_deg")
+                (header("pitch"), header("roll"))
             };
             return Err(helistab_models::ModelError::Csv {
                 file: path.to_path_buf(),
                 line: stream.header_line(),
-                column: lacks.into(),
+                column: lacks,
                 message: format!("missing beside {has}: the attitude's gravity needs both"),
             }
             .into());
@@ -133,21 +148,23 @@ impl MruStream {
             return Err(check.bad(
                 "mru.linear",
                 format!(
-                    "\"kinematic_acceleration\" has gravity taken out, and the record {} has no roll_deg and \
-                     pitch_deg columns to put it back from",
-                    path.display()
+                    "\"kinematic_acceleration\" has gravity taken out, and the record {} has no {} and {} \
+                     columns to put it back from",
+                    path.display(),
+                    header("roll"),
+                    header("pitch")
                 ),
             ));
         }
         let conv = Convention {
             axes: file.axes,
             linear: file.linear,
-            q_deck_unit: DeckAttitude {
+            order: file.rotation_order,
+            q_deck_unit: file.rotation_order.rotation(DeckAttitude {
                 roll: r.to_radians(),
                 pitch: p.to_radians(),
                 yaw: y.to_radians(),
-            }
-            .to_rotation(),
+            }),
             gravity,
             time_offset_s: file.time_offset_s,
             heave_sign: match file.heave_positive {
@@ -158,10 +175,11 @@ impl MruStream {
         Ok(MruStream {
             roll,
             pitch,
-            heading: at("heading_deg"),
-            heave: at("heave_m"),
-            heave_rate: at("heave_rate_m_s"),
+            heading: at("heading"),
+            heave: at("heave"),
+            heave_rate: at("heave_rate"),
             stream,
+            channels,
             conv,
             last_t: None,
             last_values: Vec::new(),
@@ -176,8 +194,9 @@ impl MruStream {
         self.heading.is_some()
     }
 
-    pub fn has(&self, name: &str) -> bool {
-        self.stream.has(name)
+    /// Whether the record has `channel` (a name of [`MRU_CHANNELS`]).
+    pub fn has(&self, channel: &str) -> bool {
+        self.channels.contains(&channel)
     }
 
     pub fn path(&self) -> &Path {
@@ -222,7 +241,7 @@ impl MruStream {
             message,
         };
         for (k, &x) in v.iter().enumerate() {
-            let (range, what) = bounds(&self.stream.names()[k]);
+            let (range, what) = bounds(self.channels[k]);
             if x.is_nan() {
                 return Err(fault(k, "must be finite (got NaN or an empty cell)".into()));
             }
@@ -234,12 +253,11 @@ impl MruStream {
         let c = &self.conv;
         let angle = |k: Option<usize>| k.map_or(0.0, |k| v[k].to_radians());
         let q_level_deck = self.roll.map(|_| {
-            let q_level_unit = DeckAttitude {
+            let q_level_unit = c.order.rotation(DeckAttitude {
                 roll: angle(self.roll),
                 pitch: angle(self.pitch),
                 yaw: angle(self.heading),
-            }
-            .to_rotation();
+            });
             q_level_unit * c.q_deck_unit.inverse()
         });
         let heading_deg = self.heading.map(|_| {
@@ -284,7 +302,7 @@ impl MruStream {
 /// The MRU's whole record in deck axes, for an analysis that interpolates it (a trial).
 pub struct Mru {
     pub t: Vec<f64>,
-    /// The apparent gravity g − a at the MRU, deck axes, m/s².
+    /// The specific force g − a at the MRU, deck axes, m/s².
     pub f_deck: Vec<Vector3<f64>>,
     /// The deck's angular velocity, deck axes, rad/s, and its angular acceleration (central differences of the
     /// rate samples), rad/s².
@@ -312,7 +330,7 @@ pub(crate) fn read_mru(
         return Err(helistab_models::ModelError::Csv {
             file: path.to_path_buf(),
             line: stream.header_line(),
-            column: "time_s".into(),
+            column: stream.names()[0].clone(),
             message: format!("needs at least 4 data rows (got {})", samples.len()),
         }
         .into());

@@ -146,15 +146,8 @@ pub fn ros_exp(geometry: &Geometry, loads: [f64; 3], mass: f64, a_z: f64) -> [Op
 /// relative direction `beta` (rad), equals `lift_n` along the mast (the deck-normal lift divided by the mast's
 /// cos γ). Bisection on [−30°, 30°]; `None` when no angle there gives that lift.
 pub fn updraft_for_lift(aero: &AeroModel, u: f64, beta: f64, lift_normal_n: f64) -> Option<f64> {
-    let cos_gamma = aero.n_mast_body.z;
-    let target = lift_normal_n / cos_gamma;
-    let lift_at = |theta_u: f64| {
-        let h = RelativeWind::v_air_body_of(u, beta);
-        let wind = RelativeWind::from_body(Vector3::new(h.x, h.y, u * theta_u.tan()));
-        aero.lift
-            .lift(u, disc_angle_of_attack(&wind, &aero.n_mast_body))
-            - target
-    };
+    let h = RelativeWind::v_air_body_of(u, beta);
+    let lift_at = |theta_u: f64| model_lift_normal(aero, &h, theta_u) - lift_normal_n;
     let (mut lo, mut hi) = (-30f64.to_radians(), 30f64.to_radians());
     let (flo, fhi) = (lift_at(lo), lift_at(hi));
     if flo * fhi > 0.0 {
@@ -170,6 +163,16 @@ pub fn updraft_for_lift(aero: &AeroModel, u: f64, beta: f64, lift_normal_n: f64)
         }
     }
     Some(0.5 * (lo + hi))
+}
+
+/// The type's Eq. (14) MPOG lift normal to the deck (N, the mast's lift times its cos γ) in the horizontal air
+/// velocity of `v_air_body` (body axes, m/s; its z replaced) under the updraft angle `theta_u` (rad).
+pub fn model_lift_normal(aero: &AeroModel, v_air_body: &Vector3<f64>, theta_u: f64) -> f64 {
+    let u = v_air_body.x.hypot(v_air_body.y);
+    let wind = RelativeWind::from_body(Vector3::new(v_air_body.x, v_air_body.y, u * theta_u.tan()));
+    aero.lift
+        .lift(u, disc_angle_of_attack(&wind, &aero.n_mast_body))
+        * aero.n_mast_body.z
 }
 
 /// Pearson's correlation coefficient of two equally long series; `None` when either is constant or they are shorter

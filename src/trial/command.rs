@@ -1,18 +1,7 @@
 //! `helistab trial TRIAL.toml [--out DIR]`: a field trial's records through the analyses of [`super::analysis`].
 //! What each instrument's conventions mean for its channels is in `docs/trial-conventions.md`.
 //!
-//! ## The trial file ([`super::trial_file`])
-//! | key | meaning |
-//! |---|---|
-//! | `helicopter`, `helicopter_params` | the type (URDF and parameters file), relative to the trial file |
-//! | `[placement] heading_deg` | nose relative to the bow, > 0 to starboard (default 0) |
-//! | `[loads] file`, `tare_n`, `scale` | CSV `time_s, load_N_n, load_P_n, load_S_n`: each cell's reading, N once its tare (its reading at zero load, default 0) is taken off and its scale (default 1) applied. Its clock is the reference |
-//! | `[mru] file`, `time_offset_s`, `lever_arm_deck_m`, `axes`, `linear`, `misalignment_deg` | CSV `time_s, f_x_m_s2, f_y_m_s2, f_z_m_s2, p_deg_s, q_deg_s, r_deg_s` and optionally `roll_deg, pitch_deg, heading_deg`: the linear channel (`apparent_gravity` g − a, the default; `accelerometer` a − g; `kinematic_acceleration` a, which needs the attitude) and the rates in the unit's axes (`x_aft_y_stbd_z_up`, the default, or `x_fwd_y_stbd_z_down`), the unit turned on the deck by the misalignment (roll, pitch, yaw, degrees); the offset is added to its times to put them on the loads' clock; the lever arm runs from the MRU to the helicopter's CoG (deck frame, m) |
-//! | `[anemometer] file`, `time_offset_s`, `lever_arm_deck_m`, `direction_format`, `speed_unit`, `reference`, `height_m` | CSV `time_s, speed_m_s, from_deg, w_m_s`: horizontal speed, where it comes from, vertical component (> 0 up); `reference` `relative` (default: to the deck, from the bow, > 0 starboard) or `true` (over ground, from north); the lever arm runs from the anemometer to the CoG (deck frame, m); the direction `signed` (−180°, 180°] or `0_360` (default: told from the values); `speed_unit` `m_s` (default) or `knots` for both speeds; `height_m` above the sea carries the wind to the CoG's height by the Frøya profile |
-//! | `[ship] heading_deg`, `speed_m_s`, `course_deg` | the bow's true heading when the MRU has no heading channel; the velocity over ground (required for a true-wind anemometer) |
-//! | `[loading] mass_kg`, `cg_body_m` | the trial's mass, kg — used only when no rotors-stationary sample fits it, and then required — and its CoG, body frame (origin N, x aft, y starboard, z up), m (default: the URDF's) |
-//! | `[[interval]] start_s, end_s, state` | intervals (loads' clock, [start, end)) by rotor state: `stationary`, `mpog` or `exclude`; samples outside every interval are left out |
-//! | `air_density_kg_m3`, `gravity_m_s2` | ρ for the force models in ROS_mod, kg/m³ (default 1.225); g for the attitude's gravity, m/s² (default 9.80665) |
+//! The trial file ([`super::trial_file`]), key by key, is in `docs/trial-conventions.md`.
 //!
 //! ## Alignment (explicit)
 //! Each channel's times are shifted by its offset; only the span all three cover is analysed (an error if they do
@@ -40,6 +29,7 @@ use super::motion::{air_at_anemometer, air_at_cog, deck_motion_at};
 use super::resample::overlap;
 use super::series::TrialSeries;
 use super::ship::wind_frame;
+use super::steadiness::mpog_drifts;
 use super::summary::{FittedUpdraftStats, RosStats, TrialSummary, Uncertainty};
 use super::trial_file::{IntervalState, TrialFile, WindReference};
 use super::uncertainty::{standard_error, REPLICATES, SEED};
@@ -67,11 +57,14 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let intervals = Intervals::checked(std::mem::take(&mut raw.interval), &check)?;
     check.finite("mru.time_offset_s", raw.mru.time_offset_s)?;
     check.finite("anemometer.time_offset_s", raw.anemometer.time_offset_s)?;
-    let r_mru_cog_deck = check.deck_point("mru.lever_arm_deck_m", raw.mru.lever_arm_deck_m)?;
-    let r_anemometer_cog_deck = check.deck_point(
-        "anemometer.lever_arm_deck_m",
-        raw.anemometer.lever_arm_deck_m,
-    )?;
+    let r_mru_cog_deck = raw
+        .mru
+        .lever_arm()
+        .deck("mru", Some(raw.mru.axes), &check)?;
+    let r_anemometer_cog_deck = raw
+        .anemometer
+        .lever_arm()
+        .deck("anemometer", None, &check)?;
     let rho = raw.air_density_kg_m3;
     if !(rho.is_finite() && rho > 0.0) {
         return Err(bad("air_density_kg_m3", format!("must be > 0 (got {rho})")));
@@ -100,8 +93,8 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let loads = read_loads(&loads_path, &raw.loads, &check)?;
     let mru = read_mru(&base.join(&raw.mru.file), &raw.mru, gravity, &check)?;
     let wind_path = base.join(&raw.anemometer.file);
-    let wind = read_anemometer(&wind_path, &raw.anemometer)?;
-    let wind_frame = wind_frame(&raw, &mru, &wind, &check)?;
+    let wind = read_anemometer(&wind_path, &raw.anemometer, &check)?;
+    let wind_frame = wind_frame(&raw, &mru, &wind, &r_anemometer_cog_deck, &check)?;
     let Some((start, end)) = overlap(&[&loads.t, &mru.t, &wind.t]) else {
         let span = |t: &[f64]| format!("{:.1}–{:.1} s", t[0], t[t.len() - 1]);
         return Err(bad(
@@ -304,7 +297,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
             }
         })
         .collect();
-    let alignment = alignment(
+    let mut alignment = alignment(
         &samples,
         &segments,
         &analysed.states[0],
@@ -312,6 +305,15 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         &lateral,
         mass * gravity,
         (&mru, &r_mru_cog_deck, raw.mru.time_offset_s, (start, end)),
+    );
+    let mpog_drift = updraft.map_or_else(Vec::new, |theta_u| {
+        mpog_drifts(&samples, &motion, &segments, &aero, mass, theta_u)
+    });
+    alignment.warnings.extend(
+        mpog_drift
+            .iter()
+            .filter(|d| d.exceeded())
+            .map(|d| d.warning()),
     );
     for w in &alignment.warnings {
         eprintln!("warning: {w}");
@@ -345,6 +347,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         lateral,
         zero_load_readings: zero_load_readings(&loads),
         alignment,
+        mpog_drift,
         uncertainty: Uncertainty {
             method: "circular block bootstrap per rotor state, block length by Politis & White (2004)",
             replicates: REPLICATES,

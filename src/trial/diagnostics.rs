@@ -90,7 +90,7 @@ pub fn noise_rms(x: &[f64]) -> Option<f64> {
     })
 }
 
-/// The accelerometers against the attitude: the mean and RMS of the MRU's apparent gravity less the gravity its
+/// The accelerometers against the attitude: the mean and RMS of the MRU's specific force less the gravity its
 /// attitude gives (deck axes). Over a record the deck's mean acceleration is nil, so a mean difference is the
 /// accelerometers turned against the attitude, read as the roll and pitch that would turn gravity so.
 #[derive(Debug, Clone, Serialize)]

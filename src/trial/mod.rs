@@ -6,7 +6,8 @@
 //! Data flows: [`trial_file`] (the trial file as written) → [`loads`] and [`crate::instruments`] (each record in helistab's
 //! conventions), [`intervals`] (rotor states) and [`ship`] (heading, velocity, heights) → [`motion`] (the deck and
 //! the air at the CoG, on the loads' clock, via [`resample`]) → [`analysis`] (the computations on aligned samples) and [`estimates`] (over index sets),
-//! [`uncertainty`] (block bootstrap) and [`diagnostics`] (zero-load readings, alignment) → [`summary`] and
+//! [`uncertainty`] (block bootstrap), [`diagnostics`] (zero-load readings, alignment) and [`steadiness`] (the
+//! rotors' state over each MPOG interval) → [`summary`] and
 //! [`series`], which [`plots`] draws as SVG and the recording writes to Rerun. [`command`] is `helistab trial`.
 
 pub mod analysis;
@@ -20,6 +21,7 @@ pub mod plots;
 pub mod resample;
 pub mod series;
 pub mod ship;
+pub mod steadiness;
 pub mod summary;
 pub mod trial_file;
 pub mod uncertainty;

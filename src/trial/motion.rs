@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 /// The deck's motion at the CoG at one instant.
 #[derive(Debug, Clone, Copy)]
 pub struct DeckMotionAt {
-    /// The apparent gravity g − a at the CoG, deck axes, m/s².
+    /// The specific force g − a at the CoG, deck axes, m/s².
     pub f_cog_deck: Vector3<f64>,
     /// Angular velocity, rad/s, and acceleration, rad/s², deck axes.
     pub w_deck: Vector3<f64>,

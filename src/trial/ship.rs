@@ -4,7 +4,7 @@
 
 use super::motion::WindFrame;
 use super::resample::linear_at;
-use super::trial_file::{TrialFile, WindReference};
+use super::trial_file::{TrialFile, WindProfile, WindReference};
 use crate::error::HarnessError;
 use crate::instruments::{Anemometer, Mru};
 
@@ -33,6 +33,7 @@ pub(crate) fn wind_frame(
     raw: &TrialFile,
     mru: &Mru,
     wind: &Anemometer,
+    r_anemometer_cog_deck: &nalgebra::Vector3<f64>,
     check: &crate::io::Check,
 ) -> Result<CheckedWindFrame, HarnessError> {
     let ship = raw.ship.checked(check, mru.heading_deg.is_some())?;
@@ -47,24 +48,41 @@ pub(crate) fn wind_frame(
         ));
     }
     let declared_heading = ship.heading_deg;
-    let heights_m = raw
-        .anemometer
-        .height_m
-        .map(|z| {
+    let z_arm = r_anemometer_cog_deck.z;
+    let heights_m = match (raw.anemometer.profile, raw.anemometer.height_m) {
+        (WindProfile::Uniform, None) => None,
+        (WindProfile::Uniform, Some(_)) => {
+            return Err(check.bad(
+                "anemometer.height_m",
+                "is not used with profile = \"uniform\" (the same wind at the anemometer and the CoG): \
+                 leave one out"
+                    .into(),
+            ))
+        }
+        (WindProfile::Froya, None) => {
+            return Err(check.bad(
+                "anemometer.height_m",
+                format!(
+                    "is required: the wind is carried from the anemometer's height above the sea to the CoG's \
+                     ({z_arm:+} m by the lever arm) by the Frøya profile; declare it, or profile = \"uniform\" \
+                     for the same wind at both"
+                ),
+            ))
+        }
+        (WindProfile::Froya, Some(z)) => {
             let z = check.in_range("anemometer.height_m", z, 0.5, 500.0)?;
-            let z_cog = z + raw.anemometer.lever_arm_deck_m[2];
+            let z_cog = z + z_arm;
             if !(z_cog >= 0.5) {
                 return Err(check.bad(
                     "anemometer.height_m",
                     format!(
-                        "with the lever arm's {} m it puts the CoG at {z_cog} m above the sea (at least 0.5 m)",
-                        raw.anemometer.lever_arm_deck_m[2]
+                        "with the lever arm's {z_arm} m it puts the CoG at {z_cog} m above the sea (at least 0.5 m)"
                     ),
                 ));
             }
-            Ok((z, z_cog))
-        })
-        .transpose()?;
+            Some((z, z_cog))
+        }
+    };
     // A relative wind is carried to the CoG's height over ground: then the ship's way turns with its heading.
     let moving = speed.is_some_and(|v| v > 0.0) && heights_m.is_some();
     let heading_deg = match (&mru.heading_deg, declared_heading) {

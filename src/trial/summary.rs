@@ -43,6 +43,8 @@ pub struct TrialSummary {
     pub lateral: Vec<LateralStats>,
     pub zero_load_readings: Vec<ZeroLoadReading>,
     pub alignment: Alignment,
+    /// Per MPOG interval, the drift of the lift less its model (empty without a fitted updraft).
+    pub mpog_drift: Vec<super::steadiness::MpogDrift>,
     pub uncertainty: Uncertainty,
 }
 

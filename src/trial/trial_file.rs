@@ -4,9 +4,10 @@
 
 pub use crate::instruments::declaration::{
     AnemometerFile, DirectionFormatFile, MruAxes, MruFile, MruLinear, ShipFile, SpeedUnit,
-    WindReference,
+    WindProfile, WindReference,
 };
 use serde::Deserialize;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 #[derive(Debug, Deserialize)]
@@ -61,12 +62,19 @@ pub struct PlacementFile {
 /// The wheel loads: their clock is the reference, so they take no offset.
 pub struct LoadsFile {
     pub file: PathBuf,
-    /// Each load cell's reading at zero load (N, P, S), in the file's unit; default 0.
+    /// Each load cell's reading at zero load (N, P, S), in the cell's reading unit; default 0.
     #[serde(default, deserialize_with = "crate::io::exact_option")]
-    pub tare_n: Option<[f64; 3]>,
-    /// Each load cell's newtons per unit of reading once tared (N, P, S); default 1.
+    pub tare: Option<[f64; 3]>,
+    /// The earlier name of `tare`, refused: its `_n` said newtons of what is a reading.
+    #[serde(default)]
+    pub tare_n: Option<toml::Value>,
+    /// Each load cell's newtons per unit of reading once tared (N, P, S); default 1 (readings in newtons).
     #[serde(default, deserialize_with = "crate::io::exact_option")]
     pub scale: Option<[f64; 3]>,
+    /// The file's header for each channel (`time`, `load_N`, `load_P`, `load_S`) not written under helistab's
+    /// own name.
+    #[serde(default)]
+    pub columns: Option<BTreeMap<String, String>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -437,7 +437,7 @@ fn steady_records(dir: &Path, seconds: usize, hms_table: &str) -> std::path::Pat
             100.0 + e
         );
     }
-    let mut wind = String::from("time_s,speed_m_s,from_deg,w_m_s\n");
+    let mut wind = String::from("time_s,speed_kn,from_deg,w_kn\n");
     for k in 0..=4 * seconds {
         let t = k as f64 / 4.0;
         let e = if k % 2 == 0 { 0.1 } else { -0.1 };
@@ -454,7 +454,7 @@ fn steady_records(dir: &Path, seconds: usize, hms_table: &str) -> std::path::Pat
         format!(
             "[mru]\nfile = \"mru.csv\"\nlever_arm_deck_m = [0.0, 0.0, 0.0]\n\n\
              [anemometer]\nfile = \"anemometer.csv\"\nlever_arm_deck_m = [0.0, 0.0, 0.0]\nspeed_unit = \"knots\"\n\
-             height_m = 20.0\n\n[hms]\nhelideck_height_m = 30.0\n{hms_table}\n"
+             columns = {{ speed = \"speed_kn\", w = \"w_kn\" }}\nheight_m = 20.0\n\n[hms]\nhelideck_height_m = 30.0\n{hms_table}\n"
         ),
     )
     .unwrap();

@@ -8,6 +8,7 @@ mod cli_bad_input;
 mod cli_options;
 mod convergence;
 mod deck_edge;
+mod docs_words;
 mod foundation;
 mod hms_command;
 mod hms_run;

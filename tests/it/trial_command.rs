@@ -124,7 +124,7 @@ fn the_synthetic_trial_gives_back_its_truth() {
     let loads = std::fs::read_to_string(dir().join("loads.csv")).unwrap();
     let span = [num(&s["span_s"][0]), num(&s["span_s"][1])];
     let inside = |r: &serde_json::Value, t: f64| t >= num(&r[0]) && t < num(&r[1]);
-    let excluded = column(&loads, "time_s")
+    let excluded = column(&loads, "Time")
         .into_iter()
         .filter(|&t| t >= span[0] && t <= span[1])
         .filter(|&t| inside(&truth["airborne_s"], t) || inside(&truth["run_up_s"], t))
@@ -326,35 +326,35 @@ fn trial_channels_bad_input_names_file_line_and_column() {
         code == 2
             && e.contains("loads.csv")
             && e.contains("line 3")
-            && e.contains("load_P_n")
+            && e.contains("PortCell")
             && e.contains("-12000.5"),
         "{e}"
     );
     let (code, e) = broken(edit_line(1, "NaN"));
     assert!(
-        code == 2 && e.contains("loads.csv") && e.contains("line 3") && e.contains("load_N_n"),
+        code == 2 && e.contains("loads.csv") && e.contains("line 3") && e.contains("NoseCell"),
         "{e}"
     );
     // A missing column.
     let (code, e) = broken(|d| {
         let text = std::fs::read_to_string(d.join("wind.csv"))
             .unwrap()
-            .replacen("w_m_s", "vertical", 1);
+            .replacen("WindVert_kn", "vertical", 1);
         std::fs::write(d.join("wind.csv"), text).unwrap();
     });
     assert!(
-        code == 2 && e.contains("wind.csv") && e.contains("w_m_s") && e.contains("missing"),
+        code == 2 && e.contains("wind.csv") && e.contains("WindVert_kn") && e.contains("missing"),
         "{e}"
     );
     // Half an attitude: roll without pitch gives no gravity, and is named rather than ignored.
     let (code, e) = broken(|d| {
         let text = std::fs::read_to_string(d.join("mru.csv"))
             .unwrap()
-            .replacen("pitch_deg", "tilt_deg", 1);
+            .replacen("Pitch", "Tilt", 1);
         std::fs::write(d.join("mru.csv"), text).unwrap();
     });
     assert!(
-        code == 2 && e.contains("mru.csv") && e.contains("line 1") && e.contains("pitch_deg"),
+        code == 2 && e.contains("mru.csv") && e.contains("line 1") && e.contains("Pitch"),
         "{e}"
     );
 }
@@ -439,7 +439,7 @@ fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
     assert_eq!(code, 0, "{e}");
     let crossings = {
         let wind = std::fs::read_to_string(dir().join("wind.csv")).unwrap();
-        let from = column(&wind, "from_deg");
+        let from = column(&wind, "WindDir");
         from.windows(2)
             .filter(|w| (w[1] - w[0]).abs() > 180.0)
             .count()
@@ -490,7 +490,7 @@ fn a_direction_written_0_360_across_north_gives_the_same_analysis_as_signed() {
         })
     });
     assert!(
-        code == 2 && e.contains("wind.csv") && e.contains("from_deg") && e.contains("signed"),
+        code == 2 && e.contains("wind.csv") && e.contains("WindDir") && e.contains("signed"),
         "{e}"
     );
 }
@@ -570,7 +570,26 @@ fn rewrite_column(d: &Path, file: &str, col: usize, f: &dyn Fn(f64) -> f64) {
 }
 
 /// Every row of CSV `file` in `d` rewritten by `f` (its numbers in, the new row's out), under `header`.
+/// `file`'s rows rewritten by `f` under `header`: the file's own header keeps the trial file's `columns` mapping
+/// of that record; another (helistab's own channel headers) drops it.
 fn rewrite_rows(d: &Path, file: &str, header: &str, f: &dyn Fn(&[f64]) -> Vec<f64>) {
+    let own = std::fs::read_to_string(d.join(file)).unwrap();
+    let keep = own.lines().next() == Some(header);
+    edit_toml(d, &|t| {
+        if keep {
+            return t;
+        }
+        let mut out = String::new();
+        let mut after_file = false;
+        for l in t.lines() {
+            if !(after_file && l.starts_with("columns =")) {
+                out += l;
+                out += "\n";
+            }
+            after_file = l == format!("file = \"{file}\"");
+        }
+        out
+    });
     let text = std::fs::read_to_string(d.join(file)).unwrap();
     let mut out = vec![header.to_string()];
     for l in text.lines().skip(1) {
@@ -597,7 +616,7 @@ fn deck_from_unit(roll_pitch_yaw_deg: [f64; 3]) -> nalgebra::Rotation3<f64> {
         * Rotation3::from_axis_angle(&Vector3::x_axis(), -r)
 }
 
-/// The records rewritten in helistab's own conventions — loads in newtons, the MRU's apparent gravity g − a and its
+/// The records rewritten in helistab's own conventions — loads in newtons, the MRU's specific force g − a and its
 /// rates in deck axes (x aft, y starboard, z up) with the mounting taken out, the wind in m/s and signed — and
 /// every declaration taken out of the trial file: the analysis must be the same to rounding. The attitude
 /// channels go (they only feed the attitude check), as do the raw zero-load readings, which are in the file's unit.
@@ -614,7 +633,7 @@ fn declared_instrument_conventions_give_the_analysis_of_the_records_in_helistabs
         })
     };
     let (tare, scale) = (
-        array(&table["loads"]["tare_n"]),
+        array(&table["loads"]["tare"]),
         array(&table["loads"]["scale"]),
     );
     let r = deck_from_unit(array(&table["mru"]["misalignment_deg"]));
@@ -651,7 +670,8 @@ fn declared_instrument_conventions_give_the_analysis_of_the_records_in_helistabs
             t.lines()
                 .filter(|l| {
                     ![
-                        "tare_n",
+                        "columns",
+                        "tare",
                         "scale",
                         "axes",
                         "linear",
@@ -663,7 +683,9 @@ fn declared_instrument_conventions_give_the_analysis_of_the_records_in_helistabs
                     .any(|k| l.starts_with(&format!("{k} =")))
                 })
                 .map(|l| format!("{l}\n"))
-                .collect()
+                .collect::<String>()
+                // The lever arm in the MRU's marine axes, as declared, is (−x, y, −z) of the deck's.
+                .replace("lever_arm_m = [-2, 0, -1]", "lever_arm_deck_m = [2, 0, 1]")
         });
     });
     assert_eq!(code, 0, "{e}");
@@ -695,7 +717,7 @@ fn declared_instrument_conventions_give_the_analysis_of_the_records_in_helistabs
         })
     });
     assert!(
-        code == 2 && e.contains("mru.csv") && e.contains("line 2") && e.contains("f_z_m_s2"),
+        code == 2 && e.contains("mru.csv") && e.contains("line 2") && e.contains("AccZ"),
         "{e}"
     );
     // The mounting left out: the accelerometers' 0.4° of roll on the deck is a lateral specific force of
@@ -927,23 +949,28 @@ fn a_true_wind_anemometer_with_the_ships_velocity_gives_the_relative_analysis() 
     assert_eq!(code, 0, "{e}");
     let (code, e, true_wind) = edited(|d| {
         drop_heading(d);
-        rewrite_rows(d, "wind.csv", "time_s,speed_m_s,from_deg,w_m_s", &|row| {
-            let (u, from) = (row[1], row[2].to_radians());
-            // Relative to the ship, forward and starboard (blowing from the bow is blowing aft), plus the ship's
-            // velocity there (in knots, the record's unit); then north and east.
-            let knots = 3600.0 / 1852.0;
-            let (f, s) = (
-                -u * from.cos() + v * knots * (chi - psi).cos(),
-                -u * from.sin() + v * knots * (chi - psi).sin(),
-            );
-            let (n, e) = (f * psi.cos() - s * psi.sin(), f * psi.sin() + s * psi.cos());
-            vec![
-                row[0],
-                n.hypot(e),
-                (-e).atan2(-n).to_degrees().rem_euclid(360.0),
-                row[3],
-            ]
-        });
+        rewrite_rows(
+            d,
+            "wind.csv",
+            "Time,WindSpeed_kn,WindDir,WindVert_kn",
+            &|row| {
+                let (u, from) = (row[1], row[2].to_radians());
+                // Relative to the ship, forward and starboard (blowing from the bow is blowing aft), plus the ship's
+                // velocity there (in knots, the record's unit); then north and east.
+                let knots = 3600.0 / 1852.0;
+                let (f, s) = (
+                    -u * from.cos() + v * knots * (chi - psi).cos(),
+                    -u * from.sin() + v * knots * (chi - psi).sin(),
+                );
+                let (n, e) = (f * psi.cos() - s * psi.sin(), f * psi.sin() + s * psi.cos());
+                vec![
+                    row[0],
+                    n.hypot(e),
+                    (-e).atan2(-n).to_degrees().rem_euclid(360.0),
+                    row[3],
+                ]
+            },
+        );
         edit_toml(d, &|t| {
             t.replacen("reference = \"relative\"", "reference = \"true\"", 1)
                 + "\n[ship]\nheading_deg = 250.0\nspeed_m_s = 4.0\ncourse_deg = 200.0\n"
@@ -994,16 +1021,12 @@ fn a_declared_anemometer_height_carries_the_wind_by_the_froya_profile() {
     assert_eq!(code, 0, "{e}");
     let (code, e, high) = edited(|d| {
         edit_toml(d, &|t| {
-            t.replacen(
-                "reference = \"relative\"\n",
-                "reference = \"relative\"\nheight_m = 30.0\n",
-                1,
-            )
+            t.replacen("profile = \"uniform\"\n", "height_m = 30.0\n", 1)
         })
     });
     assert_eq!(code, 0, "{e}");
     let wind = std::fs::read_to_string(dir().join("wind.csv")).unwrap();
-    let speeds = column(&wind, "speed_m_s");
+    let speeds = column(&wind, "WindSpeed_kn");
     let mean = speeds.iter().sum::<f64>() / speeds.len() as f64 * 1852.0 / 3600.0;
     let profile =
         |u0: f64, z: f64| u0 * (1.0 + 0.0573 * (1.0 + 0.148 * u0).sqrt() * (z / 10.0f64).ln());
@@ -1030,11 +1053,7 @@ fn a_declared_anemometer_height_carries_the_wind_by_the_froya_profile() {
     assert!((ratio - factor).abs() < 1e-4, "{ratio} against {factor}");
     let (code, e) = broken(|d| {
         edit_toml(d, &|t| {
-            t.replacen(
-                "reference = \"relative\"\n",
-                "reference = \"relative\"\nheight_m = 3.0\n",
-                1,
-            )
+            t.replacen("profile = \"uniform\"\n", "height_m = 3.0\n", 1)
         })
     });
     assert!(
@@ -1153,4 +1172,393 @@ fn accelerometers_turned_on_the_attitude_are_reported_as_that_roll_and_pitch() {
             "{a}"
         );
     }
+}
+
+/// The height is required where the profile uses it: left out, the Frøya default refuses the trial at
+/// `anemometer.height_m` rather than carrying the wind by a factor of 1; given beside `profile = "uniform"`, which
+/// does not use it, it is refused too.
+#[test]
+fn the_anemometer_height_is_required_where_the_profile_uses_it() {
+    let (code, e) = broken(|d| edit_toml(d, &|t| t.replacen("profile = \"uniform\"\n", "", 1)));
+    assert!(
+        code == 2
+            && e.contains("anemometer.height_m")
+            && e.contains("required")
+            && e.contains("uniform"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen(
+                "profile = \"uniform\"\n",
+                "profile = \"uniform\"\nheight_m = 30.0\n",
+                1,
+            )
+        })
+    });
+    assert!(
+        code == 2 && e.contains("anemometer.height_m") && e.contains("not used"),
+        "{e}"
+    );
+}
+
+/// A record's own headers are read through `columns`; a channel the instrument does not have, two channels on one
+/// header, knots under helistab's `speed_m_s`, and the old `tare_n` are each refused at their key.
+#[test]
+fn columns_and_units_are_declared_once_and_their_mistakes_named() {
+    let (code, e) =
+        broken(|d| edit_toml(d, &|t| t.replacen("roll = \"Roll\"", "rol = \"Roll\"", 1)));
+    assert!(
+        code == 2 && e.contains("mru.columns.rol") && e.contains("heave_rate"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen("pitch = \"Pitch\"", "pitch = \"Roll\"", 1)
+        })
+    });
+    assert!(
+        code == 2 && e.contains("mru.columns.pitch") && e.contains("roll already"),
+        "{e}"
+    );
+    // The wind's columns under helistab's headers, which say m/s, while the file declares knots.
+    let (code, e) = broken(|d| {
+        rewrite_rows(d, "wind.csv", "time_s,speed_m_s,from_deg,w_m_s", &|v| {
+            v.to_vec()
+        });
+    });
+    assert!(
+        code == 2 && e.contains("anemometer.speed_unit") && e.contains("say m/s"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| edit_toml(d, &|t| t.replacen("tare =", "tare_n =", 1)));
+    assert!(
+        code == 2 && e.contains("loads.tare_n") && e.contains("reading unit"),
+        "{e}"
+    );
+}
+
+/// A cell read in mV/V: the readings divided by 25 000 N per mV/V (a 50 kN cell at 2 mV/V), its tare with them,
+/// and the scale multiplied by it, is the same analysis; a scale of 0 is refused. What bounds the factor is the
+/// load it gives, so a scale 1000 times too large is refused at the first load past what a wheel carries.
+#[test]
+fn a_load_cell_read_in_mv_per_v_takes_its_scale() {
+    let text = std::fs::read_to_string(dir().join("trial.toml")).unwrap();
+    let table: toml::Value = toml::from_str(&text).unwrap();
+    let array = |v: &toml::Value| -> Vec<f64> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)).unwrap())
+            .collect()
+    };
+    let (tare, scale) = (
+        array(&table["loads"]["tare"]),
+        array(&table["loads"]["scale"]),
+    );
+    let per = 25_000.0;
+    let list = |v: Vec<f64>| {
+        v.iter()
+            .map(|x| format!("{x:e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let (code, e, declared) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let mv_v = |scale_factor: f64| {
+        let (tare, scale) = (tare.clone(), scale.clone());
+        move |d: &Path| {
+            let header = "Time,NoseCell,PortCell,StbdCell";
+            let text = std::fs::read_to_string(d.join("loads.csv")).unwrap();
+            let mut out = vec![header.to_string()];
+            for l in text.lines().skip(1) {
+                let v: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
+                out.push(format!(
+                    "{},{:e},{:e},{:e}",
+                    v[0],
+                    v[1] / per,
+                    v[2] / per,
+                    v[3] / per
+                ));
+            }
+            std::fs::write(d.join("loads.csv"), out.join("\n") + "\n").unwrap();
+            let (t2, s2) = (
+                list(tare.iter().map(|t| t / per).collect()),
+                list(scale.iter().map(|s| s * per * scale_factor).collect()),
+            );
+            edit_toml(d, &|t| {
+                t.lines()
+                    .map(|l| {
+                        if l.starts_with("tare =") {
+                            format!("tare = [{t2}]\n")
+                        } else if l.starts_with("scale =") {
+                            format!("scale = [{s2}]\n")
+                        } else {
+                            format!("{l}\n")
+                        }
+                    })
+                    .collect()
+            });
+        }
+    };
+    let (code, e, mv) = edited(mv_v(1.0));
+    assert_eq!(code, 0, "{e}");
+    let (a, b) = (summary(&declared), summary(&mv));
+    for key in ["mass_kg", "updraft_deg"] {
+        let (x, y) = (num(&a[key]), num(&b[key]));
+        // The readings are written to 16 significant figures: the fits agree far inside 1e-9 of each.
+        assert!((x - y).abs() <= 1e-9 * x.abs(), "{key}: {x} against {y}");
+    }
+    assert!((num(&a["lift"]["mean_n"]) - num(&b["lift"]["mean_n"])).abs() < 1e-6);
+    let (code, e) = broken(mv_v(1000.0));
+    assert!(
+        code == 2 && e.contains("loads.csv") && e.contains("1e7"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| edit_toml(d, &|t| t.replacen("scale = [1, ", "scale = [0, ", 1)));
+    assert!(
+        code == 2 && e.contains("loads.scale[0]") && e.contains("not be 0"),
+        "{e}"
+    );
+}
+
+/// The lever arm is read in the axes declared for it: the MRU's, by default (`lever_arm_m` in marine axes is the
+/// deck's (−x, y, −z), which the plain-conventions test checks against `lever_arm_deck_m`). Declared twice, or
+/// without axes on an anemometer (which has none of its own), it is refused; the same numbers in the other axes
+/// give another analysis.
+#[test]
+fn a_lever_arm_is_read_in_the_axes_declared_for_it() {
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen(
+                "lever_arm_m = [-2, 0, -1]",
+                "lever_arm_m = [-2, 0, -1]\nlever_arm_deck_m = [2, 0, 1]",
+                1,
+            )
+        })
+    });
+    assert!(
+        code == 2 && e.contains("mru.lever_arm_m") && e.contains("once"),
+        "{e}"
+    );
+    let (code, e) = broken(|d| {
+        edit_toml(d, &|t| {
+            t.replacen(
+                "lever_arm_deck_m = [3, 10, -5]",
+                "lever_arm_m = [3, 10, -5]",
+                1,
+            )
+        })
+    });
+    assert!(
+        code == 2 && e.contains("anemometer.lever_arm_axes") && e.contains("required"),
+        "{e}"
+    );
+    let (code, e, marine) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let (code, e, deck) = edited(|d| {
+        edit_toml(d, &|t| {
+            t.replacen(
+                "lever_arm_m = [-2, 0, -1]",
+                "lever_arm_m = [-2, 0, -1]\nlever_arm_axes = \"x_aft_y_stbd_z_up\"",
+                1,
+            )
+        })
+    });
+    assert_eq!(code, 0, "{e}");
+    // Read in the wrong axes the arm puts the CoG 4.5 m from where it is: the rigid-body terms carried to it no
+    // longer follow the loads, and the mass fit's residual grows.
+    let residual = |d: &tempfile::TempDir| num(&summary(d)["mass_fit"]["residual_rms_n"]);
+    let (a, b) = (residual(&marine), residual(&deck));
+    println!("mass fit residual: arm in its axes {a} N, in the wrong ones {b} N");
+    assert!(b > 1.05 * a, "{a} against {b}");
+}
+
+/// A 0–360 record that writes 360.000 and a signed one that writes −180.000 (a logger's rounding) are read as the
+/// directions they are: the analysis is that of the same wind written at 0 and 180.
+#[test]
+fn a_direction_at_the_closed_end_of_its_format_is_the_same_direction() {
+    let near_north = |d: &Path, to: f64| {
+        let text = std::fs::read_to_string(d.join("wind.csv")).unwrap();
+        let mut lines: Vec<String> = text.lines().map(String::from).collect();
+        let mut changed = 0;
+        for line in lines.iter_mut().skip(1) {
+            let mut cells: Vec<String> = line.split(',').map(String::from).collect();
+            let from: f64 = cells[2].parse().unwrap();
+            if from.min(360.0 - from) < 0.5 {
+                cells[2] = format!("{to:.3}");
+                changed += 1;
+            }
+            *line = cells.join(",");
+        }
+        assert!(changed > 0, "the record crosses north");
+        std::fs::write(d.join("wind.csv"), lines.join("\n") + "\n").unwrap();
+    };
+    let (code, e, at_0) = edited(|d| near_north(d, 0.0));
+    assert_eq!(code, 0, "{e}");
+    let (code, e, at_360) = edited(|d| near_north(d, 360.0));
+    assert_eq!(code, 0, "{e}");
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(1.0);
+    let strip = |mut s: serde_json::Value| {
+        s.as_object_mut()
+            .unwrap()
+            .remove("anemometer_direction_format");
+        s
+    };
+    assert!(same(
+        &strip(summary(&at_0)),
+        &strip(summary(&at_360)),
+        &close
+    ));
+}
+
+/// A unit whose vendor composes the mounting roll first (`rotation_order = "roll_pitch_yaw"`, R = R_x·R_y·R_z
+/// from the documented senses): the shipped MRU record rewritten as that unit on the same mounting angles writes it,
+/// declared so, is the same analysis; left at the default order, the same record moves the stationary lateral
+/// residual, which is what the alignment check watches.
+#[test]
+fn a_declared_rotation_order_composes_the_mounting_as_the_vendor_does() {
+    use nalgebra::{Rotation3, Vector3};
+    let text = std::fs::read_to_string(dir().join("trial.toml")).unwrap();
+    let table: toml::Value = toml::from_str(&text).unwrap();
+    let angles: Vec<f64> = table["mru"]["misalignment_deg"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)).unwrap())
+        .collect();
+    let ypr = deck_from_unit([angles[0], angles[1], angles[2]]);
+    let [r, p, y] = [angles[0], angles[1], angles[2]].map(f64::to_radians);
+    let rpy = Rotation3::from_axis_angle(&Vector3::x_axis(), -r)
+        * Rotation3::from_axis_angle(&Vector3::y_axis(), p)
+        * Rotation3::from_axis_angle(&Vector3::z_axis(), -y);
+    // Marine axes ↔ deck axes: a half turn about y, its own inverse.
+    let m = |v: Vector3<f64>| Vector3::new(-v.x, v.y, -v.z);
+    let rewrite = |d: &Path| {
+        rewrite_rows(
+            d,
+            "mru.csv",
+            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s",
+            &|v| {
+                let to = |x, y, z| m(rpy.inverse() * (ypr * m(Vector3::new(x, y, z))));
+                let (f, w) = (to(v[1], v[2], v[3]), to(v[4], v[5], v[6]));
+                vec![v[0], f.x, f.y, f.z, w.x, w.y, w.z]
+            },
+        )
+    };
+    let drop_attitude = |d: &Path| {
+        rewrite_rows(
+            d,
+            "mru.csv",
+            "time_s,f_x_m_s2,f_y_m_s2,f_z_m_s2,p_deg_s,q_deg_s,r_deg_s",
+            &|v| v[..7].to_vec(),
+        )
+    };
+    let (code, e, original) = edited(drop_attitude);
+    assert_eq!(code, 0, "{e}");
+    let (code, e, declared) = edited(|d| {
+        rewrite(d);
+        edit_toml(d, &|t| {
+            t.replacen(
+                "misalignment_deg",
+                "rotation_order = \"roll_pitch_yaw\"\nmisalignment_deg",
+                1,
+            )
+        });
+    });
+    assert_eq!(code, 0, "{e}");
+    let (code, e, undeclared) = edited(rewrite);
+    assert_eq!(code, 0, "{e}");
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-7 * x.abs().max(1.0);
+    let (a, b) = (summary(&original), summary(&declared));
+    assert!(same(&a, &b, &close), "{a}\n{b}");
+    let residual = |s: &serde_json::Value| num(&s["lateral"][0]["residual_mean_n"]);
+    let shift = residual(&summary(&undeclared)) - residual(&a);
+    // The orders differ by products of the angles (0.4°, −0.6°, 1.5°): a few N of the 52 kN weight's sideways share.
+    println!("the undeclared order moves the stationary lateral residual by {shift:.1} N");
+    assert!(shift.abs() > 5.0, "{shift}");
+}
+
+/// An MPOG interval that runs into the rotor run-down: over its last 40 s the lift falls linearly to 40 % (a
+/// rotor slowing down), its loss carried by the wheels in the shares of the rotors-stationary loads. The mean lift
+/// and the fitted updraft drop with no other sign, so the lift less its model must be seen to drift, and named; the
+/// shipped trial, whose rotors hold MPOG, must not be.
+#[test]
+fn an_mpog_interval_that_runs_into_the_run_down_is_named() {
+    let (code, e, steady) = edited(|_| {});
+    assert_eq!(code, 0, "{e}");
+    let s = summary(&steady);
+    let drift = &s["mpog_drift"][0];
+    println!("shipped trial: MPOG drift {drift}");
+    assert!(!e.contains("did not hold their state"), "{e}");
+    let text = std::fs::read_to_string(dir().join("trial.toml")).unwrap();
+    let table: toml::Value = toml::from_str(&text).unwrap();
+    let f = |v: &toml::Value| v.as_float().or(v.as_integer().map(|i| i as f64)).unwrap();
+    let tare: Vec<f64> = table["loads"]["tare"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(f)
+        .collect();
+    let scale: Vec<f64> = table["loads"]["scale"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(f)
+        .collect();
+    let lift = num(&truth()["mean_lift_normal_n"]);
+    let (code, e, run_down) = edited(|d| {
+        let text = std::fs::read_to_string(d.join("loads.csv")).unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+            .collect();
+        let newtons = |r: &Vec<f64>, k: usize| (r[k + 1] - tare[k]) * scale[k];
+        let still: Vec<&Vec<f64>> = rows
+            .iter()
+            .filter(|r| r[0] >= 10.0 && r[0] < 130.0)
+            .collect();
+        let totals: Vec<f64> = (0..3)
+            .map(|k| still.iter().map(|r| newtons(r, k)).sum())
+            .collect();
+        let share: Vec<f64> = totals
+            .iter()
+            .map(|t| t / totals.iter().sum::<f64>())
+            .collect();
+        let mut out = vec![text.lines().next().unwrap().to_string()];
+        for r in &rows {
+            let lost = if (230.0..270.0).contains(&r[0]) {
+                0.6 * lift * (r[0] - 230.0) / 40.0
+            } else {
+                0.0
+            };
+            let cells: Vec<String> = (0..3)
+                .map(|k| format!("{}", r[k + 1] + lost * share[k] / scale[k]))
+                .collect();
+            out.push(format!("{},{}", r[0], cells.join(",")));
+        }
+        std::fs::write(d.join("loads.csv"), out.join("\n") + "\n").unwrap();
+    });
+    assert_eq!(code, 0, "{e}");
+    let r = summary(&run_down);
+    let drift = &r["mpog_drift"][0];
+    println!(
+        "run-down: MPOG drift {drift}, lift {} (steady {}), updraft {}° (steady {}°)",
+        r["lift"]["mean_n"], s["lift"]["mean_n"], r["updraft_deg"], s["updraft_deg"]
+    );
+    assert!(num(&drift["drift_fraction"]) < -0.03, "{drift}");
+    assert!(
+        e.contains("did not hold their state") && e.contains("run-down"),
+        "{e}"
+    );
+    assert!(
+        r["alignment"]["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("run-down")),
+        "{}",
+        r["alignment"]["warnings"]
+    );
 }

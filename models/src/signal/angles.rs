@@ -19,9 +19,10 @@ pub fn unwrap_degrees(deg: &[f64]) -> Vec<f64> {
 /// How a record writes its directions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DirectionFormat {
-    /// (−180°, 180°].
+    /// [−180°, 180°]: both ends, which name one direction, since a logger rounding 179.9996° writes 180.000 and
+    /// one rounding −179.9996° writes −180.000.
     Signed,
-    /// [0°, 360°).
+    /// [0°, 360°], both ends for the same reason.
     ZeroTo360,
 }
 
@@ -36,8 +37,8 @@ impl DirectionFormat {
     /// Whether `deg` is written in this format.
     pub fn holds(self, deg: f64) -> bool {
         match self {
-            DirectionFormat::Signed => deg > -180.0 && deg <= 180.0,
-            DirectionFormat::ZeroTo360 => (0.0..360.0).contains(&deg),
+            DirectionFormat::Signed => (-180.0..=180.0).contains(&deg),
+            DirectionFormat::ZeroTo360 => (0.0..=360.0).contains(&deg),
         }
     }
 
@@ -53,7 +54,7 @@ impl DirectionFormat {
                 Some(i) => Err((i, format!("{}° is not in the declared direction_format = \"{}\"", deg[i], f.name()))),
             },
             None => Self::detect(deg).map_err(|i| {
-                let why = "is in neither direction format, signed (−180, 180] nor 0_360, or mixes them with a value \
+                let why = "is in neither direction format, signed [−180, 180] nor 0_360 [0, 360], or mixes them with a value \
                            before it";
                 (i, format!("{}° {why}", deg[i]))
             }),
@@ -122,5 +123,35 @@ mod tests {
         );
         assert_eq!(DirectionFormat::detect(&[-3.0, 10.0, 359.0]), Err(2));
         assert_eq!(DirectionFormat::detect(&[400.0]), Err(0));
+    }
+
+    /// What a logger writes after rounding: 360.000 in a 0–360 record, −180.000 in a signed one, each the same
+    /// direction as the other end, and told as its format.
+    #[test]
+    fn the_closed_ends_of_either_format_are_accepted() {
+        assert!(DirectionFormat::ZeroTo360.holds(360.0));
+        assert!(DirectionFormat::Signed.holds(-180.0));
+        assert!(!DirectionFormat::ZeroTo360.holds(-0.001));
+        assert!(!DirectionFormat::Signed.holds(180.001));
+        assert_eq!(
+            DirectionFormat::check(&[359.0, 360.0, 0.0], Some(DirectionFormat::ZeroTo360)),
+            Ok(Some(DirectionFormat::ZeroTo360))
+        );
+        assert_eq!(
+            DirectionFormat::detect(&[10.0, 360.0]),
+            Ok(Some(DirectionFormat::ZeroTo360))
+        );
+        assert_eq!(
+            DirectionFormat::detect(&[-180.0, 170.0]),
+            Ok(Some(DirectionFormat::Signed))
+        );
+        assert_eq!(
+            unwrap_degrees(&[359.0, 360.0, 0.0, 1.0]),
+            [359.0, 360.0, 360.0, 361.0]
+        );
+        assert_eq!(
+            unwrap_degrees(&[179.0, -180.0, 180.0]),
+            [179.0, 180.0, 180.0]
+        );
     }
 }

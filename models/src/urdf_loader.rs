@@ -7,8 +7,9 @@
 //!    evaluated at their `<origin>`.
 //! 3. Mass properties are those of all links together (each `<inertial>` moved to the CoG by the parallel-axis
 //!    theorem). The fuselage must have a positive mass (urdf-rs reads a missing `<inertial>` as mass 0, which is
-//!    rejected); no link may have a negative mass; every link with mass needs a positive-definite inertia, and the
-//!    total inertia about the CoG must be positive definite.
+//!    rejected); no link may have a negative mass or one below a gram; every link with mass needs a
+//!    positive-definite inertia whose principal moments a body can have (the two smaller summing to the largest),
+//!    and the total inertia about the CoG must be positive definite.
 //! 4. **Wheels** are the links whose collision geometry is made only of spheres (one or more `<collision>`, all
 //!    `<sphere>`). There must be exactly three. Each contact point is the lowest point of its spheres; the three must
 //!    lie in one horizontal plane (within 1 mm), the deck. The nose wheel N is the one farthest forward; of the
@@ -201,12 +202,29 @@ fn from_robot(path: &Path, robot: &urdf_rs::Robot) -> Result<HelicopterModel, Mo
         if m == 0.0 {
             continue;
         }
+        // A gram: below it a link's mass is a typing error, and the contact solver divides by it.
+        if m < 1e-3 {
+            return Err(err(
+                format!("{element}<mass value>"),
+                format!("mass must be 0 (a frame) or at least 1e-3 kg (got {m})"),
+            ));
+        }
         if !is_positive_definite(&inertia_local) {
             return Err(err(
                 format!("{element}<inertia>"),
                 format!(
                     "inertia must be positive definite (ixx={} iyy={} izz={} ixy={} ixz={} iyz={})",
                     i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz
+                ),
+            ));
+        }
+        if let Some([a, b, c]) = violated_triangle(&inertia_local) {
+            return Err(err(
+                format!("{element}<inertia>"),
+                format!(
+                    "no mass distribution has these principal moments ({a:.6e}, {b:.6e}, {c:.6e} kg·m²): the two \
+                     smaller must sum to at least the largest (ixx={} iyy={} izz={})",
+                    i.ixx, i.iyy, i.izz
                 ),
             ));
         }
@@ -486,6 +504,16 @@ fn mesh_path(urdf: &Path, element: &str, filename: &str) -> Result<std::path::Pa
     } else {
         urdf.parent().unwrap_or(Path::new(".")).join(file)
     })
+}
+
+/// The principal moments, ascending, when the two smaller sum to less than the largest by more than 1 % of it:
+/// I_a + I_b − I_c = 2∫ρ·c² dV ≥ 0 for any body, so such an inertia is a typing error (1 % leaves a flat plate's
+/// equality room for rounded inputs). A near-singular moment beside two large ones fails here.
+fn violated_triangle(m: &Matrix3<f64>) -> Option<[f64; 3]> {
+    let sym = (m + m.transpose()) * 0.5;
+    let mut e: Vec<f64> = sym.symmetric_eigenvalues().iter().copied().collect();
+    e.sort_by(f64::total_cmp);
+    (e[0] + e[1] < 0.99 * e[2]).then(|| [e[0], e[1], e[2]])
 }
 
 fn is_positive_definite(m: &Matrix3<f64>) -> bool {

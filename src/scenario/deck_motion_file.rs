@@ -490,8 +490,9 @@ impl DeckMotionFile {
                     ));
                 }
                 let sea = SeaState {
-                    hs_m: c.positive("deck_motion.hs_m", hs_m)?,
-                    tp_s: c.positive("deck_motion.tp_s", tp_s)?,
+                    // The seas a ship meets: a peak period outside [1, 40] s is no sea state.
+                    hs_m: c.in_range("deck_motion.hs_m", hs_m, 1e-3, 30.0)?,
+                    tp_s: c.in_range("deck_motion.tp_s", tp_s, 1.0, 40.0)?,
                     gamma: c.in_range("deck_motion.gamma", gamma, 1.0, 10.0)?,
                     components,
                     seed,

@@ -41,6 +41,10 @@ use nalgebra::Vector3;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
+/// The least time a rotor state's samples must span for its estimates: the block bootstrap needs blocks, and an
+/// updraft fitted to a fraction of a second is the lift's noise.
+pub const MIN_STATE_S: f64 = 10.0;
+
 pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, HarnessError> {
     let (mut raw, text): (TrialFile, String) = crate::io::read_toml(file)?;
     let base = file.parent().unwrap_or(Path::new("."));
@@ -145,7 +149,20 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     }
     let state_idx =
         |mpog: bool| -> Vec<usize> { (0..n).filter(|&j| samples[j].mpog == mpog).collect() };
-    let (still, turning) = (state_idx(false), state_idx(true));
+    let (mut still, mut turning) = (state_idx(false), state_idx(true));
+    // 1 s of samples, from the median step: the span's mean step counts the excluded periods' gaps.
+    let dt_median = median_step(&samples);
+    let mut short_states = Vec::new();
+    for (name, idx) in [("rotors-stationary", &mut still), ("MPOG", &mut turning)] {
+        let span_s = idx.len() as f64 * dt_median;
+        if !idx.is_empty() && span_s < MIN_STATE_S {
+            short_states.push(format!(
+                "the {name} samples span {span_s:.2} s, under the {MIN_STATE_S} s an estimate needs: no {name} \
+                 estimates are given"
+            ));
+            idx.clear();
+        }
+    }
     let mass_fit = fit_mass(still.iter().map(|&j| &samples[j]));
     // Loads that carry no weight (all zero, say) fit no mass, and every ROS_exp would divide by it.
     if let Some(fit) = mass_fit
@@ -168,7 +185,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
         (None, None) => {
             return Err(check.bad(
                 "loading.mass_kg",
-                "no rotors-stationary sample to fit the mass from (no stationary interval holds two samples): \
+                "no rotors-stationary samples to fit the mass from (a stationary interval needs 10 s of them): \
                  declare the trial's mass, [loading] mass_kg"
                     .into(),
             ))
@@ -181,8 +198,6 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let updraft = lift.and_then(|l| updraft_over(&aero, &motion, &turning, l.mean_n));
     let g = model.geometry();
     let axes = ["NS", "NP", "PS"];
-    // 1 s of samples, from the median step: the span's mean step counts the excluded periods' gaps.
-    let dt_median = median_step(&samples);
     let window = ((1.0 / dt_median).round() as usize) | 1;
     let average = |v: &[f64]| moving_average_in(v, window, &segments);
     let ros_raw: Vec<[f64; 3]> = samples
@@ -309,6 +324,7 @@ pub fn run_trial(file: &Path, out: Option<PathBuf>) -> Result<TrialSummary, Harn
     let mpog_drift = updraft.map_or_else(Vec::new, |theta_u| {
         mpog_drifts(&samples, &motion, &segments, &aero, mass, theta_u)
     });
+    alignment.warnings.extend(short_states);
     alignment.warnings.extend(
         mpog_drift
             .iter()

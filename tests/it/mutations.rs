@@ -1,6 +1,7 @@
 //! A deterministic mutation test over shipped inputs (a scenario, the weighing, the hover, a limits file, a trial):
-//! every number of a file set in turn to 0, −1, ±1e308, NaN and ±inf, every line deleted and every line doubled,
-//! and the command run on the result. The same over the trial's CSV records (cells of the first and last rows, a
+//! every number of a file set in turn to 0, 1e-300 (a tiny positive value, which passes a check for > 0 and then
+//! divides), −1, ±1e308, NaN and ±inf, every line deleted and every line doubled, and the command run on the
+//! result; a type's URDF likewise, its numbers set to tiny values, under a short oleo scenario. The same over the trial's CSV records (cells of the first and last rows, a
 //! column deleted, rows swapped, doubled or cut) and over `ros` cases (every number of a case, every key deleted).
 //! The contract, whatever the input: exit 0, 1 or 2 — never a panic (101), an abort or a signal, never a hang; an
 //! exit 2 says why in one line naming the file; nothing is left under a temporary name; no NaN or null number in
@@ -15,7 +16,7 @@ use std::time::{Duration, Instant};
 const HANG: Duration = Duration::from_secs(60);
 
 /// The values every number is set to.
-const VALUES: [&str; 7] = ["0", "-1", "1e308", "-1e308", "nan", "inf", "-inf"];
+const VALUES: [&str; 8] = ["0", "1e-300", "-1", "1e308", "-1e308", "nan", "inf", "-inf"];
 
 /// The mutants of `text`: each number replaced by each of VALUES, each line deleted, each line doubled.
 fn mutants(text: &str) -> Vec<(String, String)> {
@@ -172,10 +173,13 @@ fn check(command: &str, input: &str, has_out: bool) -> (Vec<String>, [usize; 3])
                     stdout.replace('\n', " ")
                 ))
             }
-            // The trial's table is numbers only.
+            // The trial's table is numbers only, and every estimate it gives has its standard error.
             Some(0) if command == "trial" && table("trial.csv").contains("NaN") => {
                 Some("NaN in trial.csv".into())
             }
+            Some(0) if command == "trial" => serde_json::from_str(&table("trial_summary.json"))
+                .ok()
+                .and_then(|s| estimate_without_se(&s)),
             // A run's table holds finite numbers only, up to where it stopped.
             Some(0) | Some(1)
                 if command == "run"
@@ -294,6 +298,9 @@ fn check_trial_csv(csv: &str) -> (Vec<String>, [usize; 3]) {
         let non_finite = match code {
             Some(0) if table.contains("NaN") => Some("NaN in trial.csv".to_string()),
             Some(0) if summary.contains("NaN") => Some("NaN in trial_summary.json".to_string()),
+            Some(0) => serde_json::from_str(&summary)
+                .ok()
+                .and_then(|s| estimate_without_se(&s)),
             _ => None,
         };
         let names = |e: &str| e.contains(csv);
@@ -306,6 +313,30 @@ fn check_trial_csv(csv: &str) -> (Vec<String>, [usize; 3]) {
         }
     }
     (failures, exits)
+}
+
+/// The first standard error that is null beside its estimate, a number, in a trial summary: `x_se_u` (or `x_se`)
+/// stands beside `x_u` (`x`), `std_error_kg` beside `mass_kg`.
+fn estimate_without_se(v: &serde_json::Value) -> Option<String> {
+    match v {
+        serde_json::Value::Object(map) => map.iter().find_map(|(k, se)| {
+            let estimate = if k == "std_error_kg" {
+                Some("mass_kg".to_string())
+            } else if let Some((head, unit)) = k.split_once("_se_") {
+                Some(format!("{head}_{unit}"))
+            } else {
+                k.strip_suffix("_se").map(String::from)
+            };
+            match estimate.and_then(|e| map.get(&e)) {
+                Some(x) if x.is_number() && se.is_null() => {
+                    Some(format!("{k} is null beside a number"))
+                }
+                _ => estimate_without_se(se),
+            }
+        }),
+        serde_json::Value::Array(a) => a.iter().find_map(estimate_without_se),
+        _ => None,
+    }
 }
 
 /// Files under `dir` with a temporary name.
@@ -453,4 +484,91 @@ fn mutated_ros_cases_give_errors_or_finite_numbers() {
         results.len()
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A type's URDF with each number of its attributes set to a tiny positive value (1e-300, and 1e-12 for a
+/// near-singular inertia), under 5 s of the oleo sea-state scenario: refused at its element (exit 2, naming the
+/// URDF), or run to finite outputs — never a panic, never a run that blows up on a mass or inertia that no body
+/// has.
+#[test]
+fn a_urdf_with_tiny_values_is_refused_at_its_element_or_runs() {
+    let dir = repo("scenarios/s76");
+    let scenario = std::fs::read_to_string(dir.join("foinaven_like_aligned_mpog_oleo.toml"))
+        .unwrap()
+        .replacen("duration_s = 120.0", "duration_s = 5.0", 1);
+    let urdf_path = repo("scenarios/helicopters/s76.urdf");
+    let named = "\"../helicopters/s76.urdf\"";
+    assert!(scenario.contains(named) && scenario.contains("duration_s = 5.0"));
+    let urdf = std::fs::read_to_string(&urdf_path).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let (mut failures, mut exits) = (Vec::new(), [0usize; 3]);
+    let mut k = 0;
+    for (start, len) in quoted_numbers(&urdf) {
+        for v in ["1e-300", "1e-12"] {
+            k += 1;
+            let mut mutant = urdf.clone();
+            mutant.replace_range(start..start + len, v);
+            let file = tmp.path().join(format!("m{k}.urdf"));
+            std::fs::write(&file, &mutant).unwrap();
+            let toml = tmp.path().join(format!("m{k}.toml"));
+            let pointed = scenario.replace(named, &format!("{:?}", file.display().to_string()));
+            std::fs::write(&toml, absolute_paths(&pointed, &dir)).unwrap();
+            let out = tmp.path().join(format!("out{k}"));
+            let (code, _, stderr) = run("run", &toml, Some(&out));
+            if let Some(c @ 0..=2) = code {
+                exits[c as usize] += 1;
+            }
+            let what = format!("{} → {v} at byte {start}", &urdf[start..start + len]);
+            let names =
+                |e: &str| e.contains(&format!("m{k}.urdf")) || e.contains(&format!("m{k}.toml"));
+            let problem = match code {
+                Some(1) => Some(format!(
+                    "a failed run, not a refused input: {}",
+                    stderr.trim()
+                )),
+                _ => verdict(code, &stderr, None, (&names, "naming the URDF")),
+            };
+            if let Some(p) = problem {
+                failures.push(format!("s76.urdf, {what}: {p}"));
+            }
+            let _ = std::fs::remove_dir_all(&out);
+        }
+    }
+    println!("s76.urdf: exits 0/1/2 {exits:?}");
+    assert!(exits[2] > 0, "{exits:?}");
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// (start, length) of each number inside an XML attribute's quotes.
+fn quoted_numbers(s: &str) -> Vec<(usize, usize)> {
+    let b = s.as_bytes();
+    let (mut out, mut i, mut quoted) = (Vec::new(), 0, false);
+    while i < b.len() {
+        let c = b[i];
+        if c == b'"' {
+            quoted = !quoted;
+            i += 1;
+            continue;
+        }
+        let starts =
+            c.is_ascii_digit() || (c == b'-' && b.get(i + 1).is_some_and(u8::is_ascii_digit));
+        let after_word =
+            i > 0 && (b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_' || b[i - 1] == b'.');
+        if quoted && starts && !after_word {
+            let start = i;
+            i += 1;
+            while i < b.len() && (b[i].is_ascii_digit() || b".eE+-".contains(&b[i])) {
+                i += 1;
+            }
+            out.push((start, i - start));
+        } else {
+            i += 1;
+        }
+    }
+    out
 }

@@ -1562,3 +1562,55 @@ fn an_mpog_interval_that_runs_into_the_run_down_is_named() {
         r["alignment"]["warnings"]
     );
 }
+
+/// A rotor state with too little of a record for an estimate: the MPOG interval left out (set to `exclude`), or
+/// the wind record cut 0.9 s into it (4 samples). Neither gives an MPOG estimate — no lift, no updraft, no
+/// block length — and the short one says why; every estimate given has its standard error.
+#[test]
+fn a_rotor_state_too_short_for_an_estimate_gives_none_and_says_why() {
+    let check = |s: &serde_json::Value| {
+        assert!(
+            s["updraft_deg"].is_null() && s["updraft_se_deg"].is_null() && s["lift"].is_null(),
+            "{s}"
+        );
+        assert!(
+            s["uncertainty"]["block_s"][1].is_null() && s["uncertainty"]["block_s"][0].is_number()
+        );
+        assert!(s["mass_fit"]["std_error_kg"].is_number());
+        let states: Vec<&str> = s["lateral"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l["rotors"].as_str().unwrap())
+            .collect();
+        assert_eq!(states, ["stationary"]);
+    };
+    let (code, e, removed) = edited(|d| {
+        edit_toml(d, &|t| {
+            let (head, tail) = t.rsplit_once("state = \"mpog\"").unwrap();
+            format!("{head}state = \"exclude\"{tail}")
+        })
+    });
+    assert_eq!(code, 0, "{e}");
+    check(&summary(&removed));
+    let (code, e, short) = edited(|d| {
+        let text = std::fs::read_to_string(d.join("wind.csv")).unwrap();
+        // The anemometer's clock is 0.8 s behind the loads'.
+        let kept: Vec<&str> = text
+            .lines()
+            .enumerate()
+            .filter(|(k, l)| {
+                *k == 0 || l.split(',').next().unwrap().parse::<f64>().unwrap() - 0.8 < 150.9
+            })
+            .map(|(_, l)| l)
+            .collect();
+        std::fs::write(d.join("wind.csv"), kept.join("\n") + "\n").unwrap();
+    });
+    assert_eq!(code, 0, "{e}");
+    let s = summary(&short);
+    check(&s);
+    assert!(
+        e.contains("the MPOG samples span") && e.contains("under the 10 s"),
+        "{e}"
+    );
+}

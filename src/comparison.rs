@@ -59,8 +59,10 @@ pub struct ModeAgreement {
     pub mode: Mode,
     /// The analytic model the simulation is compared with.
     pub model: Fidelity,
-    /// max |ROS_sim − ROS_analytic(model)| between the settling windows and the first onset.
-    pub ros_max_abs_diff: f64,
+    /// max |ROS_sim − ROS_analytic(model)| between the settling windows and the first onset; None where it is not
+    /// defined: no sample was compared, or the simulated helicopter was off its wheels when comparing began (thrown
+    /// within the first settling window, where a difference compares a tumbling body with statics).
+    pub ros_max_abs_diff: Option<f64>,
     /// Step-to-step alternation of ROS_sim − ROS_analytic(model) over the same samples, while ROS_sim > 0: the RMS
     /// of ¼(e[k+1] − 2e[k] + e[k−1]), which reads a for an alternation of ±a and removes a smooth departure; none
     /// without three consecutive samples.
@@ -180,8 +182,13 @@ pub struct Comparator<'a> {
     t_first_settled_onset: f64,
     /// Samples not yet decided.
     pending: std::collections::VecDeque<Pending>,
-    /// Per fidelity and mode: max |ROS_sim − ROS_analytic| over the decided samples before the first onset.
-    ros_max_abs_diff: [[f64; 5]; 2],
+    /// Per fidelity and mode: max |ROS_sim − ROS_analytic| over the decided samples before the first onset; None
+    /// until one is compared.
+    ros_max_abs_diff: [[Option<f64>; 5]; 2],
+    /// Per fidelity: whether the simulated helicopter stood on all its wheels (every tipping ROS_sim > 0) at the
+    /// first compared sample; None before it. One thrown off its wheels in a settling window is compared with
+    /// nothing quasi-static.
+    started_standing: [Option<bool>; 2],
     /// Per fidelity and mode: the chatter's sum of squares and count, and the last two compared e.
     chatter: [[Chatter; 5]; 2],
     /// The rigid-body ROS of the last compared sample, and the largest change from one to the next.
@@ -274,7 +281,8 @@ impl<'a> Comparator<'a> {
             onsets_seen: 0,
             t_first_settled_onset: f64::INFINITY,
             pending: std::collections::VecDeque::new(),
-            ros_max_abs_diff: [[0.0; 5]; 2],
+            ros_max_abs_diff: [[None; 5]; 2],
+            started_standing: [None; 2],
             chatter: [[Chatter::default(); 5]; 2],
             last_rigid: None,
             max_step_change: 0.0,
@@ -375,11 +383,18 @@ impl<'a> Comparator<'a> {
             for fidelity in Fidelity::ALL {
                 let f = fidelity as usize;
                 let compared = p.settled && p.t_end < t_first[f];
+                if compared && self.started_standing[f].is_none() {
+                    self.started_standing[f] = Some(Mode::ALL.into_iter().all(|mode| {
+                        !matches!(mode, Mode::Tip(_))
+                            || p.ros_sim[mode.index()].is_some_and(|r| r > 0.0)
+                    }));
+                }
                 for mode in Mode::ALL {
                     let m = mode.index();
                     let e = p.diff[f][m].filter(|_| compared);
                     if let Some(e) = e {
-                        self.ros_max_abs_diff[f][m] = self.ros_max_abs_diff[f][m].max(e.abs());
+                        let max = &mut self.ros_max_abs_diff[f][m];
+                        *max = Some(max.unwrap_or(0.0).max(e.abs()));
                     }
                     let positive = p.ros_sim[m].is_some_and(|r| r > 0.0);
                     self.chatter[f][m].push(e.filter(|_| positive));
@@ -462,12 +477,13 @@ impl<'a> Comparator<'a> {
             .iter()
             .flat_map(|t| {
                 let f = t.model as usize;
+                let standing = self.started_standing[f] == Some(true);
                 agreement(
                     run,
                     motion,
                     &zero_crossings,
                     &sim_crossings,
-                    &self.ros_max_abs_diff[f],
+                    &self.ros_max_abs_diff[f].map(|d| d.filter(|_| standing)),
                     &self.chatter[f].map(|c| c.rms()),
                     t,
                     self.tol.settle_s,
@@ -503,7 +519,7 @@ fn agreement(
     motion: &dyn DeckMotion,
     zero_crossings: &[ZeroCrossing],
     sim_crossings: &[ZeroCrossing],
-    ros_max_abs_diff: &[f64; 5],
+    ros_max_abs_diff: &[Option<f64>; 5],
     chatter: &[Option<f64>; 5],
     tol: &Tolerances,
     settle_s: f64,
@@ -538,7 +554,7 @@ fn agreement(
             ),
             _ => (None, None),
         };
-        let reason = if ros_max_abs_diff > tol.ros_max_abs {
+        let reason = if ros_max_abs_diff.is_some_and(|d| d > tol.ros_max_abs) {
             Some("ROS_sim departs from the analytic ROS beyond ros_max_abs")
         } else if sim_t.is_some() != analytic_t.is_some() {
             Some("one of sim and analytic reaches the onset and the other does not")

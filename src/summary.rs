@@ -89,8 +89,9 @@ pub struct ModeJson {
     pub mode: String,
     /// The analytic model compared with: `rigid_body` (always) or `point_mass` (when the scenario asks).
     pub model: &'static str,
-    /// max |ROS_sim − ROS_analytic(model)| before the first onset.
-    pub ros_max_abs_diff: f64,
+    /// max |ROS_sim − ROS_analytic(model)| before the first onset; null where nothing was compared or the simulated
+    /// helicopter was off its wheels when comparing began.
+    pub ros_max_abs_diff: Option<f64>,
     /// Step-to-step alternation of ROS_sim − ROS_analytic(model) over the same samples (RMS of a quarter of the
     /// second difference); absent without three consecutive samples.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -254,7 +255,7 @@ pub fn table(summary: &Summary) -> String {
         };
         let _ = writeln!(
             s,
-            "{:<12} {:>11} {:>10} {:>11} {:>10} {:>12.2e} {:>6}",
+            "{:<12} {:>11} {:>10} {:>11} {:>10} {:>12} {:>6}",
             m.mode,
             f(m.analytic_onset_t, " s"),
             f(
@@ -263,7 +264,8 @@ pub fn table(summary: &Summary) -> String {
             ),
             f(m.sim_onset_t, " s"),
             f(angle(m.sim_onset_t, &summary.sim.zero_crossings), "°"),
-            m.ros_max_abs_diff,
+            m.ros_max_abs_diff
+                .map_or("—".into(), |d| format!("{d:.2e}")),
             match (m.pass, m.expected_disagreement) {
                 (true, false) => "yes",
                 (true, true) => "yes (expected disagreement)",

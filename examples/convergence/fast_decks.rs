@@ -307,7 +307,11 @@ fn measure(root: &Path, model: &HelicopterModel, point: &Point, f: Formulation) 
         .modes
         .iter()
         .filter(|m| m.model == Fidelity::RigidBody && tips.contains(&m.mode))
-        .max_by(|a, b| a.ros_max_abs_diff.total_cmp(&b.ros_max_abs_diff))
+        .max_by(|a, b| {
+            a.ros_max_abs_diff
+                .unwrap_or(0.0)
+                .total_cmp(&b.ros_max_abs_diff.unwrap_or(0.0))
+        })
         .expect("tipping modes");
     let onset_dt_ms = cmp
         .modes
@@ -357,8 +361,8 @@ fn measure(root: &Path, model: &HelicopterModel, point: &Point, f: Formulation) 
     }
     // The window is the comparison's own: the same largest residual.
     assert!(
-        run.failure.is_some() || (residual - worst.ros_max_abs_diff).abs() <= 1e-12,
-        "window differs from the comparison's: {residual} against {}",
+        run.failure.is_some() || (residual - worst.ros_max_abs_diff.unwrap_or(0.0)).abs() <= 1e-12,
+        "window differs from the comparison's: {residual} against {:?}",
         worst.ros_max_abs_diff
     );
     // The largest |trailing n-step mean| of per-mode series.
@@ -411,7 +415,7 @@ fn measure(root: &Path, model: &HelicopterModel, point: &Point, f: Formulation) 
         (second.iter().map(|x| x * x).sum::<f64>() / second.len() as f64).sqrt()
     };
     Measured {
-        residual: worst.ros_max_abs_diff,
+        residual: worst.ros_max_abs_diff.unwrap_or(f64::NAN),
         mode: worst.mode.name().trim_start_matches("tip_"),
         residual_at_step_start: trailing_mean(&from_start, 1),
         residual_at_step_start_mean2: trailing_mean(&from_start, 2),
@@ -491,7 +495,7 @@ fn study_point(
     else {
         return (steps, None);
     };
-    let residual = max_of(tips.iter().map(|m| m.ros_max_abs_diff));
+    let residual = max_of(tips.iter().map(|m| m.ros_max_abs_diff.unwrap_or(f64::NAN)));
     // Chatter of every tipping mode over the second half of the comparison window, where its ROS_sim is positive.
     let settle = sc.agreement.settle_s;
     let t_end = cmp

@@ -113,13 +113,15 @@ fn report(o: &SweepOutcome) {
     for e in &r.error_points {
         outln!("  point {}: {}", e.index, e.failure);
     }
-    for (name, s) in &r.metrics {
+    for (name, m) in &r.metrics {
+        let s = &m.spread;
         outln!(
-            "  {name}: min {:.4e}  median {:.4e}  max {:.4e}  ({} points)",
+            "  {name}: min {:.4e}  median {:.4e}  max {:.4e}  (defined at {} of {} points)",
             s.min,
             s.median,
             s.max,
-            s.n
+            s.n,
+            m.points
         );
     }
     if let Some(p) = &r.onset_probability {

@@ -168,7 +168,7 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                         max_ros_diff = modes
                             .iter()
                             .filter(|m| m.model == "rigid_body" && !m.expected_disagreement)
-                            .map(|m| m.ros_max_abs_diff)
+                            .filter_map(|m| m.ros_max_abs_diff)
                             .reduce(f64::max);
                         expected_disagreement = modes
                             .iter()

@@ -303,10 +303,11 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
     let c = Check { file, text: &text };
     let bad = |key: &str, message: String| c.bad(key, message);
     let positive = |key: &str, v: f64| c.positive(key, v);
-    // What a deck and a planet can be: past these bounds the models divide by nearly nothing.
+    // Below these bounds the models divide by nearly nothing (a heavy gravity stays: tests overload the contacts
+    // with it).
     let mu = c.in_range("mu", raw.mu, 0.01, 10.0)?;
     let duration_s = positive("duration_s", raw.duration_s)?;
-    let g = c.in_range("gravity_m_s2", raw.gravity_m_s2, 1.0, 30.0)?;
+    let g = c.in_range("gravity_m_s2", raw.gravity_m_s2, 1.0, 1e4)?;
     let (placement, fuselage_roll) = raw.placement.build(&c)?;
     let p_n_deck = placement.p_n_deck;
     let deck_accelerates = raw.deck_motion.accelerates();

@@ -54,7 +54,8 @@ pub struct ModeRecord {
     pub sim_onset_t: Option<f64>,
     pub onset_dt_s: Option<f64>,
     pub onset_dangle_deg: Option<f64>,
-    pub ros_max_abs_diff: f64,
+    /// None where it is not defined (see `ModeJson::ros_max_abs_diff`).
+    pub ros_max_abs_diff: Option<f64>,
     pub pass: bool,
 }
 
@@ -137,7 +138,7 @@ impl PointRecord {
         let read = |r: &ModeRecord| match m.field {
             MetricField::OnsetDt => r.onset_dt_s,
             MetricField::OnsetDangle => r.onset_dangle_deg,
-            MetricField::RosMaxAbsDiff => Some(r.ros_max_abs_diff),
+            MetricField::RosMaxAbsDiff => r.ros_max_abs_diff,
             MetricField::OnsetT
             | MetricField::EnvelopeTilt
             | MetricField::EnvelopeDTilt

@@ -35,7 +35,9 @@ pub struct SweepReport {
     pub error_points: Vec<ErrorPoint>,
     /// Points counted: every finished point with a verdict (it completed, or had an onset before it stopped).
     pub counted: usize,
-    pub metrics: BTreeMap<String, Spread>,
+    /// Each metric over the counted points where it is defined (a model compared, an onset on both sides): `n` of
+    /// `points`.
+    pub metrics: BTreeMap<String, MetricStats>,
     /// Sampled designs: the probability of an onset within the scenario's duration, per side, over the counted
     /// points.
     pub onset_probability: Option<BTreeMap<String, Proportion>>,
@@ -51,6 +53,14 @@ pub struct SweepReport {
     /// `[report.limit_check]`: per type, the points inside and outside the generic limit and the type's curve.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub limit_check: Option<super::limit_check::LimitCheckReport>,
+}
+
+/// A metric's statistics over the points where it is defined (`n`, in the spread), of the `points` counted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MetricStats {
+    pub points: usize,
+    #[serde(flatten)]
+    pub spread: Spread,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -276,7 +286,10 @@ pub fn build(sweep: &Sweep, records: &[PointRecord]) -> SweepReport {
         .iter()
         .filter_map(|m| {
             let values: Vec<f64> = completed.iter().filter_map(|r| r.metric(m)).collect();
-            spread(&values).map(|s| (m.name.clone(), s))
+            spread(&values).map(|spread| {
+                let points = completed.len();
+                (m.name.clone(), MetricStats { points, spread })
+            })
         })
         .collect();
     use crate::outcome::{Edge, OutcomeKind};
@@ -454,7 +467,7 @@ pub fn write_csv(sweep: &Sweep, records: &[PointRecord], path: &Path) -> Result<
                             row.push(num(a.sim_onset_t));
                             row.push(num(a.onset_dt_s));
                             row.push(num(a.onset_dangle_deg));
-                            row.push(num(Some(a.ros_max_abs_diff)));
+                            row.push(num(a.ros_max_abs_diff));
                             row.push(a.pass.to_string());
                         }
                         None => row.extend(FIELDS.map(|_| String::new())),

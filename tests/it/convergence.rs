@@ -63,7 +63,7 @@ fn fast_decks_are_converged_under_the_default_settings() {
             .filter(|m| m.mode.starts_with("tip_"))
         {
             assert_eq!(m.model, Fidelity::RigidBody.name());
-            assert!(m.ros_max_abs_diff <= 1e-3, "{at}: {m:?}");
+            assert!(m.ros_max_abs_diff.is_some_and(|d| d <= 1e-3), "{at}: {m:?}");
             let chatter = m.ros_chatter.unwrap();
             assert!(chatter <= helistab::CHATTER_MAX, "{at}: {m:?}");
         }

@@ -239,7 +239,7 @@ fn dynamic_roll_in_the_deck_frame_matches_the_kinematic_deck() {
         .find(|m| m.mode == "tip_NS")
         .unwrap();
     // Measured 7.6e-5; the kinematic deck reads 3.8e-4 at 960 Hz: 2e-4 asserts the deck frame does better.
-    assert!(tip.ros_max_abs_diff < 2e-4, "{:?}", tip);
+    assert!(tip.ros_max_abs_diff.is_some_and(|d| d < 2e-4), "{:?}", tip);
     assert!(s.agreement.pass, "{:?}", s.agreement);
 }
 
@@ -332,7 +332,7 @@ fn dynamic_roll_compares_the_point_mass_model_and_finds_it_late() {
     for mode in ["tip_PS", "slide_pivot", "slide_exact"] {
         let m = pm(mode);
         assert!(
-            m.pass && !m.expected_disagreement && m.ros_max_abs_diff < tol,
+            m.pass && !m.expected_disagreement && m.ros_max_abs_diff.is_some_and(|d| d < tol),
             "{m:?}"
         );
     }
@@ -762,9 +762,10 @@ fn the_streamed_comparison_is_that_of_all_the_samples() {
                     Some((s.ros_sim.get(m.mode)? - analytic).abs())
                 })
                 .fold(0.0, f64::max);
+            // Every shipped scenario stands on its wheels when comparing begins: the maximum is defined.
             assert_eq!(
                 m.ros_max_abs_diff,
-                max,
+                Some(max),
                 "{path} {} {}",
                 m.mode.name(),
                 m.model.name()

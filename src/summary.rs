@@ -108,6 +108,17 @@ pub struct ModeJson {
     pub reason: Option<&'static str>,
     /// The scenario expects this mode to disagree (its documented finding); `pass` then means it did.
     pub expected_disagreement: bool,
+    /// What `pass` held the measured values to.
+    pub tolerance: ToleranceJson,
+}
+
+/// A model's agreement tolerances as the scenario sets them.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ToleranceJson {
+    pub ros_max_abs: f64,
+    /// Null: onset times are not compared.
+    pub onset_time_s: Option<f64>,
+    pub onset_angle_deg: f64,
 }
 
 impl ModeJson {
@@ -159,10 +170,24 @@ pub fn build(scenario: &Scenario, model: &HelicopterModel, run: &Run, cmp: &Comp
             }
         })
         .collect();
+    let tolerance = |model| {
+        let t = scenario
+            .agreement
+            .compared
+            .iter()
+            .find(|t| t.model == model)
+            .expect("a compared model has its tolerances");
+        ToleranceJson {
+            ros_max_abs: t.ros_max_abs,
+            onset_time_s: t.onset_time_s.is_finite().then_some(t.onset_time_s),
+            onset_angle_deg: t.onset_angle.to_degrees(),
+        }
+    };
     let modes = cmp
         .modes
         .iter()
         .map(|m| ModeJson {
+            tolerance: tolerance(m.model),
             mode: m.mode.name().to_string(),
             model: m.model.name(),
             ros_max_abs_diff: m.ros_max_abs_diff,

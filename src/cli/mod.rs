@@ -11,6 +11,7 @@ pub(crate) mod stdout;
 mod sweep;
 mod trial;
 use stdout::outln;
+pub mod junit;
 pub mod validate;
 
 use crate::error::HarnessError;

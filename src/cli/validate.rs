@@ -1,5 +1,6 @@
-//! `helistab validate [DIR=scenarios] [--jobs N]`: run every scenario, write `validation.json` and
-//! `validation.md`, and say whether all of them meet their agreement tolerances.
+//! `helistab validate [DIR=scenarios] [--jobs N] [--junit FILE]`: run every scenario, write `validation.json` and
+//! `validation.md` (and a JUnit report, [`super::junit`]), and say whether all of them meet their agreement
+//! tolerances.
 //!
 //! Scenario files are the `*.toml` files under DIR, except under folders named `helicopters` (type parameter
 //! files), `trials` (trial descriptions), `limits` (envelope files) or `sweeps` (sweep files and their bases).
@@ -27,6 +28,10 @@ pub struct Args {
     /// Report folder.
     #[arg(long, default_value = "out/validate")]
     out: PathBuf,
+    /// Also write a JUnit XML report here: one test suite per scenario, one test case per mode and model, a
+    /// failure carrying the measured value against its tolerance.
+    #[arg(long)]
+    junit: Option<PathBuf>,
     /// Also write the results table into this markdown file, between its `<!-- validation:begin -->` and
     /// `<!-- validation:end -->` markers (the README's table).
     #[arg(long)]
@@ -42,6 +47,9 @@ pub fn execute(args: Args) -> Result<ExitCode, HarnessError> {
         for p in &s.problems {
             eprintln!("error: {p}");
         }
+    }
+    if let Some(file) = &args.junit {
+        write_atomic(file, super::junit::report(&v).as_bytes())?;
     }
     if let Some(file) = args.update_table {
         update_marked_table(&file, &table)?;
@@ -70,6 +78,23 @@ pub struct ScenarioResult {
     pub expected_disagreement: Vec<String>,
     /// Simulated seconds per wall second (recording off, analytic model included).
     pub real_time_factor: Option<f64>,
+    /// Each mode against each compared model: what was measured and what it was held to (empty when the run
+    /// could not start).
+    pub modes: Vec<ModeResult>,
+}
+
+/// One mode's verdict, its measured agreement and the tolerances.
+#[derive(Debug, Serialize)]
+pub struct ModeResult {
+    /// The mode, prefixed by the model when it is not the rigid body (`point_mass tip_NS`).
+    pub label: String,
+    pub pass: bool,
+    pub reason: Option<&'static str>,
+    pub expected_disagreement: bool,
+    pub ros_max_abs_diff: Option<f64>,
+    pub onset_dt_s: Option<f64>,
+    pub onset_dangle_deg: Option<f64>,
+    pub tolerance: crate::summary::ToleranceJson,
 }
 
 #[derive(Debug, Serialize)]
@@ -143,6 +168,7 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                 let mut max_ros_diff = None;
                 let mut expected_disagreement = Vec::new();
                 let mut real_time_factor = None;
+                let mut mode_results = Vec::new();
                 // After Ctrl-C or SIGTERM no scenario starts; those under way stop where they are.
                 let outcome = if crate::interrupt::requested() {
                     Err(HarnessError::RunFailed {
@@ -175,6 +201,19 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                             .filter(|m| m.expected_disagreement)
                             .map(|m| m.label())
                             .collect();
+                        mode_results = modes
+                            .iter()
+                            .map(|m| ModeResult {
+                                label: m.label(),
+                                pass: m.pass,
+                                reason: m.reason,
+                                expected_disagreement: m.expected_disagreement,
+                                ros_max_abs_diff: m.ros_max_abs_diff,
+                                onset_dt_s: m.onset_dt_s,
+                                onset_dangle_deg: m.onset_dangle_deg,
+                                tolerance: m.tolerance,
+                            })
+                            .collect();
                         let simulated = o.summary.steps as f64 * o.summary.dt_s;
                         real_time_factor = Some(simulated / started.elapsed().as_secs_f64());
                         let mut problems: Vec<String> = o
@@ -205,6 +244,7 @@ pub fn validate(dir: &Path, out: &Path, jobs: usize) -> Result<Validation, Harne
                     max_ros_diff,
                     expected_disagreement,
                     real_time_factor,
+                    modes: mode_results,
                 };
                 (result, bad)
             })

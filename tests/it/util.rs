@@ -136,3 +136,31 @@ pub fn run_in_process(
     let summary = helistab::summary::build(scenario, model, &run, &cmp);
     (run, samples, summary)
 }
+
+/// A JUnit XML report read back by a real JUnit consumer, Python's `junitparser` (pip, in the CI venv): per
+/// suite, its name and per case `[name, time, [[result kind, message, type]]]`. None without it, unless
+/// `HELISTAB_REQUIRE_JUNITPARSER` is set (CI), when that is a failure.
+pub fn read_junit(xml: &Path) -> Option<serde_json::Value> {
+    let script = "import sys, json\nfrom junitparser import JUnitXml\nx = JUnitXml.fromfile(sys.argv[1])\n\
+                  print(json.dumps([[s.name, [[c.name, c.time, [[type(r).__name__, r.message, r.type] \
+                  for r in c.result]] for c in s]] for s in x]))";
+    let python = std::env::var_os("HELISTAB_PYTHON").unwrap_or_else(|| "python3".into());
+    let out = Command::new(&python)
+        .arg("-c")
+        .arg(script)
+        .arg(xml)
+        .output();
+    match out {
+        Ok(o) if o.status.success() => Some(serde_json::from_slice(&o.stdout).unwrap()),
+        other if std::env::var_os("HELISTAB_REQUIRE_JUNITPARSER").is_some() => {
+            panic!("junitparser cannot read {}: {other:?}", xml.display())
+        }
+        _ => {
+            eprintln!(
+                "note: no python3 with junitparser (pip install junitparser): {} not read",
+                xml.display()
+            );
+            None
+        }
+    }
+}

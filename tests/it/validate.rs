@@ -297,3 +297,80 @@ fn update_table_rewrites_only_the_marked_block() {
         assert_eq!(std::fs::read_to_string(&plain).unwrap(), text);
     }
 }
+
+/// `validate --junit FILE` read back by junitparser: a suite per scenario, a case per mode and model with the
+/// run's time; a scenario held to a tolerance it cannot meet fails each mode with the measured value against the
+/// tolerance in the message; one that cannot be read is one errored case naming why. The exit codes stay those of
+/// the validation (2: bad input).
+#[test]
+fn a_junit_report_is_read_back_by_a_junit_consumer() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("scenarios");
+    std::fs::create_dir_all(&dir).unwrap();
+    let roll = std::fs::read_to_string(repo("scenarios/reference/dynamic_roll_deck_frame.toml"))
+        .unwrap()
+        .replace(
+            "\"../helicopters/",
+            &format!("\"{}/", repo("scenarios/helicopters").display()),
+        );
+    std::fs::write(dir.join("roll.toml"), &roll).unwrap();
+    assert!(roll.contains("ros_max_abs = 1e-3"));
+    std::fs::write(
+        dir.join("tight.toml"),
+        roll.replace("ros_max_abs = 1e-3", "ros_max_abs = 1e-9"),
+    )
+    .unwrap();
+    std::fs::write(dir.join("broken.toml"), "helicopter = \"nope.urdf\"\n").unwrap();
+    let xml = tmp.path().join("report/junit.xml");
+    let o = crate::util::helistab(&[
+        OsString::from("validate"),
+        OsString::from(&dir),
+        OsString::from("--out"),
+        OsString::from(tmp.path().join("out")),
+        OsString::from("--junit"),
+        OsString::from(&xml),
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    let text = std::fs::read_to_string(&xml).unwrap();
+    assert!(
+        text.starts_with("<?xml") && text.contains("<testsuites"),
+        "{text}"
+    );
+    let Some(report) = crate::util::read_junit(&xml) else {
+        return;
+    };
+    let suites: Vec<&str> = report
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s[0].as_str().unwrap())
+        .collect();
+    assert_eq!(suites, ["broken", "roll", "tight"]);
+    let cases = |k: usize| report[k][1].as_array().unwrap().clone();
+    let broken = cases(0);
+    assert_eq!(broken.len(), 1);
+    assert_eq!(broken[0][2][0][0], "Error");
+    assert!(
+        broken[0][2][0][1].as_str().unwrap().contains("broken.toml"),
+        "{broken:?}"
+    );
+    let modes = ["tip_NS", "tip_NP", "tip_PS", "slide_pivot", "slide_exact"];
+    for (k, fails) in [(1, false), (2, true)] {
+        let c = cases(k);
+        let names: Vec<&str> = c.iter().map(|c| c[0].as_str().unwrap()).collect();
+        assert_eq!(names, modes, "{c:?}");
+        for case in &c {
+            assert!(case[1].as_f64().unwrap() > 0.0, "the run's time: {case:?}");
+            let results = case[2].as_array().unwrap();
+            assert_eq!(results.is_empty(), !fails, "{case:?}");
+            if fails {
+                let message = results[0][1].as_str().unwrap();
+                assert_eq!(results[0][0], "Failure");
+                assert!(
+                    message.contains("against ros_max_abs = 1.000e-9"),
+                    "{message}"
+                );
+            }
+        }
+    }
+}

@@ -8,8 +8,8 @@
 use crate::modes::Mode;
 use rerun::blueprint::components::{PanelState, PlayState};
 use rerun::blueprint::{
-    Blueprint, BlueprintPanel, ContainerLike, Horizontal, Spatial2DView, Spatial3DView, Tabs,
-    TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
+    Blueprint, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial2DView,
+    Spatial3DView, Tabs, TextDocumentView, TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
 
 fn plot(name: &str, entities: &[String]) -> ContainerLike {
@@ -20,12 +20,13 @@ fn plot(name: &str, entities: &[String]) -> ContainerLike {
 }
 
 /// The `time` timeline, following the data: a finished recording opens at its end, with the whole event log and
-/// every plot drawn (play replays it). The panel collapsed to its playback bar, and the blueprint tree closed, leave
-/// the views the room.
+/// every plot drawn (play replays it). The panel collapsed to its playback bar, and the blueprint tree and the
+/// selection panel closed, leave the views the room.
 fn panels(blueprint: Blueprint) -> Blueprint {
     blueprint
         .with_auto_views(false)
         .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
         .with_time_panel(
             TimePanel::new()
                 .with_timeline("time")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates docs/img/*.png: Rerun's viewer (rerun-sdk 0.36.3) renders each recording headlessly, in the layout
 # the recording carries, under Xvfb with Mesa's software Vulkan (the viewer needs an R32Float target that Mesa's GL
-# lacks). Needs, on Debian: xvfb mesa-vulkan-drivers xdotool pngquant, and a `rerun` CLI on PATH (or in $RERUN).
+# lacks). Needs, on Debian: xvfb mesa-vulkan-drivers xdotool pngquant imagemagick, python3, and a `rerun` CLI on PATH
+# (or in $RERUN).
 #
 #     tools/screenshots.sh [NAME…]  # from the repository root; builds helistab in release mode; NAME: only the
 #                                   # pictures named (dynamic_roll, tilt_ramp_tip, trial, hms)
@@ -29,13 +30,15 @@ want() {
     return 1
 }
 
-# A scenario cut at `duration_s` (its relative paths made absolute), run into $work/NAME.
+# A scenario cut at `duration_s` (its relative paths made absolute), run into $work/NAME; the run stops there, not
+# after the onset's outcome is decided (`[outcome] after_onset_s = 0`).
 cut_run() {
     local name="$1" scenario="$2" duration="$3"
     local dir
     dir="$(cd "$(dirname "$scenario")" && pwd)"
     sed -e "s|^duration_s = .*|duration_s = $duration|" \
         -e "s|\"\.\./|\"$dir/../|g" "$scenario" >"$work/$name.toml"
+    printf '\n[outcome]\nafter_onset_s = 0.0\n' >>"$work/$name.toml"
     "$bin" run "$work/$name.toml" --out "$work/$name" >/dev/null
 }
 
@@ -46,13 +49,22 @@ shot() {
     # The pointer kept off the window while the viewer starts, so that no hover tooltip is in the picture.
     (for _ in $(seq 200); do xdotool mousemove 1919 1199 2>/dev/null || true; sleep 0.1; done) &
     local mover=$!
-    timeout 120 "$rerun" "$rrd" --window-size 1600x1000 --screenshot-to "$png" >"$work/viewer.log" 2>&1 || rc=$?
+    # The viewer's start-up notifications cover the top right for a few seconds: a picture with them is retaken.
+    local attempt covered
+    for attempt in 1 2 3 4 5 6; do
+        rm -f "$png"
+        timeout 120 "$rerun" "$rrd" --window-size 1600x1000 --screenshot-to "$png" >"$work/viewer.log" 2>&1 || rc=$?
+        if [[ ! -s "$png" ]]; then
+            kill "$mover" 2>/dev/null || true
+            echo "screenshots: the viewer wrote no $png (exit $rc):" >&2
+            tail -20 "$work/viewer.log" >&2
+            exit 1
+        fi
+        covered="$(python3 tools/notification_area.py "$png")"
+        python3 -c "import sys; sys.exit(float(sys.argv[1]) > 0.35)" "$covered" && break
+        echo "screenshots: notifications cover $covered of the corner (attempt $attempt), retaking" >&2
+    done
     kill "$mover" 2>/dev/null || true
-    if [[ ! -s "$png" ]]; then
-        echo "screenshots: the viewer wrote no $png (exit $rc):" >&2
-        tail -20 "$work/viewer.log" >&2
-        exit 1
-    fi
     # 256 colours: a sixth of the size, the same picture to the eye.
     pngquant --quality 60-90 --speed 1 --force --output "$png" "$png"
     echo "$png"

@@ -7,15 +7,24 @@
 //! the deck's own frame (`[solver] deck_frame`); then the dynamic roll over the quasi-static validity study's fast
 //! decks (`convergence/fast_decks.rs`). The reading of the tables is `examples/convergence_reading.md`, appended as
 //! it is: the part before its fast-deck heading after the first four tables, the rest after the fast-deck tables.
+//! Last, the recorded inputs (`convergence/recorded.rs`, its reading `convergence/recorded_reading.md`), which
+//! `convergence recorded` prints alone.
 
 #[path = "convergence/fast_decks.rs"]
 mod fast_decks;
+#[path = "convergence/recorded.rs"]
+mod recorded;
 
 use helistab::{runner, scenario};
 use std::path::Path;
 
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // `convergence recorded`: the recorded-input section alone, to measure it without the rest.
+    if std::env::args().nth(1).as_deref() == Some("recorded") {
+        recorded::section(root);
+        return;
+    }
     println!("# Convergence of the rapier scene\n");
     println!(
         "Regenerate with `cargo run --release --example convergence > docs/convergence.md`.\n"
@@ -105,4 +114,6 @@ fn main() {
     print!("{}", &reading[..split]);
     fast_decks::section(root);
     print!("{}", &reading[split..]);
+    recorded::section(root);
+    print!("{}", include_str!("convergence/recorded_reading.md"));
 }

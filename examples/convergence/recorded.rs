@@ -2,7 +2,7 @@
 //! logger writes them): what the record puts above the quasi-static band beside the smooth sea state and gusts it
 //! was sampled from (`examples/recorded_deck/generator.toml`), and how far the wheels creep, and how large the
 //! residual is on either side of the band, on rigid wheels against the step and the solver iterations, and on the
-//! type's tyres.
+//! type's tyres; and the rocking mode rapier's rigid contacts give the body, against the same settings.
 
 use helistab::{runner, scenario};
 use std::path::Path;
@@ -109,6 +109,79 @@ pub fn section(root: &Path) {
             "| {wheels} | {hz:.0} Hz × {it} | {:.3} | {:.2e} | {:.2e} | {:.2e} | {:.2} |",
             m.slide_mm, m.residual_max, m.below_max, m.above_max, m.band_hz
         );
+    }
+    println!();
+    rocking(root);
+}
+
+/// The rocking mode of the reference type on rapier's rigid contacts: a 0.05 s, 2 m/s² sideways pulse of the deck,
+/// then the body's free roll rate about the deck's x axis, its frequency from the zero crossings and its damping
+/// ratio from the decrement of successive peaks of one sign, against the step and the iterations.
+pub fn rocking(root: &Path) {
+    let file = root.join("scenarios/reference/pulse_tip.toml");
+    println!("### The rocking mode on rigid contacts (the reference type, a 0.05 s sideways pulse of 2 m/s²)\n");
+    println!("| step × iterations | frequency, Hz | damping ratio | cycles seen |");
+    println!("|---|---|---|---|");
+    for (hz, it) in [
+        (240.0, 1),
+        (240.0, 4),
+        (480.0, 1),
+        (480.0, 4),
+        (960.0, 1),
+        (960.0, 4),
+    ] {
+        let mut doc: toml_edit::DocumentMut = std::fs::read_to_string(&file)
+            .expect("the scenario reads")
+            .parse()
+            .expect("the scenario is TOML");
+        doc["duration_s"] = toml_edit::value(3.0);
+        doc["deck_motion"]["amplitude_m_s2"] = toml_edit::value(2.0);
+        doc["deck_motion"]["duration_s"] = toml_edit::value(0.05);
+        doc["deck_motion"]["direction_deg"] = toml_edit::value(0.0);
+        doc["solver"]["step_hz"] = toml_edit::value(hz);
+        doc["solver"]["iterations"] = toml_edit::value(it);
+        let sc = scenario::parse(&file, doc.to_string()).expect("the scenario loads");
+        let model = sc.helicopter().expect("the type loads");
+        let (_, samples) = runner::run(&sc, &model);
+        // The free response: from the pulse's end, the roll rate relative to the still deck.
+        let free: Vec<(f64, f64)> = samples
+            .iter()
+            .filter(|s| s.sim.t > 1.05)
+            .map(|s| (s.sim.t, s.sim.w_body_world.x))
+            .collect();
+        let crossings: Vec<f64> = free
+            .windows(2)
+            .filter(|w| w[0].1.signum() != w[1].1.signum() && w[0].1 != 0.0)
+            .map(|w| w[0].0 - w[0].1 * (w[1].0 - w[0].0) / (w[1].1 - w[0].1))
+            .collect();
+        // Peaks between successive crossings, with their sign.
+        let peaks: Vec<f64> = crossings
+            .windows(2)
+            .filter_map(|c| {
+                free.iter()
+                    .filter(|(t, _)| *t > c[0] && *t < c[1])
+                    .map(|(_, w)| *w)
+                    .max_by(|a, b| a.abs().total_cmp(&b.abs()))
+            })
+            .collect();
+        // Peaks above the noise floor: a hundredth of the first.
+        let live: Vec<f64> = peaks
+            .iter()
+            .copied()
+            .take_while(|p| p.abs() > 0.01 * peaks.first().map_or(0.0, |f| f.abs()))
+            .collect();
+        let cycles = live.len() / 2;
+        if live.len() < 3 || crossings.len() < 3 {
+            println!(
+                "| {hz:.0} Hz × {it} | — | overdamped (fewer than 3 half-cycles) | {cycles} |"
+            );
+            continue;
+        }
+        let n = live.len().min(crossings.len() - 1);
+        let frequency = (n as f64 - 1.0) / (2.0 * (crossings[n - 1] - crossings[0]));
+        let delta = (live[0].abs() / live[2].abs()).ln();
+        let zeta = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
+        println!("| {hz:.0} Hz × {it} | {frequency:.1} | {zeta:.3} | {cycles} |");
     }
     println!();
 }

@@ -64,7 +64,7 @@ fn one() -> f64 {
     1.0
 }
 fn msi_max() -> f64 {
-    91.0
+    super::msi_wsi_limit::GENERIC_MSI_MAX
 }
 fn wsi_limit() -> f64 {
     43.0

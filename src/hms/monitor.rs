@@ -38,7 +38,7 @@ impl Default for HmsSettings {
     fn default() -> Self {
         HmsSettings {
             r_factor: 1.0,
-            msi_max: 91.0,
+            msi_max: super::msi_wsi_limit::GENERIC_MSI_MAX,
             wsi_limit_kt: 43.0,
             limits: MotionLimits {
                 roll_deg: 3.0,

@@ -5,6 +5,9 @@ use crate::error::HarnessError;
 use serde::Serialize;
 use std::path::Path;
 
+/// The generic limit's MSI at no wind, the standard's default for a vessel of R factor 1 (docs/hms.md).
+pub const GENERIC_MSI_MAX: f64 = 91.0;
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum MsiWsiLimit {

@@ -11,6 +11,7 @@ use super::file::LimitsSpec;
 use super::output::mode_names;
 use super::Limits;
 use crate::error::HarnessError;
+use crate::hms::msi_wsi_limit::{MsiWsiLimit, GENERIC_MSI_MAX};
 use crate::svg::{s, write_svg as write, Area};
 use plotters::prelude::*;
 use std::path::Path;
@@ -88,13 +89,18 @@ fn msi_wsi_limit(root: &Area<'_>, spec: &LimitsSpec, l: &Limits) -> Result<(), S
         .y_desc("MSI (10·atan(MMS), degrees)")
         .draw()
         .map_err(s)?;
+    let generic = MsiWsiLimit::Generic {
+        msi_max: GENERIC_MSI_MAX,
+    };
     chart
         .draw_series(LineSeries::new(
-            [(0.0, 91.0), (100.0, 0.0)],
+            (0..=100).filter_map(|w| Some((w as f64, generic.msi_at(w as f64)?))),
             BLACK.stroke_width(2),
         ))
         .map_err(s)?
-        .label("generic limit: MSI/91 + WSI/100 = 1")
+        .label(format!(
+            "generic limit: MSI/{GENERIC_MSI_MAX} + WSI/100 = 1"
+        ))
         .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(2)));
     for (k, c) in l.msi_wsi.iter().enumerate() {
         let col = LEVEL_COLOURS[(k + 2) % LEVEL_COLOURS.len()];

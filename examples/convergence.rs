@@ -18,6 +18,21 @@ mod recorded;
 use helistab::{runner, scenario};
 use std::path::Path;
 
+/// The scenario run to its end and compared with its analytic models, as `helistab run` does.
+fn run_compared(sc: &scenario::Scenario) -> (runner::Run, helistab::Comparison) {
+    let model = sc.helicopter().expect("the type loads");
+    let (run, samples) = runner::run(sc, &model);
+    let analytic = helistab::QuasiStatic::new(&model, sc);
+    let cmp = helistab::compare(
+        &run,
+        &samples,
+        &analytic,
+        sc.deck_motion.as_ref(),
+        &sc.agreement,
+    );
+    (run, cmp)
+}
+
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     // `convergence recorded`: the recorded-input section alone, to measure it without the rest.
@@ -76,16 +91,7 @@ fn main() {
                 sc.solver.dt = 1.0 / hz;
                 sc.solver.num_solver_iterations = it;
                 sc.solver.deck_frame = deck_frame;
-                let model = sc.helicopter().expect("model loads");
-                let (run, samples) = runner::run(&sc, &model);
-                let analytic = helistab::QuasiStatic::new(&model, &sc);
-                let cmp = helistab::compare(
-                    &run,
-                    &samples,
-                    &analytic,
-                    sc.deck_motion.as_ref(),
-                    &sc.agreement,
-                );
+                let (run, cmp) = run_compared(&sc);
                 let m = cmp
                     .modes
                     .iter()

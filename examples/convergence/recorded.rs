@@ -32,16 +32,7 @@ fn measure(file: &Path, step_hz: f64, iterations: i64, tyres: bool) -> Measured 
     doc["solver"]["iterations"] = toml_edit::value(iterations);
     doc["undercarriage"]["tyres"] = toml_edit::value(tyres);
     let sc = scenario::parse(file, doc.to_string()).expect("the scenario loads");
-    let model = sc.helicopter().expect("the type loads");
-    let (run, samples) = runner::run(&sc, &model);
-    let analytic = helistab::QuasiStatic::new(&model, &sc);
-    let cmp = helistab::compare(
-        &run,
-        &samples,
-        &analytic,
-        sc.deck_motion.as_ref(),
-        &sc.agreement,
-    );
+    let (run, cmp) = super::run_compared(&sc);
     let split = &cmp.residual_split;
     let tips = || {
         split
@@ -114,6 +105,12 @@ pub fn section(root: &Path) {
     rocking(root);
 }
 
+/// The pulse that sets the body rocking: its start, duration (s) and amplitude (m/s²), small enough that it neither
+/// tips nor slides the body.
+const PULSE_START_S: f64 = 1.0;
+const PULSE_S: f64 = 0.05;
+const PULSE_M_S2: f64 = 2.0;
+
 /// The rocking mode of the reference type on rapier's rigid contacts: a 0.05 s, 2 m/s² sideways pulse of the deck,
 /// then the body's free roll rate about the deck's x axis, its frequency from the zero crossings and its damping
 /// ratio from the decrement of successive peaks of one sign, against the step and the iterations.
@@ -135,8 +132,9 @@ pub fn rocking(root: &Path) {
             .parse()
             .expect("the scenario is TOML");
         doc["duration_s"] = toml_edit::value(3.0);
-        doc["deck_motion"]["amplitude_m_s2"] = toml_edit::value(2.0);
-        doc["deck_motion"]["duration_s"] = toml_edit::value(0.05);
+        doc["deck_motion"]["amplitude_m_s2"] = toml_edit::value(PULSE_M_S2);
+        doc["deck_motion"]["start_s"] = toml_edit::value(PULSE_START_S);
+        doc["deck_motion"]["duration_s"] = toml_edit::value(PULSE_S);
         doc["deck_motion"]["direction_deg"] = toml_edit::value(0.0);
         doc["solver"]["step_hz"] = toml_edit::value(hz);
         doc["solver"]["iterations"] = toml_edit::value(it);
@@ -146,7 +144,7 @@ pub fn rocking(root: &Path) {
         // The free response: from the pulse's end, the roll rate relative to the still deck.
         let free: Vec<(f64, f64)> = samples
             .iter()
-            .filter(|s| s.sim.t > 1.05)
+            .filter(|s| s.sim.t > PULSE_START_S + PULSE_S)
             .map(|s| (s.sim.t, s.sim.w_body_world.x))
             .collect();
         let crossings: Vec<f64> = free

@@ -41,7 +41,8 @@ pub struct MruFile {
 }
 
 /// A lever arm as declared: in deck axes, or in named axes (x forward, z down from an installation report, say).
-/// Its axes are the deck's directions, not turned by an MRU's misalignment.
+/// Its axes are the deck's directions, not turned by an MRU's misalignment. Its three keys stand in each instrument's
+/// table (serde's `flatten` would lose `deny_unknown_fields` and the keys' line numbers), and are gathered here.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct LeverArmFile {
     pub lever_arm_deck_m: Option<[f64; 3]>,

@@ -1309,6 +1309,7 @@ fn a_load_cell_read_in_mv_per_v_takes_its_scale() {
         // The readings are written to 16 significant figures: the fits agree far inside 1e-9 of each.
         assert!((x - y).abs() <= 1e-9 * x.abs(), "{key}: {x} against {y}");
     }
+    // The mean lift, ~9.6 kN, to 1e-6 N: 1e-10 of it, the same rounding as the fits above.
     assert!((num(&a["lift"]["mean_n"]) - num(&b["lift"]["mean_n"])).abs() < 1e-6);
     let (code, e) = broken(mv_v(1000.0));
     assert!(
@@ -1371,6 +1372,8 @@ fn a_lever_arm_is_read_in_the_axes_declared_for_it() {
     let residual = |d: &tempfile::TempDir| num(&summary(d)["mass_fit"]["residual_rms_n"]);
     let (a, b) = (residual(&marine), residual(&deck));
     println!("mass fit residual: arm in its axes {a} N, in the wrong ones {b} N");
+    // Measured 100.8 N against 106.7 N (5.8 % more); the inputs are fixed, so 5 % holds the whole effect but its
+    // last tenth, and an arm read in its axes correctly can only lower the residual.
     assert!(b > 1.05 * a, "{a} against {b}");
 }
 

@@ -23,7 +23,7 @@ pub use deck_frame::DeckFrameField;
 pub use onset::{extrapolated_crossing, OnsetDetector, OnsetEvent, OnsetKind};
 pub use readout::{StepReadout, WheelReading};
 pub use scene::{PointForceWorld, Scene};
-pub use settings::SolverSettings;
+pub use settings::{ContactSoftness, SolverSettings};
 pub use tyre::{TyreContact, TyreForce};
 pub use undercarriage::{
     split_mass, static_deflections, static_wheel_loads, tyre_mounts, SplitMass, UNSPRUNG_FRACTION,

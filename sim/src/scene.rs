@@ -129,6 +129,11 @@ impl Scene {
             },
             ..IntegrationParameters::default()
         };
+        if let Some(c) = settings.contact_softness {
+            let spring = SpringCoefficients::new(c.natural_frequency_hz, c.damping_ratio);
+            params.contact_softness = spring;
+            params.static_contact_softness = spring;
+        }
 
         if model.oleos.is_some() {
             // rapier's contact softness is relative to the bodies' masses: a wheel body of 1 % of the helicopter's

@@ -41,6 +41,21 @@ pub struct SolverSettings {
     /// still or tilting deck; a scenario on a moving deck takes it on by default, where the kinematic deck is not
     /// converged at any affordable step (`docs/convergence.md`, fast decks).
     pub deck_frame: bool,
+    /// The contacts' softness, rapier's `natural_frequency` (Hz) and `damping_ratio` of its soft constraint, for
+    /// every contact of the scene (all of them are with the deck). `None`: rapier's own, 60 Hz, ζ = 10 against a
+    /// fixed body (the deck frame's deck) and 30 Hz, ζ = 10 against a moving one (the kinematic deck). The body's
+    /// rocking on rigid wheels is this spring's, not the undercarriage's (`docs/convergence.md`, recorded inputs).
+    pub contact_softness: Option<ContactSoftness>,
+}
+
+/// One soft-contact spring as rapier parameterises it: relative to the bodies' masses, so a frequency, not a
+/// stiffness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSoftness {
+    /// Natural frequency, Hz.
+    pub natural_frequency_hz: f64,
+    /// Damping ratio (1 = critical).
+    pub damping_ratio: f64,
 }
 
 impl Default for SolverSettings {
@@ -55,6 +70,7 @@ impl Default for SolverSettings {
             frictionless_settle_steps: 1,
             oleo_multibody: true,
             deck_frame: false,
+            contact_softness: None,
         }
     }
 }
@@ -81,6 +97,12 @@ impl SolverSettings {
         }
         if self.frictionless_settle_steps == 0 {
             out.push("frictionless_settle_steps = 0 locks in spurious friction from the first step (early slip)".into());
+        }
+        if let Some(c) = self.contact_softness {
+            out.push(format!(
+                "contact softness {} Hz, damping ratio {} instead of rapier's: the wheels' sink and the body's rocking on them change",
+                c.natural_frequency_hz, c.damping_ratio
+            ));
         }
         if self.can_sleep != d.can_sleep {
             out.push("can_sleep = true: a sleeping helicopter reads stale contact impulses".into());

@@ -372,3 +372,65 @@ fn a_new_body_reads_its_centre_of_mass_as_zero_until_it_steps() {
     assert_eq!(bodies[h].center_of_mass(), Vector::ZERO);
     assert_eq!(bodies[h].local_center_of_mass(), Vector::ZERO);
 }
+
+/// The contacts' softness is the setting's: at rest on a level deck a wheel sinks about g_eff/ω² of the contact's
+/// spring, so a quarter of the frequency sinks it about 16 times as far. And whatever its damping ratio, the body on
+/// rigid wheels does not ring after a push: its roll rate relaxes without changing sign (docs/convergence.md,
+/// recorded inputs), so a rigid-wheel body has no rocking mode of its own.
+#[test]
+fn fact_contact_softness_sets_the_sink_and_the_body_does_not_ring() {
+    let model = reference();
+    let settled = |softness: helistab_sim::ContactSoftness, push: bool| {
+        let settings = SolverSettings {
+            contact_softness: Some(softness),
+            ..SolverSettings::default()
+        };
+        // A 0.05 s sideways push at the CoG at 1 s, 0.2·m·g: well short of tipping.
+        let f = 0.2 * weight(&model);
+        let cog = model.p_cog_body;
+        run(&model, &still(), 0.65, settings, 720, move |k| {
+            let t = k as f64 * settings.dt;
+            if push && (1.0..1.05).contains(&t) {
+                vec![PointForceWorld {
+                    force_world: Vector3::new(0.0, f, 0.0),
+                    p_world: cog,
+                }]
+            } else {
+                vec![]
+            }
+        })
+    };
+    let soft = |f, z| helistab_sim::ContactSoftness {
+        natural_frequency_hz: f,
+        damping_ratio: z,
+    };
+    let sink =
+        |r: &[StepReadout]| -r.last().unwrap().wheels.iter().map(|w| w.gap).sum::<f64>() / 3.0;
+    let stiff = sink(&settled(soft(60.0, 10.0), false));
+    let loose = sink(&settled(soft(15.0, 10.0), false));
+    assert!(stiff > 0.0, "a loaded wheel sinks: {stiff:e} m");
+    let ratio = loose / stiff;
+    assert!(
+        (15.0..17.0).contains(&ratio),
+        "a quarter of the frequency sinks the wheels {ratio:.1}× as far (16 expected): {loose:e} m vs {stiff:e} m"
+    );
+    for z in [10.0, 1.0, 0.1] {
+        let r = settled(soft(60.0, z), true);
+        let free: Vec<f64> = r
+            .iter()
+            .filter(|s| s.t > 1.1)
+            .map(|s| s.w_body_world.x)
+            .collect();
+        let peak = free.iter().fold(0.0f64, |m, w| m.max(w.abs()));
+        assert!(peak > 0.0, "the push rolls the body");
+        let live: Vec<f64> = free.into_iter().filter(|w| w.abs() > 0.05 * peak).collect();
+        let sign_changes = live
+            .windows(2)
+            .filter(|w| w[0].signum() != w[1].signum())
+            .count();
+        assert_eq!(
+            sign_changes, 0,
+            "at ζ = {z} the free roll rate changes sign {sign_changes} times above 5 % of its peak {peak:e} rad/s"
+        );
+    }
+}

@@ -20,7 +20,7 @@ use crate::error::HarnessError;
 pub(crate) use crate::io::Check;
 use helistab_models::Placement;
 use helistab_models::{DeckMotion, HelicopterModel, Helideck, HelideckShape};
-use helistab_sim::SolverSettings;
+use helistab_sim::{ContactSoftness, SolverSettings};
 use nalgebra::{Vector2, Vector3};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -227,6 +227,9 @@ pub struct SolverFile {
     /// Default: true on a deck that accelerates (harmonic, vessel, MRU record, sea state), false on a still or
     /// tilting one (see [`DeckMotionFile::accelerates`]).
     pub deck_frame: Option<bool>,
+    /// rapier's contact softness for every contact (Hz and damping ratio), both or neither; none: rapier's own.
+    pub contact_frequency_hz: Option<f64>,
+    pub contact_damping_ratio: Option<f64>,
 }
 
 impl Default for SolverFile {
@@ -242,6 +245,8 @@ impl Default for SolverFile {
             frictionless_settle_steps: d.frictionless_settle_steps,
             oleo_multibody: d.oleo_multibody,
             deck_frame: None,
+            contact_frequency_hz: None,
+            contact_damping_ratio: None,
         }
     }
 }
@@ -353,6 +358,28 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
             format!("at solver.step_hz = {step_hz} makes no step (got {duration_s} s)"),
         ));
     }
+    let contact_softness = match (
+        raw.solver.contact_frequency_hz,
+        raw.solver.contact_damping_ratio,
+    ) {
+        (None, None) => None,
+        (Some(f), Some(z)) => Some(ContactSoftness {
+            natural_frequency_hz: c.in_range("solver.contact_frequency_hz", f, 1.0, 1e4)?,
+            damping_ratio: c.in_range("solver.contact_damping_ratio", z, 1e-3, 1e3)?,
+        }),
+        (Some(f), None) => {
+            return Err(bad(
+                "solver.contact_frequency_hz",
+                format!("needs solver.contact_damping_ratio beside it, rapier's spring has both (got {f} alone)"),
+            ))
+        }
+        (None, Some(z)) => {
+            return Err(bad(
+                "solver.contact_damping_ratio",
+                format!("needs solver.contact_frequency_hz beside it, rapier's spring has both (got {z} alone)"),
+            ))
+        }
+    };
     let solver = SolverSettings {
         dt: 1.0 / step_hz,
         num_solver_iterations: raw.solver.iterations,
@@ -365,6 +392,7 @@ pub fn parse(file: &Path, text: String) -> Result<Scenario, HarnessError> {
         // The kinematic deck's readings are not converged on an accelerating deck at any affordable step
         // (docs/convergence.md, fast decks); the deck frame at the default 240 Hz × 4 is.
         deck_frame: raw.solver.deck_frame.unwrap_or(deck_accelerates),
+        contact_softness,
     };
     let agreement = raw.agreement.build(&c)?;
 

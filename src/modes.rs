@@ -14,7 +14,7 @@
 
 use helistab_analytic::InPlaneLoad;
 use helistab_analytic::{ros_all, ros_from_reactions};
-use helistab_analytic::{ros_slide_exact, ros_slide_exact_from, Centre};
+use helistab_analytic::{ros_slide_exact_near, Centre};
 use helistab_analytic::{ros_slide_pivot, ros_slide_pivot_from};
 use helistab_analytic::{ros_slide_translation, ros_slide_translation_from};
 use helistab_analytic::{Geometry, LoadState, Reactions, TipAxis, Wheel};
@@ -80,8 +80,14 @@ fn centre_point(geometry: &Geometry, centre: &Centre) -> Option<Vector2<f64>> {
     }
 }
 
-/// Every mode from the analytic statics of a load state.
-pub fn analytic(geometry: &Geometry, load: &LoadState, mu: f64) -> ModeRos {
+/// Every mode from the analytic statics of a load state; `near`: a guess of the sliding centre (the last step's),
+/// which saves the exact analysis work and does not change its answer.
+pub fn analytic(
+    geometry: &Geometry,
+    load: &LoadState,
+    mu: f64,
+    near: Option<Vector2<f64>>,
+) -> ModeRos {
     let mut out = ModeRos::default();
     if let Ok(tip) = ros_all(geometry, load) {
         for axis in TipAxis::ALL {
@@ -94,7 +100,16 @@ pub fn analytic(geometry: &Geometry, load: &LoadState, mu: f64) -> ModeRos {
     ) {
         out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    if let Ok(exact) = ros_slide_exact(geometry, load, mu) {
+    let exact = helistab_analytic::normal_reactions(geometry, load).and_then(|r| {
+        ros_slide_exact_near(
+            geometry,
+            &InPlaneLoad::from_load(geometry, load),
+            &r,
+            mu,
+            near,
+        )
+    });
+    if let Ok(exact) = exact {
         out.values[Mode::SlideExact.index()] = Some(exact.ros);
         out.slide_centre_body = centre_point(geometry, &exact.centre);
     }
@@ -102,7 +117,7 @@ pub fn analytic(geometry: &Geometry, load: &LoadState, mu: f64) -> ModeRos {
 }
 
 /// Every mode from measured wheel forces: normal forces and in-plane friction (body frame), with the modelled
-/// a_z for the tipping normalisation (as the paper does with load cells).
+/// a_z for the tipping normalisation (as the paper does with load cells); `near` as in [`analytic`].
 pub fn measured(
     geometry: &Geometry,
     reactions: &Reactions,
@@ -110,6 +125,7 @@ pub fn measured(
     mass: f64,
     a_z: f64,
     mu: f64,
+    near: Option<Vector2<f64>>,
 ) -> ModeRos {
     let mut out = ModeRos::default();
     for axis in TipAxis::ALL {
@@ -132,7 +148,7 @@ pub fn measured(
     ) {
         out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    if let Ok(exact) = ros_slide_exact_from(geometry, &in_plane, reactions, mu) {
+    if let Ok(exact) = ros_slide_exact_near(geometry, &in_plane, reactions, mu, near) {
         out.values[Mode::SlideExact.index()] = Some(exact.ros);
         out.slide_centre_body = centre_point(geometry, &exact.centre);
     }

@@ -84,6 +84,12 @@ impl<'a> QuasiStatic<'a> {
 
     /// The analytic ROS of every mode at time `t`, both fidelity levels (`None` where a mode is undefined).
     pub fn at(&self, t: f64) -> QuasiStaticSample {
+        self.at_after(t, None)
+    }
+
+    /// As [`Self::at`], after the sample `previous` of a nearby time: its sliding centres seed the exact sliding
+    /// analysis, which is then cheaper and gives the same answer.
+    pub fn at_after(&self, t: f64, previous: Option<&QuasiStaticSample>) -> QuasiStaticSample {
         let deck = self.motion.state(t);
         let kin = deck.kinematics_at(&self.iso_deck_body, &self.model.p_cog_body, self.g_world);
         let f_specific_body = kin.f_specific_body();
@@ -100,7 +106,8 @@ impl<'a> QuasiStatic<'a> {
                 forces: &forces,
                 moments_body: &moments,
             };
-            ros[fidelity as usize] = modes::analytic(self.model.geometry(), &load, self.mu);
+            let near = previous.and_then(|p| p.ros[fidelity as usize].slide_centre_body);
+            ros[fidelity as usize] = modes::analytic(self.model.geometry(), &load, self.mu, near);
         }
         QuasiStaticSample {
             attitude: deck.attitude(),

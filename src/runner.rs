@@ -152,6 +152,8 @@ pub fn run_with(
     );
     let mut scratch = Vec::new();
     let mut stop_at = None;
+    // The last step's analytic sample and measured sliding centre: they seed this step's exact sliding analysis.
+    let mut previous: Option<(QuasiStaticSample, Option<Vector2<f64>>)> = None;
     for k in 1.. {
         // Past the planned end only while an episode is open, and never past the time it was given.
         if k > n_steps && !tracker.wants_more((k - 1) as f64 * dt) {
@@ -198,7 +200,7 @@ pub fn run_with(
             });
             break;
         }
-        let a = analytic.at(readout.t_mid);
+        let a = analytic.at_after(readout.t_mid, previous.as_ref().map(|(a, _)| a));
         let measured = Reactions {
             f_r: readout.wheels.map(|w| w.normal),
         };
@@ -216,7 +218,9 @@ pub fn run_with(
             model.mass,
             a.severity.a_z,
             scenario.mu,
+            previous.and_then(|(_, c)| c),
         );
+        previous = Some((a, ros_sim.slide_centre_body));
         // A model value that went non-finite ends the run here, named, rather than leaving as data.
         if let Some(reason) = non_finite_model_value(&a, &ros_sim) {
             run.failure = Some(HarnessError::RunFailed {

@@ -1,4 +1,4 @@
-//! Hot paths of the analytic model (figures in the issue notes; run `cargo bench -p helistab-analytic`).
+//! Hot paths of the analytic model (figures in `docs/performance.md`; run `cargo bench -p helistab-analytic`).
 //! - all three tipping ROS from a load state (target ≥ 5·10⁷ per second per core);
 //! - the exact sliding ROS (target ≥ 10⁶ per second);
 //! - the critical-MMS limit over 361 relative wind directions × 200 wind speeds (target < 10 ms).
@@ -6,9 +6,9 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use helistab_analytic::limits::critical_mms_tip_any;
 use helistab_analytic::ros_all;
-use helistab_analytic::ros_slide_exact;
+use helistab_analytic::{ros_slide_exact, ros_slide_exact_from, ros_slide_exact_near, Centre};
 use helistab_analytic::{Geometry, LoadState, PointForce};
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 
 fn geometry() -> Geometry {
     Geometry::tricycle(5.0, 1.22, 4.0, 0.05, 1.6).unwrap()
@@ -96,6 +96,40 @@ fn sliding(c: &mut Criterion) {
                 moments_body: black_box(&moments),
             };
             black_box(ros_slide_exact(black_box(&g), &load, 0.5).unwrap())
+        })
+    });
+    // Along a run: the same in-plane loads turning slowly (a yawing side force with a yaw moment, an interior
+    // centre), cold at every step against warm from the last step's centre.
+    let g = geometry();
+    let reactions = helistab_analytic::Reactions {
+        f_r: [12e3, 19e3, 18e3],
+    };
+    let load_at = |k: usize| {
+        let t = k as f64 * 1e-3;
+        helistab_analytic::InPlaneLoad {
+            f_h_body: Vector2::new(4e3 * t.cos(), 6e3 * t.sin()),
+            m_z_n: 9e3 + 2e3 * (0.7 * t).sin(),
+        }
+    };
+    group.bench_function("ros_slide_exact_along_a_run_cold", |b| {
+        let mut k = 0usize;
+        b.iter(|| {
+            k += 1;
+            black_box(ros_slide_exact_from(black_box(&g), &load_at(k), &reactions, 0.5).unwrap())
+        })
+    });
+    group.bench_function("ros_slide_exact_along_a_run_warm", |b| {
+        let mut k = 0usize;
+        let mut near = None;
+        b.iter(|| {
+            k += 1;
+            let r =
+                ros_slide_exact_near(black_box(&g), &load_at(k), &reactions, 0.5, near).unwrap();
+            near = match r.centre {
+                Centre::Interior(c) => Some(c),
+                _ => None,
+            };
+            black_box(r)
         })
     });
     group.finish();

@@ -62,7 +62,9 @@ pub use loads::{LoadState, PointForce};
 pub use motion_severity::{f_grav, orientation_factor, MotionSeverity};
 pub use reactions::{normal_reactions, normal_reactions_unchecked, Reactions};
 pub use sliding::InPlaneLoad;
-pub use sliding_exact::{ros_slide_exact, ros_slide_exact_from, Centre, SlideExact};
+pub use sliding_exact::{
+    ros_slide_exact, ros_slide_exact_from, ros_slide_exact_near, Centre, SlideExact,
+};
 pub use sliding_pivot::{ros_slide_pivot, ros_slide_pivot_from, PivotRos, YawSense};
 pub use sliding_translation::{ros_slide_translation, ros_slide_translation_from};
 pub use tipping::{

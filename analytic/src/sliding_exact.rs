@@ -89,6 +89,20 @@ pub fn ros_slide_exact_from(
     reactions: &Reactions,
     mu: f64,
 ) -> Result<SlideExact, StateError> {
+    ros_slide_exact_near(geometry, in_plane, reactions, mu, None)
+}
+
+/// As [`ros_slide_exact_from`], with a guess of the critical centre (body frame x–y from N, m; the last step's,
+/// along a run): Newton starts from the rotation about it, and the answer is kept only if it is certified as
+/// tightly as a cold start's (equilibrium within 1e-10 of μ·ΣF_R), else the cold start is run. The guess changes
+/// the cost, not the answer (beyond round-off).
+pub fn ros_slide_exact_near(
+    geometry: &Geometry,
+    in_plane: &InPlaneLoad,
+    reactions: &Reactions,
+    mu: f64,
+    near_centre: Option<Vector2<f64>>,
+) -> Result<SlideExact, StateError> {
     let c = capacities(reactions, mu)?;
     let p = Wheel::ALL.map(|w| wheel_xy(geometry, w));
     let length = p.iter().map(|q| q.norm()).fold(0.0, f64::max);
@@ -150,14 +164,37 @@ pub fn ros_slide_exact_from(
 
     // 2. Otherwise the minimum is a smooth point: damped Newton from the best of z = 0 and (just off) the kinks.
     //    If Newton ends no lower than a kink, the minimum is that kink (up to round-off in |q_k| − 1).
+    let best_kink = (0..3)
+        .filter_map(|k| kinks[k].map(|(_, d, _)| (k, d)))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    if optimal_kink.is_none() {
+        // From the guessed centre: the rotation about it, scaled onto the plane P(w) = 1.
+        let guess = near_centre
+            .filter(|c| p.iter().all(|q| (c - q).norm() > 1e-9 * length))
+            .and_then(|c| {
+                let w = Vector3::new(c.y, -c.x, length);
+                let power = a.dot(&w);
+                (power.abs() > 1e-12 * a_norm * w.norm())
+                    .then(|| basis.transpose() * (w / power - w0))
+            })
+            .filter(|z| z.iter().all(|v| v.is_finite()));
+        if let Some(z0) = guess {
+            let z = newton_from(&d_of, &b_i, &c_i, &c, z0, d_of(&z0));
+            let d = d_of(&z);
+            let answer = finish(
+                z, None, &d_of, &b_i, &c_i, &c, &p, &w0, &basis, length, in_plane,
+            );
+            let certified = answer.equilibrium_residual <= WARM_RESIDUAL * c_total;
+            if certified && best_kink.is_none_or(|(_, dk)| dk > d) {
+                return Ok(answer);
+            }
+        }
+    }
     let kink = match optimal_kink {
         Some(k) => Some(k),
         None => {
             let z_newton = newton(&d_of, &b_i, &c_i, &c, &kinks);
             let d_newton = d_of(&z_newton);
-            let best_kink = (0..3)
-                .filter_map(|k| kinks[k].map(|(_, d, _)| (k, d)))
-                .min_by(|a, b| a.1.total_cmp(&b.1));
             match best_kink {
                 Some((k, d)) if d <= d_newton => Some(k),
                 _ => {
@@ -189,6 +226,10 @@ pub fn ros_slide_exact_from(
 /// subgradient multiplier q_k that balances the other two wheels (|q_k| ≤ 1: the kink is the minimum).
 type Kink = (Vector2<f64>, f64, Vector2<f64>);
 
+/// How well a warm-started answer must balance the loads to be kept, as a fraction of μ·ΣF_R: ten times tighter
+/// than what the tests hold every answer to.
+const WARM_RESIDUAL: f64 = 1e-10;
+
 /// Damped Newton on D over the plane, from the best of z = 0 and points just off the kinks.
 fn newton(
     d_of: &dyn Fn(&Vector2<f64>) -> f64,
@@ -214,6 +255,18 @@ fn newton(
             }
         }
     }
+    newton_from(d_of, b_i, c_i, c, z, d)
+}
+
+/// Damped Newton on D over the plane from `z` (where D = `d`).
+fn newton_from(
+    d_of: &dyn Fn(&Vector2<f64>) -> f64,
+    b_i: &[Vector2<f64>; 3],
+    c_i: &[Matrix2<f64>; 3],
+    c: &[f64; 3],
+    mut z: Vector2<f64>,
+    mut d: f64,
+) -> Vector2<f64> {
     let grad_hess = |z: &Vector2<f64>| {
         let mut grad = Vector2::zeros();
         let mut hess = Matrix2::zeros();

@@ -3,7 +3,7 @@
 use helistab_analytic::normal_reactions;
 use helistab_analytic::ros_slide_translation;
 use helistab_analytic::InPlaneLoad;
-use helistab_analytic::{ros_slide_exact, Centre};
+use helistab_analytic::{ros_slide_exact, ros_slide_exact_from, ros_slide_exact_near, Centre};
 use helistab_analytic::{ros_slide_pivot, YawSense};
 use helistab_analytic::{Geometry, LoadState, PointForce, Wheel, STANDARD_GRAVITY as G};
 use nalgebra::{Vector2, Vector3};
@@ -203,6 +203,27 @@ proptest! {
             }
         }
         prop_assert!(best <= exact.u_star * (1.0 + 1e-9), "a centre gives {best} > u* {}", exact.u_star);
+    }
+
+    /// A guessed centre changes the cost, not the answer: from the cold answer's own centre moved by up to 2 m, or
+    /// from anywhere on the deck, the warm start gives the same ROS to 1e-12 (relative to max(1, |ROS|)) and the
+    /// same certificate.
+    #[test]
+    fn a_guessed_centre_gives_the_cold_answer(case in case(), dx in -2.0..2.0f64, dy in -2.0..2.0f64, far in any::<bool>()) {
+        let load = case.load();
+        let r = normal_reactions(&case.geometry, &load).unwrap();
+        prop_assume!(r.f_r.iter().all(|&x| x > 1e-3 * case.mass * G));
+        let ip = InPlaneLoad::from_load(&case.geometry, &load);
+        let cold = ros_slide_exact_from(&case.geometry, &ip, &r, case.mu).unwrap();
+        let from = match cold.centre {
+            Centre::Interior(c) if !far => c,
+            _ => Vector2::zeros(),
+        } + Vector2::new(dx, dy) * if far { 5.0 } else { 1.0 };
+        let warm = ros_slide_exact_near(&case.geometry, &ip, &r, case.mu, Some(from)).unwrap();
+        prop_assert!((warm.ros - cold.ros).abs() <= 1e-12 * cold.ros.abs().max(1.0),
+            "warm {} against cold {} from {from:?}", warm.ros, cold.ros);
+        prop_assert!(warm.equilibrium_residual <= 1e-9 * case.mu * r.total(), "residual {}", warm.equilibrium_residual);
+        prop_assert_eq!(warm.centre.kind(), cold.centre.kind());
     }
 }
 

@@ -1,16 +1,22 @@
 //! One step of the scene (the reference helicopter on a rolling deck, validated settings). Run
-//! `cargo bench -p helistab-sim`; figures in the issue notes.
+//! `cargo bench -p helistab-sim`; figures in `docs/performance.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use helistab_analytic::STANDARD_GRAVITY;
-use helistab_models::{load_urdf, AngleProfile, DeckMotion, Placement, SingleAxisRotation};
+use helistab_models::{
+    load_urdf, AngleProfile, DeckMotion, HelicopterModel, Placement, SingleAxisRotation,
+};
 use helistab_sim::{Scene, SolverSettings};
 use nalgebra::{Unit, Vector3};
 use std::path::Path;
 
 fn step(c: &mut Criterion) {
-    let model = load_urdf(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters/reference.urdf"),
+    let helicopters = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/helicopters");
+    let rigid = load_urdf(&helicopters.join("reference.urdf")).unwrap();
+    // The same type on its tyres: explicit forces in place of rapier's wheel contacts.
+    let tyred = HelicopterModel::load(
+        &helicopters.join("reference.urdf"),
+        Some(&helicopters.join("reference.toml")),
     )
     .unwrap();
     let deck = SingleAxisRotation {
@@ -23,10 +29,33 @@ fn step(c: &mut Criterion) {
     };
     let mut group = c.benchmark_group("scene");
     group.throughput(Throughput::Elements(1));
-    for (name, settings) in [
-        ("step_240hz_x4", SolverSettings::default()),
+    let frame = SolverSettings {
+        deck_frame: true,
+        ..SolverSettings::default()
+    };
+    for (name, model, settings) in [
+        ("step_240hz_x4", &rigid, SolverSettings::default()),
+        ("step_240hz_x4_deck_frame", &rigid, frame),
+        (
+            "step_240hz_x1_deck_frame",
+            &rigid,
+            SolverSettings {
+                num_solver_iterations: 1,
+                ..frame
+            },
+        ),
+        ("step_240hz_x4_deck_frame_tyres", &tyred, frame),
+        (
+            "step_240hz_x1_deck_frame_tyres",
+            &tyred,
+            SolverSettings {
+                num_solver_iterations: 1,
+                ..frame
+            },
+        ),
         (
             "step_960hz_x1",
+            &rigid,
             SolverSettings {
                 dt: 1.0 / 960.0,
                 num_solver_iterations: 1,
@@ -36,7 +65,7 @@ fn step(c: &mut Criterion) {
     ] {
         let g = Vector3::new(0.0, 0.0, -STANDARD_GRAVITY);
         let mut scene = Scene::new(
-            &model,
+            model,
             &helistab_models::Helideck::circle(22.0, nalgebra::Vector2::new(4.0, 0.0)),
             &Placement::default(),
             &deck.state(0.0),

@@ -81,6 +81,9 @@ pub struct ModeAgreement {
     pub expected_disagreement: bool,
 }
 
+/// The reason of a mode whose ROS_sim departs from its analytic model beyond `ros_max_abs`.
+pub const ROS_BEYOND_TOLERANCE: &str = "ROS_sim departs from the analytic ROS beyond ros_max_abs";
+
 #[derive(Debug, Clone)]
 pub struct Comparison {
     /// Half the largest change of the rigid-body model's tipping ROS from one step to the next over the compared
@@ -109,7 +112,7 @@ pub struct ResidualSplit {
     pub aero_over_weight: Split,
 }
 
-/// The quasi-static band's edge of a type, Hz: half its lowest rocking mode on its tyres (the dynamic
+/// The quasi-static band's edge of a type, Hz: half its lowest rocking mode on its tyres and oleos (the dynamic
 /// amplification 1/(1 − (f/f₁)²) is 1.33 there), or 0.5 Hz on rigid wheels, whose rocking on rapier's contacts is
 /// far above any deck or gust content.
 pub fn quasi_static_band_hz(model: &helistab_models::HelicopterModel, g: f64) -> f64 {
@@ -555,7 +558,7 @@ fn agreement(
             _ => (None, None),
         };
         let reason = if ros_max_abs_diff.is_some_and(|d| d > tol.ros_max_abs) {
-            Some("ROS_sim departs from the analytic ROS beyond ros_max_abs")
+            Some(ROS_BEYOND_TOLERANCE)
         } else if sim_t.is_some() != analytic_t.is_some() {
             Some("one of sim and analytic reaches the onset and the other does not")
         } else if onset_dangle.is_some_and(|d| d.abs() > tol.onset_angle) {

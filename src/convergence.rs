@@ -80,14 +80,18 @@ fn suggested_hz(hz: f64, half_step_change: f64) -> f64 {
         .ceil()
 }
 
-/// Why the modes that missed their ROS tolerance against the rigid-body model did, from the residual's split at the
-/// quasi-static band (`Comparison::residual_split`): a run never fails every tolerance with no word of why.
+/// Why the modes whose ROS departs from the rigid-body model beyond its tolerance do, from the residual's split at
+/// the quasi-static band (`Comparison::residual_split`): a run never fails every tolerance with no word of why,
+/// and a scenario that expects the disagreement gets the same account of it.
 fn residual_warning(c: &Comparison) -> Option<String> {
     let split = &c.residual_split;
     let failed: Vec<_> = c
         .modes
         .iter()
-        .filter(|m| m.model == Fidelity::RigidBody && !m.pass && !m.expected_disagreement)
+        .filter(|m| {
+            m.model == Fidelity::RigidBody
+                && m.reason == Some(crate::comparison::ROS_BEYOND_TOLERANCE)
+        })
         .filter_map(|m| Some((m.mode, split.modes.iter().find(|(k, _)| *k == m.mode)?.1)))
         .collect();
     if failed.is_empty() {
@@ -129,7 +133,7 @@ fn residual_warning(c: &Comparison) -> Option<String> {
     if !quasi_static.is_empty() {
         parts.push(format!(
             "the ROS residual of {} is mostly below the quasi-static band ({band:.2} Hz), a departure the model \
-             should represent (on tyres: the lean their deflections give the rigid model's geometry)",
+             should represent (on tyres and oleos: the lean their deflections give the rigid model's geometry)",
             quasi_static.join(", ")
         ));
     }

@@ -37,7 +37,9 @@ mod ros_plot;
 mod svg;
 mod timeseries;
 
-pub use comparison::{compare, Comparator, Comparison, ModeAgreement, Onset, ZeroCrossing};
+pub use comparison::{
+    compare, Comparator, Comparison, ModeAgreement, Onset, ZeroCrossing, ROS_BEYOND_TOLERANCE,
+};
 pub use convergence::{CHATTER_MAX, HALF_STEP_CHANGE_MAX};
 pub use environment::{AeroAt, Environment, Rotors};
 pub use error::HarnessError;

@@ -70,7 +70,7 @@ pub use sliding_translation::{ros_slide_translation, ros_slide_translation_from}
 pub use tipping::{
     ros_all, ros_direct, ros_from_reactions, ros_terms, TipEvaluator, TipRos, TipTerms,
 };
-pub use tyres::{matrices as tyre_matrices, rocking_modes, RockingMode, Tyre, TyreMount};
+pub use tyres::{matrices as tyre_matrices, rocking_modes, RockingMode, Strut, Tyre, TyreMount};
 
 /// Standard gravity, m/s².
 pub const STANDARD_GRAVITY: f64 = 9.80665;

@@ -16,8 +16,16 @@
 //!
 //! So M·q̈ + C·q̇ + K·q = 0 with K = Σ B(p_i)ᵀK_iB(c_i) − Σ [F_i z]×[p_i]× in the rotation block; its
 //! eigenvalues λ = −ζω ± iω√(1 − ζ²) give each mode's frequency and damping ratio.
+//!
+//! **Oleo struts.** A wheel on a strut is a mass m_w that slides along the body's z axis by s_i, against the
+//! strut's spring–damper (k_o, c_o), and the tyre is under it: the wheel centre and the contact point move by
+//! B(·)·q + z·s_i, so each strut adds a coordinate and the tyre's terms take J = [B(·), z·e_iᵀ] for B. The
+//! kinetic energy of the whole is that of the rigid type (mass m, inertia I about the CoG: the wheels included)
+//! plus, for each wheel, m_w·(B(c_i)q̇)·z·ṡ_i + ½·m_w·ṡ_i², since its velocity is B(c_i)q̇ + z·ṡ_i. Gravity and
+//! the strut's static force add nothing at first order (the whole CoG stays the reference point; the preloads are
+//! along z).
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{DMatrix, Matrix3, SMatrix, Vector3};
 
 /// One tyre: stiffness and damping normal to the deck and in its plane.
 ///
@@ -60,6 +68,22 @@ pub struct TyreMount {
     pub r_contact: Vector3<f64>,
     /// Static normal load, N.
     pub preload_n: f64,
+    /// The oleo strut the wheel slides on, along the body's z axis; `None`: the wheel is fixed to the body.
+    pub strut: Option<Strut>,
+}
+
+/// An oleo strut: a linear spring–damper along the body's z axis between the body and its wheel.
+///
+/// | field | unit |
+/// |---|---|
+/// | `stiffness` | N/m (> 0) |
+/// | `damping` | N·s/m (≥ 0) |
+/// | `wheel_mass` | kg (> 0): what slides on it (wheel, tyre, lower strut) |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Strut {
+    pub stiffness: f64,
+    pub damping: f64,
+    pub wheel_mass: f64,
 }
 
 /// One mode of the helicopter on its tyres.
@@ -73,8 +97,6 @@ pub struct RockingMode {
     pub omega_n: f64,
 }
 
-type M6 = SMatrix<f64, 6, 6>;
-
 fn b(r: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
     let mut m = SMatrix::<f64, 3, 6>::zeros();
     m.fixed_view_mut::<3, 3>(0, 0)
@@ -84,40 +106,76 @@ fn b(r: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
     m
 }
 
-/// Mass, damping and stiffness matrices of the linearised helicopter on its tyres, q = (u, θ).
-pub fn matrices(mass: f64, inertia_cog_body: &Matrix3<f64>, mounts: &[TyreMount]) -> (M6, M6, M6) {
-    let mut m = M6::zeros();
-    m.fixed_view_mut::<3, 3>(0, 0)
+/// Mass, damping and stiffness matrices of the linearised helicopter on its tyres, q = (u, θ, s…): the body's six
+/// coordinates, then one per strut, in the order of `mounts`.
+pub fn matrices(
+    mass: f64,
+    inertia_cog_body: &Matrix3<f64>,
+    mounts: &[TyreMount],
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let struts: Vec<usize> = (0..mounts.len())
+        .filter(|&i| mounts[i].strut.is_some())
+        .collect();
+    let n = 6 + struts.len();
+    let mut m = DMatrix::zeros(n, n);
+    m.view_mut((0, 0), (3, 3))
         .copy_from(&(Matrix3::identity() * mass));
-    m.fixed_view_mut::<3, 3>(3, 3).copy_from(inertia_cog_body);
-    let (mut c, mut k) = (M6::zeros(), M6::zeros());
-    for w in mounts {
-        let (bp, bc) = (b(&w.r_contact), b(&w.r_centre));
-        k += bp.transpose() * w.tyre.stiffness() * bc;
-        c += bp.transpose() * w.tyre.damping() * bc;
+    m.view_mut((3, 3), (3, 3)).copy_from(inertia_cog_body);
+    let (mut c, mut k) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let z = Vector3::z();
+    for (i, w) in mounts.iter().enumerate() {
+        // J(r): how a point of the wheel at r (from the CoG) moves with q.
+        let slot = struts.iter().position(|&j| j == i).map(|j| 6 + j);
+        let jac = |r: &Vector3<f64>| {
+            let mut jm = DMatrix::zeros(3, n);
+            jm.view_mut((0, 0), (3, 6)).copy_from(&b(r));
+            if let Some(col) = slot {
+                jm.view_mut((0, col), (3, 1)).copy_from(&z);
+            }
+            jm
+        };
+        let (jp, jc) = (jac(&w.r_contact), jac(&w.r_centre));
+        let kt = DMatrix::from_column_slice(3, 3, w.tyre.stiffness().as_slice());
+        let ct = DMatrix::from_column_slice(3, 3, w.tyre.damping().as_slice());
+        k += jp.transpose() * kt * &jc;
+        c += jp.transpose() * ct * &jc;
         let f0 = Vector3::new(0.0, 0.0, w.preload_n);
-        let mut kr = k.fixed_view::<3, 3>(3, 3).into_owned();
-        kr -= f0.cross_matrix() * w.r_contact.cross_matrix();
-        k.fixed_view_mut::<3, 3>(3, 3).copy_from(&kr);
+        let pendulum = f0.cross_matrix() * w.r_contact.cross_matrix();
+        let mut kr = k.view((3, 3), (3, 3)).into_owned();
+        kr -= DMatrix::from_column_slice(3, 3, pendulum.as_slice());
+        k.view_mut((3, 3), (3, 3)).copy_from(&kr);
+        if let (Some(col), Some(strut)) = (slot, w.strut) {
+            k[(col, col)] += strut.stiffness;
+            c[(col, col)] += strut.damping;
+            // The wheel's own motion along the strut: m_w·ṡ² and its coupling with the body's at its centre.
+            let coupling = b(&w.r_centre).transpose() * z * strut.wheel_mass;
+            for r in 0..6 {
+                m[(r, col)] += coupling[r];
+                m[(col, r)] += coupling[r];
+            }
+            m[(col, col)] += strut.wheel_mass;
+        }
     }
     (m, c, k)
 }
 
-/// The six modes, lowest frequency first. Modes that are not oscillatory (overdamped, or unstable: a CoG too
-/// high for the tyres) are left out.
+/// The modes, lowest frequency first (six for the body, one more per strut). Modes that are not oscillatory
+/// (overdamped, or unstable: a CoG too high for the tyres) are left out.
 pub fn rocking_modes(
     mass: f64,
     inertia_cog_body: &Matrix3<f64>,
     mounts: &[TyreMount],
 ) -> Vec<RockingMode> {
     let (m, c, k) = matrices(mass, inertia_cog_body, mounts);
+    let n = m.nrows();
     let Some(m_inv) = m.try_inverse() else {
         return Vec::new();
     };
-    let mut a = SMatrix::<f64, 12, 12>::zeros();
-    a.fixed_view_mut::<6, 6>(0, 6).copy_from(&M6::identity());
-    a.fixed_view_mut::<6, 6>(6, 0).copy_from(&(-m_inv * k));
-    a.fixed_view_mut::<6, 6>(6, 6).copy_from(&(-m_inv * c));
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, n), (n, n))
+        .copy_from(&DMatrix::identity(n, n));
+    a.view_mut((n, 0), (n, n)).copy_from(&(-&m_inv * k));
+    a.view_mut((n, n), (n, n)).copy_from(&(-m_inv * c));
     let mut modes: Vec<RockingMode> = a
         .complex_eigenvalues()
         .iter()
@@ -162,6 +220,7 @@ mod tests {
             r_centre: Vector3::new(x, y, 0.0),
             r_contact: Vector3::new(x, y, 0.0),
             preload_n: 0.0,
+            strut: None,
         };
         let mounts = [at(1.0, 1.0), at(1.0, -1.0), at(-1.0, 1.0), at(-1.0, -1.0)];
         let f: Vec<f64> = rocking_modes(m, &inertia, &mounts)
@@ -191,6 +250,7 @@ mod tests {
             r_centre: Vector3::new(0.0, y, -h),
             r_contact: Vector3::new(0.0, y, -h),
             preload_n: 0.5 * m * g,
+            strut: None,
         };
         let (_, _, k) = matrices(
             m,
@@ -202,6 +262,40 @@ mod tests {
             kv * 2.0 * y * y - m * g * h,
             max_relative = 1e-12
         );
+    }
+
+    /// Four wheels on struts, symmetric about a CoG in the contact plane: the heave is the two-mass chain of the
+    /// sprung body M − 4·m_w on 4·k_o over the wheels 4·m_w on 4·k_v, whose two frequencies solve, by hand,
+    /// (4k_o − M_b·ω²)(4k_o + 4k_v − M_w·ω²) = (4k_o)².
+    #[test]
+    fn struts_give_the_two_mass_heave() {
+        let (m, kv, kl, ko, mw) = (1000.0, 4.0e5, 1.0e5, 1.0e5, 10.0);
+        let inertia = Matrix3::from_diagonal(&Vector3::new(800.0, 1500.0, 2000.0));
+        let at = |x: f64, y: f64| TyreMount {
+            tyre: tyre(kv, kl),
+            r_centre: Vector3::new(x, y, 0.0),
+            r_contact: Vector3::new(x, y, 0.0),
+            preload_n: 0.0,
+            strut: Some(Strut {
+                stiffness: ko,
+                damping: 0.0,
+                wheel_mass: mw,
+            }),
+        };
+        let mounts = [at(1.0, 1.0), at(1.0, -1.0), at(-1.0, 1.0), at(-1.0, -1.0)];
+        let modes = rocking_modes(m, &inertia, &mounts);
+        assert_eq!(modes.len(), 10, "six of the body, one per strut: {modes:?}");
+        let (mb, mw4, k1, k2) = (m - 4.0 * mw, 4.0 * mw, 4.0 * ko, 4.0 * kv);
+        // mb·mw4·ω⁴ − (k1·mw4 + (k1 + k2)·mb)·ω² + k1·k2 = 0.
+        let (a, bq, cq) = (mb * mw4, -(k1 * mw4 + (k1 + k2) * mb), k1 * k2);
+        let disc = (bq * bq - 4.0 * a * cq).sqrt();
+        for w2 in [(-bq - disc) / (2.0 * a), (-bq + disc) / (2.0 * a)] {
+            let w = w2.sqrt();
+            assert!(
+                modes.iter().any(|x| (x.omega_n - w).abs() < 1e-9 * w),
+                "no mode at {w} rad/s: {modes:?}"
+            );
+        }
     }
 
     /// A single-degree-of-freedom heave with damping: ζ = c / (2√(k·m)).
@@ -219,6 +313,7 @@ mod tests {
             r_centre: Vector3::new(x, y, 0.0),
             r_contact: Vector3::new(x, y, 0.0),
             preload_n: 0.0,
+            strut: None,
         });
         let inertia = Matrix3::from_diagonal(&Vector3::new(5000.0, 5000.0, 5000.0));
         let heave = rocking_modes(m, &inertia, &mounts)

@@ -15,7 +15,7 @@
 use crate::convert::vec_to_rapier;
 use helistab_analytic::normal_reactions;
 use helistab_analytic::LoadState;
-use helistab_analytic::TyreMount;
+use helistab_analytic::{Strut, TyreMount};
 use helistab_models::parallel_axis;
 use helistab_models::HelicopterModel;
 use helistab_models::Oleo;
@@ -71,7 +71,8 @@ pub fn static_wheel_loads(model: &HelicopterModel, g: f64) -> [f64; 3] {
 }
 
 /// The type's tyres as the modal model sees them (`helistab_analytic::rocking_modes`): centres and contact points
-/// relative to the CoG, body frame, preloaded with the level, still type's wheel loads; none without tyres.
+/// relative to the CoG, body frame, preloaded with the level, still type's wheel loads, each wheel on its oleo
+/// strut when the type has them (with the scene's unsprung mass); none without tyres.
 pub fn tyre_mounts(model: &HelicopterModel, g: f64) -> Option<[TyreMount; 3]> {
     let tyres = model.tyres?;
     let loads = static_wheel_loads(model, g);
@@ -80,6 +81,11 @@ pub fn tyre_mounts(model: &HelicopterModel, g: f64) -> Option<[TyreMount; 3]> {
         r_centre: model.wheels[i].p_centre_body() - model.p_cog_body,
         r_contact: model.wheels[i].p_contact_body - model.p_cog_body,
         preload_n: loads[i],
+        strut: model.oleos.map(|o| Strut {
+            stiffness: o[i].stiffness,
+            damping: o[i].damping,
+            wheel_mass: UNSPRUNG_FRACTION * model.mass,
+        }),
     }))
 }
 

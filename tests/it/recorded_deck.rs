@@ -13,8 +13,8 @@ fn scenario(duration_s: f64) -> helistab::scenario::Scenario {
     s
 }
 
-/// Its first two minutes: no footprint moves (nor does the outcome say so), every mode's residual is split at the quasi-static band, and the
-/// modes that miss their tolerance are explained in `sim.warnings`.
+/// Its first two minutes: no footprint moves (nor does the outcome say so), every mode's residual is split at the
+/// quasi-static band, and the modes beyond their tolerance are explained in `sim.warnings`.
 #[test]
 fn the_first_minutes_hold_and_their_disagreement_is_explained() {
     let s = scenario(120.0);
@@ -38,17 +38,27 @@ fn the_first_minutes_hold_and_their_disagreement_is_explained() {
         "{}",
         split.band_hz
     );
-    if !summary.agreement.pass {
-        assert!(
-            summary
-                .sim
-                .warnings
-                .iter()
-                .any(|w| w.contains("quasi-static band")),
-            "a failed tolerance with no word of why: {:?}",
-            summary.sim.warnings
-        );
-    }
+    // Every mode departs from the rigid model beyond its tolerance (the scenario's finding, declared), and the
+    // run says why: which part of the residual dominates, and what drives it.
+    assert!(
+        summary
+            .agreement
+            .modes
+            .iter()
+            .all(|m| m.model != "rigid_body" || m.reason == Some(helistab::ROS_BEYOND_TOLERANCE)),
+        "{:?}",
+        summary.agreement.modes
+    );
+    assert!(
+        summary
+            .sim
+            .warnings
+            .iter()
+            .any(|w| w.contains("quasi-static band")
+                && (w.contains("driven by") || w.contains("should represent"))),
+        "a disagreement with no word of why: {:?}",
+        summary.sim.warnings
+    );
 }
 
 /// An hour of the record, where the rigid model's sliding ROS stays above 0.2: every wheel stays within 0.1 mm of

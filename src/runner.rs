@@ -105,10 +105,11 @@ pub fn run_with(
         &scenario.solver,
         scenario.g_world,
     );
-    // Tyres start carrying the loads at the start, so a deck already moving (or a rotor already turning) does not
-    // set the helicopter rocking.
+    // Tyres and struts start carrying the loads at the start, so a deck already moving (or a rotor already
+    // turning) does not set the helicopter rocking.
     let (normal0, in_plane0) = analytic.wheel_loads(0.0);
-    scene.preload_tyres(normal0, in_plane0.f_h_body, in_plane0.m_z_n);
+    let a_z0 = analytic.at(0.0).severity.a_z;
+    scene.preload(normal0, in_plane0.f_h_body, in_plane0.m_z_n, a_z0);
     let dt = scene.dt();
     let n_steps = (scenario.duration_s / dt).round() as u64;
     let weight = model.mass * scenario.g_world.norm();

@@ -16,9 +16,13 @@ struct Measured {
     aero_above: f64,
     slide_mm: f64,
     residual_max: f64,
-    below_max: f64,
-    above_max: f64,
+    /// The largest parts below and above the band over the tipping modes; none when the comparison window closed
+    /// before a window of the split (an early slip).
+    below_max: Option<f64>,
+    above_max: Option<f64>,
     band_hz: f64,
+    /// The first slip onset, s.
+    first_slip_s: Option<f64>,
     failed: bool,
 }
 
@@ -86,9 +90,20 @@ fn measure(file: &Path, step_hz: f64, iterations: i64, under: Undercarriage) -> 
             })
             .filter_map(|m| m.ros_max_abs_diff)
             .fold(0.0, f64::max),
-        below_max: tips().map(|s| s.quasi_static_max).fold(0.0, f64::max),
-        above_max: tips().map(|s| s.dynamic_max).fold(0.0, f64::max),
+        below_max: tips()
+            .filter(|s| s.samples > 0)
+            .map(|s| s.quasi_static_max)
+            .reduce(f64::max),
+        above_max: tips()
+            .filter(|s| s.samples > 0)
+            .map(|s| s.dynamic_max)
+            .reduce(f64::max),
         band_hz: split.band_hz,
+        first_slip_s: run
+            .onsets
+            .iter()
+            .find(|o| o.kind == helistab_sim::OnsetKind::Slip)
+            .map(|o| o.t),
         failed: run.failure.is_some(),
     }
 }
@@ -112,9 +127,9 @@ pub fn section(root: &Path) {
     println!();
     println!("### Creep and residual against the step and the iterations\n");
     println!(
-        "| undercarriage | step × iterations | contact path over the deck, mm | max \\|ROS_sim − ROS_rigid\\| (tipping) | below the band | above the band | band, Hz |"
+        "| undercarriage | step × iterations | contact path over the deck, mm | first slip, s | max \\|ROS_sim − ROS_rigid\\| (tipping), before it | below the band | above the band | band, Hz |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|");
     let mut rows: Vec<(Undercarriage, f64, i64)> =
         [(120.0, 1), (240.0, 1), (240.0, 4), (480.0, 1), (480.0, 4)]
             .into_iter()
@@ -126,12 +141,18 @@ pub fn section(root: &Path) {
         let m = measure(&recorded, hz, it, under);
         let wheels = under.name();
         if m.failed {
-            println!("| {wheels} | {hz:.0} Hz × {it} | failed | | | | |");
+            println!("| {wheels} | {hz:.0} Hz × {it} | failed | | | | | |");
             continue;
         }
+        let or_dash = |x: Option<f64>, f: &dyn Fn(f64) -> String| x.map_or("—".to_string(), f);
         println!(
-            "| {wheels} | {hz:.0} Hz × {it} | {:.3} | {:.2e} | {:.2e} | {:.2e} | {:.2} |",
-            m.slide_mm, m.residual_max, m.below_max, m.above_max, m.band_hz
+            "| {wheels} | {hz:.0} Hz × {it} | {:.3} | {} | {:.2e} | {} | {} | {:.2} |",
+            m.slide_mm,
+            or_dash(m.first_slip_s, &|t| format!("{t:.2}")),
+            m.residual_max,
+            or_dash(m.below_max, &|x| format!("{x:.2e}")),
+            or_dash(m.above_max, &|x| format!("{x:.2e}")),
+            m.band_hz
         );
     }
     println!();

@@ -197,6 +197,14 @@ fn natural_spline_is_exact_for_lines_interpolates_knots_and_is_c2() {
         assert_relative_eq!(c.rate, -0.5, epsilon = 1e-12);
         assert_relative_eq!(c.accel, 0.0, epsilon = 1e-12);
     }
+    // At the end knots themselves it is still the spline (a replayed record starts at its first sample, moving);
+    // beyond them the end value holds, at rest.
+    for x in [t[0], t[t.len() - 1]] {
+        assert_relative_eq!(line.at(x).rate, -0.5, epsilon = 1e-12);
+    }
+    for x in [t[0] - 1.0, t[t.len() - 1] + 1.0] {
+        assert_eq!(line.at(x).rate, 0.0);
+    }
     let y: Vec<f64> = t.iter().map(|x| (0.4 * x).sin()).collect();
     let s = CubicSpline::new(t.clone(), y.clone());
     for (k, (&tk, &yk)) in t.iter().zip(&y).enumerate() {

@@ -85,6 +85,8 @@ pub struct Scene {
     p_contact0_deck: [Vector3<f64>; 3],
     /// The tyres on the deck (types with tyre parameters), and what they did over the last step.
     tyres: Option<[TyreContact; 3]>,
+    /// The oleo struts (types with oleo parameters): each wheel's joint and its oleo.
+    struts: Option<[(StrutJoint, helistab_models::Oleo); 3]>,
     tyre_forces: [TyreForce; 3],
     /// The wheels' contact points, body frame (origin N).
     wheel_contacts_body: [Vector3<f64>; 3],
@@ -219,6 +221,7 @@ impl Scene {
         let mut wheel_bodies = [heli; 3];
         let mut wheel_centres_local = [Vector3::zeros(); 3];
         let mut wheel_radii = [0.0; 3];
+        let mut strut_joints: [Option<StrutJoint>; 3] = [None; 3];
         let deflections = model
             .oleos
             .map(|o| crate::undercarriage::static_deflections(model, &o, g_world.norm()));
@@ -266,11 +269,14 @@ impl Scene {
                     );
                     // With tyres the struts are impulse joints: a multibody link pushed by the tyre's explicit
                     // force rocks itself apart (docs/rapier-findings.md).
-                    if settings.oleo_multibody && !tyred {
-                        multibody_joints.insert(heli, wheel, joint, true);
+                    strut_joints[i] = Some(if settings.oleo_multibody && !tyred {
+                        multibody_joints
+                            .insert(heli, wheel, joint, true)
+                            .map(StrutJoint::Multibody)
+                            .expect("a wheel joins the fuselage once")
                     } else {
-                        impulse_joints.insert(heli, wheel, joint, true);
-                    }
+                        StrutJoint::Impulse(impulse_joints.insert(heli, wheel, joint, true))
+                    });
                     wheel_bodies[i] = wheel;
                     wheel_colliders[i] = colliders.insert_with_parent(collider, wheel, &mut bodies);
                 }
@@ -342,6 +348,10 @@ impl Scene {
             wheel_radii,
             p_contact0_deck: [Vector3::zeros(); 3],
             tyres: None,
+            struts: model.oleos.and_then(|o| {
+                let [a, b, c] = strut_joints;
+                Some([(a?, o[0]), (b?, o[1]), (c?, o[2])])
+            }),
             tyre_forces: [TyreForce::default(); 3],
             wheel_contacts_body: model.wheels.each_ref().map(|w| w.p_contact_body),
             helideck: *helideck,
@@ -368,12 +378,15 @@ impl Scene {
         scene
     }
 
-    /// Starts the tyres in equilibrium with the loads at the start, rather than with the level, still type's:
-    /// each carries its normal reaction `normal_n` (N, N P S), and the in-plane resultant `f_h_body` (N) and yaw
-    /// moment about N `m_z_n` (N·m) of the applied loads, body frame, are shared as the tyres' lateral
+    /// Starts the undercarriage in equilibrium with the loads at the start, rather than with the level, still
+    /// type's, at the URDF's geometry: each wheel carries its normal reaction `normal_n` (N, N P S); each oleo
+    /// strut the same less its wheel's own weight in the normal specific force `a_z` (m/s²), by moving its
+    /// spring's free length as the tyres' static deflection moves; and the in-plane resultant `f_h_body` (N) and
+    /// yaw moment about N `m_z_n` (N·m) of the applied loads, body frame, are shared as the tyres' lateral
     /// stiffnesses share them (the hubs' rigid in-plane displacement that balances them). A rigid undercarriage
     /// has nothing to preload.
-    pub fn preload_tyres(&mut self, normal_n: [f64; 3], f_h_body: Vector2<f64>, m_z_n: f64) {
+    pub fn preload(&mut self, normal_n: [f64; 3], f_h_body: Vector2<f64>, m_z_n: f64, a_z: f64) {
+        self.preload_struts(normal_n, a_z);
         let Some(mut tyres) = self.tyres else {
             return;
         };
@@ -405,6 +418,31 @@ impl Scene {
             t.preload(normal_n[i], d_deck.xy(), &self.wheel_centre_deck(i));
         }
         self.tyres = Some(tyres);
+    }
+
+    /// Each strut compressed at the start by what its wheel carries then, over its stiffness (within its travel):
+    /// the spring's target and the joint's limits move so that the strut pushes that load at the URDF's geometry.
+    fn preload_struts(&mut self, normal_n: [f64; 3], a_z: f64) {
+        let Some(struts) = self.struts else {
+            return;
+        };
+        for (i, (joint, oleo)) in struts.iter().enumerate() {
+            // The riders are the fuselage, then the three wheels.
+            let wheel_mass = self.riders[1 + i].mass;
+            let deflection =
+                ((normal_n[i] - wheel_mass * a_z) / oleo.stiffness).clamp(0.0, oleo.travel);
+            let data = match *joint {
+                StrutJoint::Impulse(h) => self.impulse_joints.get_mut(h, true).map(|j| &mut j.data),
+                StrutJoint::Multibody(h) => self
+                    .multibody_joints
+                    .get_mut(h)
+                    .and_then(|(mb, link)| mb.link_mut(link))
+                    .map(|l| &mut l.joint.data),
+            };
+            if let Some(data) = data {
+                crate::undercarriage::set_strut(data, oleo, deflection);
+            }
+        }
     }
 
     /// Body `h`'s CoG in its own frame (a rider's; the origin otherwise).
@@ -747,6 +785,13 @@ impl Scene {
         let com = com_world(&self.bodies[self.heli], &self.riders[0].com_local);
         self.iso_world_frame() * Point3::from(com)
     }
+}
+
+/// A strut's joint: a multibody link (exact) or an impulse joint (with tyres), see [`SolverSettings::oleo_multibody`].
+#[derive(Debug, Clone, Copy)]
+enum StrutJoint {
+    Impulse(ImpulseJointHandle),
+    Multibody(MultibodyJointHandle),
 }
 
 /// A dynamic body of the scene: its mass, its inertia about its CoG in its own axes, and its CoG in its own frame,

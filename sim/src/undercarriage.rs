@@ -104,13 +104,23 @@ pub fn strut_joint(
     deflection: f64,
 ) -> rapier3d_f64::prelude::GenericJoint {
     use rapier3d_f64::prelude::*;
-    PrismaticJointBuilder::new(Vector::Z)
+    let mut joint: GenericJoint = PrismaticJointBuilder::new(Vector::Z)
         .local_anchor1(vec_to_rapier(&p_centre_body))
         .local_anchor2(Vector::ZERO)
-        .limits([-deflection, oleo.travel - deflection])
         .motor_model(MotorModel::ForceBased)
-        .motor_position(-deflection, oleo.stiffness, oleo.damping)
         .contacts_enabled(false)
         .build()
-        .into()
+        .into();
+    set_strut(&mut joint, oleo, deflection);
+    joint
+}
+
+/// A strut compressed by `deflection` at the joint's zero (m): the spring's target is the fully extended strut
+/// at −deflection, so at zero it pushes stiffness·deflection, and the travel's limits are counted from there.
+pub fn set_strut(joint: &mut rapier3d_f64::prelude::GenericJoint, oleo: &Oleo, deflection: f64) {
+    use rapier3d_f64::prelude::*;
+    // A prismatic joint's free axis is its local x (rapier turns the strut's z onto it).
+    joint
+        .set_limits(JointAxis::LinX, [-deflection, oleo.travel - deflection])
+        .set_motor_position(JointAxis::LinX, -deflection, oleo.stiffness, oleo.damping);
 }

@@ -137,3 +137,72 @@ fn impulse_joint_struts_let_the_fuselage_rock_and_multibody_struts_do_not() {
         "impulse joints: {impulse:.1e}·m·g vs multibody {multibody:.1e}"
     );
 }
+
+/// A lift at the start (MPOG's, a fifth of the weight, at the CoG) with the struts preloaded by what the wheels
+/// then carry: the helicopter stands still at the URDF's geometry. Without the preload the struts would carry the
+/// level, still type's loads, and the lift would lift the body and set it ringing.
+#[test]
+fn struts_preloaded_with_the_start_loads_stand_still() {
+    use helistab_models::DeckMotion;
+    let m = s76();
+    let settings = SolverSettings::default();
+    let deck = SingleAxisRotation {
+        axis_deck: Unit::new_unchecked(Vector3::x()),
+        pivot_deck: Vector3::zeros(),
+        profile: AngleProfile::Still,
+    };
+    let g = Vector3::new(0.0, 0.0, -STANDARD_GRAVITY);
+    let lift = 0.2 * m.mass * STANDARD_GRAVITY;
+    let lifted = LoadState {
+        mass: m.mass,
+        f_specific_body: Vector3::new(0.0, 0.0, -STANDARD_GRAVITY),
+        forces: &[helistab_analytic::PointForce {
+            force_body: Vector3::new(0.0, 0.0, lift),
+            p_body: m.p_cog_body,
+        }],
+        moments_body: &[],
+    };
+    let normal = normal_reactions(m.geometry(), &lifted).unwrap().f_r;
+    let rise = |preload: bool| {
+        let mut scene = Scene::new(
+            &m,
+            &helistab_models::Helideck::circle(22.0, nalgebra::Vector2::new(4.0, 0.0)),
+            &Placement::default(),
+            &deck.state(0.0),
+            0.65,
+            &settings,
+            g,
+        );
+        if preload {
+            scene.preload(normal, nalgebra::Vector2::zeros(), 0.0, STANDARD_GRAVITY);
+        }
+        let z0 = scene.p_cog_world().z;
+        // At the type's CoG, where the statics put it (the scene's own CoG is the sprung fuselage's).
+        let (iso_world_body, _) = scene.body_state();
+        let force = [helistab_sim::PointForceWorld {
+            force_world: Vector3::new(0.0, 0.0, lift),
+            p_world: (iso_world_body * nalgebra::Point3::from(m.p_cog_body)).coords,
+        }];
+        let steps = (2.0 / settings.dt) as u64;
+        (1..=steps)
+            .map(|k| {
+                scene.step(
+                    &deck.state(k as f64 * settings.dt),
+                    &force,
+                    Vector3::zeros(),
+                );
+                (scene.p_cog_world().z - z0).abs()
+            })
+            .fold(0.0, f64::max)
+    };
+    let (held, free) = (rise(true), rise(false));
+    // Measured: 0.16 mm preloaded, 27 mm without (the lift over the struts' stiffness, and its overshoot).
+    assert!(
+        free > 1e-3,
+        "the unpreloaded struts must move: {free:.2e} m"
+    );
+    assert!(
+        held < 0.02 * free,
+        "preloaded, the body moves {held:.2e} m (unpreloaded {free:.2e} m)"
+    );
+}

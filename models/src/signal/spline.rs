@@ -13,7 +13,7 @@ pub struct CubicSpline {
 
 impl CubicSpline {
     /// The spline through `t` (strictly increasing, at least 2 samples) and `y`. Outside [t₀, tₙ] it holds the end
-    /// value at zero rate.
+    /// value at zero rate; on [t₀, tₙ], ends included, it is the spline.
     ///
     /// # Panics
     /// If the lengths differ, fewer than 2 samples are given or `t` is not strictly increasing: callers validate
@@ -61,19 +61,21 @@ impl CubicSpline {
 impl Signal for CubicSpline {
     fn at(&self, t: f64) -> Channel {
         let n = self.t.len();
-        if t <= self.t[0] {
+        // Outside the samples the end value holds; at the end knots themselves the spline's own rate (a record's
+        // first sample is a run's start, and the deck is moving then).
+        if t < self.t[0] {
             return Channel {
                 value: self.y[0],
                 ..Channel::default()
             };
         }
-        if t >= self.t[n - 1] {
+        if t > self.t[n - 1] {
             return Channel {
                 value: self.y[n - 1],
                 ..Channel::default()
             };
         }
-        let i = self.t.partition_point(|&k| k <= t) - 1;
+        let i = (self.t.partition_point(|&k| k <= t) - 1).min(n - 2);
         let h = self.t[i + 1] - self.t[i];
         let a = (self.t[i + 1] - t) / h;
         let b = (t - self.t[i]) / h;

@@ -80,13 +80,13 @@ fn centre_point(geometry: &Geometry, centre: &Centre) -> Option<Vector2<f64>> {
     }
 }
 
-/// Every mode from the analytic statics of a load state; `near`: a guess of the sliding centre (the last step's),
-/// which saves the exact analysis work and does not change its answer.
+/// Every mode from the analytic statics of a load state; `near_centre_body`: a guess of the sliding centre (body
+/// frame x–y from N, m; the last step's), which saves the exact analysis work and does not change its answer.
 pub fn analytic(
     geometry: &Geometry,
     load: &LoadState,
     mu: f64,
-    near: Option<Vector2<f64>>,
+    near_centre_body: Option<Vector2<f64>>,
 ) -> ModeRos {
     let mut out = ModeRos::default();
     if let Ok(tip) = ros_all(geometry, load) {
@@ -100,14 +100,8 @@ pub fn analytic(
     ) {
         out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    let exact = helistab_analytic::normal_reactions(geometry, load).and_then(|r| {
-        ros_slide_exact_near(
-            geometry,
-            &InPlaneLoad::from_load(geometry, load),
-            &r,
-            mu,
-            near,
-        )
+    let exact = helistab_analytic::sliding_inputs(geometry, load).and_then(|(in_plane, r)| {
+        ros_slide_exact_near(geometry, &in_plane, &r, mu, near_centre_body)
     });
     if let Ok(exact) = exact {
         out.values[Mode::SlideExact.index()] = Some(exact.ros);
@@ -117,7 +111,7 @@ pub fn analytic(
 }
 
 /// Every mode from measured wheel forces: normal forces and in-plane friction (body frame), with the modelled
-/// a_z for the tipping normalisation (as the paper does with load cells); `near` as in [`analytic`].
+/// a_z for the tipping normalisation (as the paper does with load cells); `near_centre_body` as in [`analytic`].
 pub fn measured(
     geometry: &Geometry,
     reactions: &Reactions,
@@ -125,7 +119,7 @@ pub fn measured(
     mass: f64,
     a_z: f64,
     mu: f64,
-    near: Option<Vector2<f64>>,
+    near_centre_body: Option<Vector2<f64>>,
 ) -> ModeRos {
     let mut out = ModeRos::default();
     for axis in TipAxis::ALL {
@@ -148,7 +142,7 @@ pub fn measured(
     ) {
         out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    if let Ok(exact) = ros_slide_exact_near(geometry, &in_plane, reactions, mu, near) {
+    if let Ok(exact) = ros_slide_exact_near(geometry, &in_plane, reactions, mu, near_centre_body) {
         out.values[Mode::SlideExact.index()] = Some(exact.ros);
         out.slide_centre_body = centre_point(geometry, &exact.centre);
     }

@@ -61,7 +61,7 @@ pub use kinematics::{point_acceleration, DeckKinematics, Fidelity};
 pub use loads::{LoadState, PointForce};
 pub use motion_severity::{f_grav, orientation_factor, MotionSeverity};
 pub use reactions::{normal_reactions, normal_reactions_unchecked, Reactions};
-pub use sliding::InPlaneLoad;
+pub use sliding::{sliding_inputs, InPlaneLoad};
 pub use sliding_exact::{
     ros_slide_exact, ros_slide_exact_from, ros_slide_exact_near, Centre, SlideExact,
 };

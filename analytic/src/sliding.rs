@@ -54,7 +54,7 @@ pub(crate) fn capacities(reactions: &Reactions, mu: f64) -> Result<[f64; 3], Sta
 }
 
 /// Statics, then the in-plane loads: the common first step of every sliding evaluation.
-pub(crate) fn sliding_inputs(
+pub fn sliding_inputs(
     geometry: &Geometry,
     load: &LoadState,
 ) -> Result<(InPlaneLoad, Reactions), StateError> {

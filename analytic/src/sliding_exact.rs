@@ -101,7 +101,7 @@ pub fn ros_slide_exact_near(
     in_plane: &InPlaneLoad,
     reactions: &Reactions,
     mu: f64,
-    near_centre: Option<Vector2<f64>>,
+    near_centre_body: Option<Vector2<f64>>,
 ) -> Result<SlideExact, StateError> {
     let c = capacities(reactions, mu)?;
     let p = Wheel::ALL.map(|w| wheel_xy(geometry, w));
@@ -169,7 +169,7 @@ pub fn ros_slide_exact_near(
         .min_by(|a, b| a.1.total_cmp(&b.1));
     if optimal_kink.is_none() {
         // From the guessed centre: the rotation about it, scaled onto the plane P(w) = 1.
-        let guess = near_centre
+        let guess = near_centre_body
             .filter(|c| p.iter().all(|q| (c - q).norm() > 1e-9 * length))
             .and_then(|c| {
                 let w = Vector3::new(c.y, -c.x, length);

@@ -135,15 +135,11 @@ pub fn matrices(
             jm
         };
         let (jp, jc) = (jac(&w.r_contact), jac(&w.r_centre));
-        let kt = DMatrix::from_column_slice(3, 3, w.tyre.stiffness().as_slice());
-        let ct = DMatrix::from_column_slice(3, 3, w.tyre.damping().as_slice());
-        k += jp.transpose() * kt * &jc;
-        c += jp.transpose() * ct * &jc;
+        k += jp.transpose() * w.tyre.stiffness() * &jc;
+        c += jp.transpose() * w.tyre.damping() * &jc;
         let f0 = Vector3::new(0.0, 0.0, w.preload_n);
-        let pendulum = f0.cross_matrix() * w.r_contact.cross_matrix();
-        let mut kr = k.view((3, 3), (3, 3)).into_owned();
-        kr -= DMatrix::from_column_slice(3, 3, pendulum.as_slice());
-        k.view_mut((3, 3), (3, 3)).copy_from(&kr);
+        let mut rotation = k.view_mut((3, 3), (3, 3));
+        rotation -= f0.cross_matrix() * w.r_contact.cross_matrix();
         if let (Some(col), Some(strut)) = (slot, w.strut) {
             k[(col, col)] += strut.stiffness;
             c[(col, col)] += strut.damping;
@@ -208,6 +204,17 @@ mod tests {
         }
     }
 
+    /// A wheel of radius 0 at (x, y) in the CoG's plane, unloaded.
+    fn flat(tyre: Tyre, x: f64, y: f64, strut: Option<Strut>) -> TyreMount {
+        TyreMount {
+            tyre,
+            r_centre: Vector3::new(x, y, 0.0),
+            r_contact: Vector3::new(x, y, 0.0),
+            preload_n: 0.0,
+            strut,
+        }
+    }
+
     /// Four-tyre-like symmetric body with its CoG in the contact plane: heave √(Σk_v/m), sway √(Σk_l/m), roll
     /// √(k_v·Σy²/I_xx), by hand.
     #[test]
@@ -215,13 +222,7 @@ mod tests {
         let (m, kv, kl) = (1000.0, 1.0e5, 4.0e4);
         let inertia = Matrix3::from_diagonal(&Vector3::new(800.0, 1500.0, 2000.0));
         // Contact plane through the CoG (wheel radius 0): no roll–sway coupling, no pendulum term.
-        let at = |x: f64, y: f64| TyreMount {
-            tyre: tyre(kv, kl),
-            r_centre: Vector3::new(x, y, 0.0),
-            r_contact: Vector3::new(x, y, 0.0),
-            preload_n: 0.0,
-            strut: None,
-        };
+        let at = |x: f64, y: f64| flat(tyre(kv, kl), x, y, None);
         let mounts = [at(1.0, 1.0), at(1.0, -1.0), at(-1.0, 1.0), at(-1.0, -1.0)];
         let f: Vec<f64> = rocking_modes(m, &inertia, &mounts)
             .iter()
@@ -271,17 +272,12 @@ mod tests {
     fn struts_give_the_two_mass_heave() {
         let (m, kv, kl, ko, mw) = (1000.0, 4.0e5, 1.0e5, 1.0e5, 10.0);
         let inertia = Matrix3::from_diagonal(&Vector3::new(800.0, 1500.0, 2000.0));
-        let at = |x: f64, y: f64| TyreMount {
-            tyre: tyre(kv, kl),
-            r_centre: Vector3::new(x, y, 0.0),
-            r_contact: Vector3::new(x, y, 0.0),
-            preload_n: 0.0,
-            strut: Some(Strut {
-                stiffness: ko,
-                damping: 0.0,
-                wheel_mass: mw,
-            }),
+        let strut = Strut {
+            stiffness: ko,
+            damping: 0.0,
+            wheel_mass: mw,
         };
+        let at = |x: f64, y: f64| flat(tyre(kv, kl), x, y, Some(strut));
         let mounts = [at(1.0, 1.0), at(1.0, -1.0), at(-1.0, 1.0), at(-1.0, -1.0)];
         let modes = rocking_modes(m, &inertia, &mounts);
         assert_eq!(modes.len(), 10, "six of the body, one per strut: {modes:?}");
@@ -308,13 +304,7 @@ mod tests {
             lateral_stiffness: 1e9,
             lateral_damping: 0.0,
         };
-        let mounts = [(1.0, 1.0), (1.0, -1.0), (-2.0, 0.0)].map(|(x, y)| TyreMount {
-            tyre: t,
-            r_centre: Vector3::new(x, y, 0.0),
-            r_contact: Vector3::new(x, y, 0.0),
-            preload_n: 0.0,
-            strut: None,
-        });
+        let mounts = [(1.0, 1.0), (1.0, -1.0), (-2.0, 0.0)].map(|(x, y)| flat(t, x, y, None));
         let inertia = Matrix3::from_diagonal(&Vector3::new(5000.0, 5000.0, 5000.0));
         let heave = rocking_modes(m, &inertia, &mounts)
             .into_iter()

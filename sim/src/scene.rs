@@ -430,7 +430,7 @@ impl Scene {
             // The riders are the fuselage, then the three wheels.
             let wheel_mass = self.riders[1 + i].mass;
             let deflection =
-                ((normal_n[i] - wheel_mass * a_z) / oleo.stiffness).clamp(0.0, oleo.travel);
+                crate::undercarriage::strut_deflection(oleo, normal_n[i], wheel_mass * a_z);
             let data = match *joint {
                 StrutJoint::Impulse(h) => self.impulse_joints.get_mut(h, true).map(|j| &mut j.data),
                 StrutJoint::Multibody(h) => self

@@ -92,9 +92,14 @@ pub fn tyre_mounts(model: &HelicopterModel, g: f64) -> Option<[TyreMount; 3]> {
 /// Static deflection of each strut, m: the level, still type's wheel loads over the stiffnesses.
 pub fn static_deflections(model: &HelicopterModel, oleos: &[Oleo; 3], g: f64) -> [f64; 3] {
     let r = static_wheel_loads(model, g);
-    // The strut carries the wheel's reaction less the wheel body's own weight.
     let wheel_weight = UNSPRUNG_FRACTION * model.mass * g;
-    [0, 1, 2].map(|i| ((r[i] - wheel_weight) / oleos[i].stiffness).clamp(0.0, oleos[i].travel))
+    [0, 1, 2].map(|i| strut_deflection(&oleos[i], r[i], wheel_weight))
+}
+
+/// A strut's deflection, m, when its wheel carries `wheel_load_n` (N): the strut carries that less the wheel body's
+/// own weight `wheel_weight_n` (N), within its travel.
+pub fn strut_deflection(oleo: &Oleo, wheel_load_n: f64, wheel_weight_n: f64) -> f64 {
+    ((wheel_load_n - wheel_weight_n) / oleo.stiffness).clamp(0.0, oleo.travel)
 }
 
 /// The prismatic joint of wheel `i` (fuselage = body 1, wheel = body 2).

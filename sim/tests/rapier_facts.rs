@@ -409,6 +409,8 @@ fn fact_contact_softness_sets_the_sink_and_the_body_does_not_ring() {
     let stiff = sink(&settled(soft(60.0, 10.0), false));
     let loose = sink(&settled(soft(15.0, 10.0), false));
     assert!(stiff > 0.0, "a loaded wheel sinks: {stiff:e} m");
+    // g_eff/ω² gives exactly 16; measured 16.0. ±1 leaves room for the contacts' share of the body's mass, not for
+    // a setting that is ignored (ratio 1).
     let ratio = loose / stiff;
     assert!(
         (15.0..17.0).contains(&ratio),

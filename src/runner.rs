@@ -151,7 +151,6 @@ pub fn run_with(
         scenario.g_world,
         scenario.duration_s,
     );
-    let mut scratch = Vec::new();
     let mut stop_at = None;
     // The last step's analytic sample and measured sliding centre: they seed this step's exact sliding analysis.
     let mut previous: Option<(QuasiStaticSample, Option<Vector2<f64>>)> = None;
@@ -248,7 +247,7 @@ pub fn run_with(
             air,
             hms: deck_hms.last(),
         };
-        if let Some(reason) = non_finite_output(&sample, &mut scratch) {
+        if let Some(reason) = non_finite_output(&sample) {
             run.failure = Some(HarnessError::RunFailed {
                 t: readout.t,
                 step: readout.step,
@@ -297,30 +296,37 @@ fn non_finite_model_value(a: &QuasiStaticSample, ros_sim: &ModeRos) -> Option<St
 
 /// The first non-finite number of what a sample hands on to the outputs (timeseries.csv, the recording) that
 /// [`health`] and [`non_finite_model_value`] have not already checked, named: no output holds a NaN or an empty cell
-/// for a number.
-///
-/// `numbers` is the run's scratch list of (what, which, value): this runs at every step, and allocates only to
-/// report (and at the first step).
-fn non_finite_output(
-    s: &Sample,
-    numbers: &mut Vec<(&'static str, &'static str, f64)>,
-) -> Option<String> {
+/// for a number. This runs at every step, so the names are put together only when a number is not finite.
+fn non_finite_output(s: &Sample) -> Option<String> {
+    let mut all_finite = true;
+    output_numbers(s, &mut |_, _, v| all_finite &= v.is_finite());
+    if all_finite {
+        return None;
+    }
+    let mut first = None;
+    output_numbers(s, &mut |what, which, v| {
+        if first.is_none() && !v.is_finite() {
+            first = Some(format!("non-finite state: {what} {which} ({v})"));
+        }
+    });
+    first
+}
+
+/// Hands `visit` each number [`non_finite_output`] checks, with what it belongs to and which it is.
+fn output_numbers(s: &Sample, visit: &mut dyn FnMut(&'static str, &'static str, f64)) {
     let a = &s.analytic;
     let att = &a.attitude;
-    numbers.clear();
-    numbers.extend([
-        ("the deck", "roll", att.roll),
-        ("the deck", "pitch", att.pitch),
-        ("the deck", "yaw", att.yaw),
-        ("the deck's", "a_z", a.severity.a_z),
-    ]);
-    numbers.extend(a.p_o_world.iter().map(|&x| ("the deck's", "position", x)));
+    for (which, v) in [("roll", att.roll), ("pitch", att.pitch), ("yaw", att.yaw)] {
+        visit("the deck", which, v);
+    }
+    visit("the deck's", "a_z", a.severity.a_z);
+    a.p_o_world
+        .iter()
+        .for_each(|&x| visit("the deck's", "position", x));
     if let Some(air) = &s.air {
-        numbers.extend([
-            ("the relative wind", "speed", air.speed),
-            ("the relative wind", "direction", air.beta),
-            ("the main rotor's", "lift", air.lift),
-        ]);
+        visit("the relative wind", "speed", air.speed);
+        visit("the relative wind", "direction", air.beta);
+        visit("the main rotor's", "lift", air.lift);
     }
     for (w, name) in s
         .sim
@@ -333,7 +339,7 @@ fn non_finite_output(
             ("contact point", &w.p_contact_deck),
             ("slip", &w.slip_deck),
         ] {
-            numbers.extend(v.iter().map(|&x| (name, what, x)));
+            v.iter().for_each(|&x| visit(name, what, x));
         }
     }
     let forces = [
@@ -343,13 +349,9 @@ fn non_finite_output(
         "the control force",
     ];
     for (f, name) in s.aero_world.iter().zip(forces) {
-        numbers.extend(f.force_world.iter().map(|&x| (name, "vector", x)));
-        numbers.extend(f.p_world.iter().map(|&x| (name, "point", x)));
+        f.force_world.iter().for_each(|&x| visit(name, "vector", x));
+        f.p_world.iter().for_each(|&x| visit(name, "point", x));
     }
-    numbers
-        .iter()
-        .find(|(_, _, v)| !v.is_finite())
-        .map(|(what, which, v)| format!("non-finite state: {what} {which} ({v})"))
 }
 
 /// Why the step cannot be trusted, if it cannot. A wheel through the deck is one reason only `before_onset`: after an

@@ -141,6 +141,33 @@ pub fn ros_slide_exact_near(
     let d_of =
         |z: &Vector2<f64>| -> f64 { (0..3).map(|i| c[i] * (b_i[i] + c_i[i] * z).norm()).sum() };
 
+    // 0. From a guessed centre, the rotation about it scaled onto the plane P(w) = 1. D is convex (a sum of norms
+    //    of affine maps of z), so a point where the friction it implies balances the loads is D's global minimum and
+    //    no kink lies lower: the kinks need not be computed. A centre within 1e-6·L of a wheel may be a kink's,
+    //    reached only to round-off: the cold start decides that one.
+    let guess = near_centre_body
+        .filter(|c| p.iter().all(|q| (c - q).norm() > 1e-9 * length))
+        .and_then(|c| {
+            let w = Vector3::new(c.y, -c.x, length);
+            let power = a.dot(&w);
+            (power.abs() > 1e-12 * a_norm * w.norm()).then(|| basis.transpose() * (w / power - w0))
+        })
+        .filter(|z| z.iter().all(|v| v.is_finite()));
+    if let Some(z0) = guess {
+        let z = newton_from(&d_of, &b_i, &c_i, &c, z0, d_of(&z0));
+        let answer = finish(
+            z, None, &d_of, &b_i, &c_i, &c, &p, &w0, &basis, length, in_plane,
+        );
+        let certified = answer.equilibrium_residual <= WARM_RESIDUAL * c_total;
+        let off_the_wheels = match answer.centre {
+            Centre::Interior(centre) => p.iter().all(|q| (centre - q).norm() > 1e-6 * length),
+            _ => true,
+        };
+        if certified && off_the_wheels {
+            return Ok(answer);
+        }
+    }
+
     // 1. The kinks (rotation about wheel k): where v_k = 0, with the subgradient multiplier q_k that would balance
     //    the other two wheels' terms there. A kink with |q_k| ≤ 1 is the minimum.
     let mut kinks: [Option<Kink>; 3] = [None; 3];
@@ -167,29 +194,6 @@ pub fn ros_slide_exact_near(
     let best_kink = (0..3)
         .filter_map(|k| kinks[k].map(|(_, d, _)| (k, d)))
         .min_by(|a, b| a.1.total_cmp(&b.1));
-    if optimal_kink.is_none() {
-        // From the guessed centre: the rotation about it, scaled onto the plane P(w) = 1.
-        let guess = near_centre_body
-            .filter(|c| p.iter().all(|q| (c - q).norm() > 1e-9 * length))
-            .and_then(|c| {
-                let w = Vector3::new(c.y, -c.x, length);
-                let power = a.dot(&w);
-                (power.abs() > 1e-12 * a_norm * w.norm())
-                    .then(|| basis.transpose() * (w / power - w0))
-            })
-            .filter(|z| z.iter().all(|v| v.is_finite()));
-        if let Some(z0) = guess {
-            let z = newton_from(&d_of, &b_i, &c_i, &c, z0, d_of(&z0));
-            let d = d_of(&z);
-            let answer = finish(
-                z, None, &d_of, &b_i, &c_i, &c, &p, &w0, &basis, length, in_plane,
-            );
-            let certified = answer.equilibrium_residual <= WARM_RESIDUAL * c_total;
-            if certified && best_kink.is_none_or(|(_, dk)| dk > d) {
-                return Ok(answer);
-            }
-        }
-    }
     let kink = match optimal_kink {
         Some(k) => Some(k),
         None => {

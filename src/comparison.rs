@@ -178,7 +178,7 @@ pub struct Comparator<'a> {
     /// Per fidelity and mode: the last positive sample's midpoint, then the refined first crossing.
     analytic_brackets: [[Bracket<f64>; 5]; 2],
     /// Per mode: the last two positive (t_mid, ROS_sim), then the first crossing.
-    sim_brackets: [Bracket<[Option<(f64, f64)>; 2]>; 5],
+    sim_brackets: [Bracket<LastTwo>; 5],
     /// Onsets seen so far (a prefix of the run's list).
     onsets_seen: usize,
     /// The earliest settled onset so far, or capsize (settled or not: nothing quasi-static is left after it), s.
@@ -227,13 +227,10 @@ struct Chatter {
 impl Chatter {
     /// The next compared e (`None`: undefined, or the mode's ROS_sim at 0, which breaks the run of samples).
     fn push(&mut self, e: Option<f64>) {
-        match (self.last, e) {
-            ([Some(a), Some(b)], Some(c)) => {
-                let d2 = 0.25 * (c - 2.0 * b + a);
-                self.sum_sq += d2 * d2;
-                self.n += 1;
-            }
-            _ => {}
+        if let ([Some(a), Some(b)], Some(c)) = (self.last, e) {
+            let d2 = 0.25 * (c - 2.0 * b + a);
+            self.sum_sq += d2 * d2;
+            self.n += 1;
         }
         self.last = [self.last[1], e];
     }
@@ -242,6 +239,9 @@ impl Chatter {
         (self.n > 0).then(|| (self.sum_sq / self.n as f64).sqrt())
     }
 }
+
+/// The last two positive samples of a mode's ROS_sim, (t_mid, ROS).
+type LastTwo = [Option<(f64, f64)>; 2];
 
 /// A first crossing being looked for: what it needs of the samples so far, until it is found.
 #[derive(Debug, Clone, Copy)]

@@ -167,7 +167,7 @@ pub fn evaluate_case(index: usize, case: &str) -> CaseResult {
 
 /// serde_json's message without its position, which is in the case's own text (the caller knows where the case
 /// is in its file).
-fn without_position(e: serde_json::Error) -> String {
+pub(crate) fn without_position(e: serde_json::Error) -> String {
     let text = e.to_string();
     let suffix = format!(" at line {} column {}", e.line(), e.column());
     text.strip_suffix(&suffix).unwrap_or(&text).to_string()

@@ -42,7 +42,7 @@ impl RosTrace {
 
     pub fn push(&mut self, s: &Sample) {
         // Steps count from 1: the first, then every n-th.
-        if (s.sim.step - 1) % self.every == 0 {
+        if (s.sim.step - 1).is_multiple_of(self.every) {
             let ros = &s.analytic.ros;
             let sides = [
                 s.ros_sim,

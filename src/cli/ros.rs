@@ -7,9 +7,8 @@
 //! the line and column, and the array written so far is left unclosed so that no reader takes it for whole.
 
 use crate::error::HarnessError;
-use crate::ros_case::evaluate_case;
-use serde::de::{DeserializeSeed, Deserializer, SeqAccess, Visitor};
-use serde_json::value::RawValue;
+use crate::io::{split_array, SplitError};
+use crate::ros_case::{evaluate_case, without_position};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -51,9 +50,11 @@ pub fn evaluate_stream(
 ) -> Result<(), HarnessError> {
     let separator = if jsonl { "" } else { ",\n" };
     let mut written = Written {
+        path,
         out: &mut out,
         count: 0,
         failed: None,
+        broken: None,
     };
     if !jsonl {
         written.write(b"[\n");
@@ -80,7 +81,7 @@ pub fn evaluate_stream(
         });
         for batch in batches {
             written.evaluate(&batch, separator);
-            if written.failed.is_some() {
+            if written.failed.is_some() || written.broken.is_some() {
                 // Dropping the receiver stops the reader at its next batch.
                 break;
             }
@@ -91,6 +92,9 @@ pub fn evaluate_stream(
         return Err(write_error(e));
     }
     // Cases read before a syntax error are evaluated and written; the array is then left unclosed.
+    if let Some(e) = written.broken.take() {
+        return Err(e);
+    }
     parsed?;
     if !jsonl {
         written.write(b"\n]\n");
@@ -101,8 +105,17 @@ pub fn evaluate_stream(
     out.flush().map_err(write_error)
 }
 
-/// Cases read and not yet evaluated: their JSON text, and their line in a JSON Lines file.
-type Batch = Vec<(String, Option<usize>)>;
+/// Cases read and not yet evaluated: their JSON text, and where it is in its file.
+type Batch = Vec<(String, Origin)>;
+
+/// Where a case's text is in its file.
+#[derive(Clone, Copy)]
+enum Origin {
+    /// A line of a JSON Lines file.
+    Line(usize),
+    /// An element of an array, starting at this line and column.
+    Element(usize, usize),
+}
 
 /// Cases per batch: enough to keep every core busy, few enough that memory stays small (≈ 2 kB a case).
 const BATCH: usize = 4096;
@@ -111,15 +124,15 @@ const BATCH: usize = 4096;
 struct Cases {
     batch: Batch,
     send: std::sync::mpsc::SyncSender<Batch>,
-    /// The writing side has stopped (its output failed).
+    /// The writing side has stopped (its output failed, or the array broke).
     closed: bool,
 }
 
 impl Cases {
-    /// Takes the next case, given as its JSON text (from line `line` of a JSON Lines file); false once the
+    /// Takes the next case, given as its JSON text and where it is in its file; false once the
     /// results can no longer be written (nothing more need be read).
-    fn case(&mut self, text: String, line: Option<usize>) -> bool {
-        self.batch.push((text, line));
+    fn case(&mut self, text: String, origin: Origin) -> bool {
+        self.batch.push((text, origin));
         self.batch.len() < BATCH || self.send_batch()
     }
 
@@ -128,19 +141,18 @@ impl Cases {
         self.closed = self.closed || (!batch.is_empty() && self.send.send(batch).is_err());
         !self.closed
     }
-
-    fn send_failed(&self) -> bool {
-        self.closed
-    }
 }
 
 /// The writing side: results written in order.
 struct Written<'w> {
+    path: &'w Path,
     out: &'w mut dyn Write,
     /// Cases evaluated so far.
     count: usize,
     /// The first write error: nothing is written after it.
     failed: Option<std::io::Error>,
+    /// An array element that is not JSON: the array is broken there, and nothing is written after it.
+    broken: Option<HarnessError>,
 }
 
 impl Written<'_> {
@@ -150,22 +162,40 @@ impl Written<'_> {
         }
     }
 
-    /// Evaluates `batch` in parallel and writes its results, each after `separator` but the first of all.
+    /// Evaluates `batch` in parallel and writes its results, each after `separator` but the first of all, up to
+    /// the first array element that is not JSON.
     fn evaluate(&mut self, batch: &Batch, separator: &str) {
         use rayon::prelude::*;
         let first = self.count;
-        let texts: Vec<Vec<u8>> = batch
+        let texts: Vec<Result<Vec<u8>, String>> = batch
             .par_iter()
             .enumerate()
-            .map(|(k, (case, line))| {
+            .map(|(k, (case, origin))| {
                 let index = first + k;
                 let mut result = evaluate_case(index, case);
-                // A JSON Lines case is a line: where it failed is that line, and the column in it.
-                if let (Some(line), Some(e)) = (line, result.error.as_mut()) {
-                    *e = match result.position {
-                        Some((1, column)) => format!("line {line}, column {column}: {e}"),
-                        _ => format!("line {line}: {e}"),
-                    };
+                match (origin, result.error.as_mut()) {
+                    // A JSON Lines case is a line: where it failed is that line, and the column in it.
+                    (Origin::Line(line), Some(e)) => {
+                        *e = match result.position {
+                            Some((1, column)) => format!("line {line}, column {column}: {e}"),
+                            _ => format!("line {line}: {e}"),
+                        };
+                    }
+                    // An array element that is not JSON breaks the array (the case may have failed on its
+                    // contents before its parser reached the fault, so its syntax is read on its own).
+                    (Origin::Element(line, column), Some(_)) => {
+                        if let Err(e) = serde_json::from_str::<serde::de::IgnoredAny>(case) {
+                            let (l, c) = match e.line() {
+                                1 => (*line, column + e.column() - 1),
+                                l => (line + l - 1, e.column()),
+                            };
+                            return Err(format!(
+                                "line {l}, column {c}: not a JSON array of cases: {}",
+                                without_position(e)
+                            ));
+                        }
+                    }
+                    _ => {}
                 }
                 let mut text = Vec::with_capacity(1280);
                 if index > 0 {
@@ -175,61 +205,43 @@ impl Written<'_> {
                 if separator.is_empty() {
                     text.push(b'\n');
                 }
-                text
+                Ok(text)
             })
             .collect();
-        self.count += batch.len();
         for text in texts {
-            self.write(&text);
-        }
-    }
-}
-
-/// A JSON array of cases, read element by element.
-fn array(path: &Path, input: &mut impl BufRead, cases: &mut Cases) -> Result<(), HarnessError> {
-    let not_an_array = |e: serde_json::Error| HarnessError::Scenario {
-        file: path.to_path_buf(),
-        message: format!(
-            "line {}, column {}: not a JSON array of cases: {e}",
-            e.line(),
-            e.column()
-        ),
-    };
-    let mut de = serde_json::Deserializer::from_reader(input);
-    match (&mut de).deserialize_seq(CaseSeq(cases)) {
-        Err(_) if cases.send_failed() => return Ok(()),
-        parsed => parsed.map_err(not_an_array)?,
-    }
-    de.end().map_err(not_an_array)
-}
-
-/// Visits the array's elements, each handed on before the next is read.
-struct CaseSeq<'c>(&'c mut Cases);
-
-impl<'de> Visitor<'de> for CaseSeq<'_> {
-    type Value = ();
-
-    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str("a JSON array of cases")
-    }
-
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
-        while let Some(case) = seq.next_element::<Box<RawValue>>()? {
-            if !self.0.case(String::from(Box::<str>::from(case)), None) {
-                // The output is gone (a closed pipe): nothing more is read.
-                return Err(serde::de::Error::custom("the results could not be written"));
+            match text {
+                Ok(text) => {
+                    self.write(&text);
+                    self.count += 1;
+                }
+                Err(message) => {
+                    self.broken = Some(HarnessError::Scenario {
+                        file: self.path.to_path_buf(),
+                        message,
+                    });
+                    return;
+                }
             }
         }
-        Ok(())
     }
 }
 
-impl<'de> DeserializeSeed<'de> for CaseSeq<'_> {
-    type Value = ();
-
-    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
-        d.deserialize_seq(self)
-    }
+/// A JSON array of cases, element by element, each handed on before the next is read.
+fn array(path: &Path, input: &mut impl BufRead, cases: &mut Cases) -> Result<(), HarnessError> {
+    split_array(input, &mut |e| {
+        cases.case(e.text, Origin::Element(e.line, e.column))
+    })
+    .map_err(|e| match e {
+        SplitError::Syntax {
+            line,
+            column,
+            message,
+        } => HarnessError::Scenario {
+            file: path.to_path_buf(),
+            message: format!("line {line}, column {column}: not a JSON array of cases: {message}"),
+        },
+        SplitError::Io(e) => read_error(path, e),
+    })
 }
 
 /// JSON Lines: a case a line (blank lines skipped). A line that is not JSON is that case's error.
@@ -250,7 +262,7 @@ fn lines(path: &Path, input: &mut impl BufRead, cases: &mut Cases) -> Result<(),
         // A line that is not JSON is that case's error (evaluate_case says where in the line).
         let end = line.trim_end_matches(['\n', '\r']).len();
         line.truncate(end);
-        if !line.trim().is_empty() && !cases.case(std::mem::take(&mut line), Some(number)) {
+        if !line.trim().is_empty() && !cases.case(std::mem::take(&mut line), Origin::Line(number)) {
             break;
         }
     }

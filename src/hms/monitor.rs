@@ -383,9 +383,9 @@ mod tests {
             });
             m.push_wind(t, 0.6 * 43.0, None);
             let r = m.update(t);
-            if r.msi.is_some() && r.wsi_pct.is_some() {
+            if let (Some(_), Some(wsi_pct)) = (r.msi, r.wsi_pct) {
                 assert_eq!(r.msi, Some(50.0));
-                assert!((r.wsi_pct.unwrap() - 60.0).abs() < 1e-9);
+                assert!((wsi_pct - 60.0).abs() < 1e-9);
                 assert!((r.gust_10min_kt.unwrap() - 25.8).abs() < 1e-9);
             }
             if r.landing_status == Light::Amber && amber_at.is_none() {

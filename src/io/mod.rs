@@ -3,10 +3,12 @@
 
 mod check;
 mod exact;
+mod json_array;
 mod read;
 mod write;
 
 pub(crate) use check::Check;
 pub(crate) use exact::{exact, exact_option};
+pub(crate) use json_array::{split_array, SplitError};
 pub(crate) use read::{read_text, read_toml};
 pub(crate) use write::{create_folder, write_atomic, write_atomic_with, write_error, AtomicFile};

@@ -12,11 +12,11 @@
 //! normal forces enter the sim-derived sliding ROS. A mode whose ROS is undefined (sliding once a wheel has
 //! unloaded; anything when a_z ≤ 0) is `None`, never NaN.
 
+use helistab_analytic::ros_slide_pivot_from;
+use helistab_analytic::ros_slide_translation_from;
 use helistab_analytic::InPlaneLoad;
 use helistab_analytic::{ros_all, ros_from_reactions};
 use helistab_analytic::{ros_slide_exact_near, Centre};
-use helistab_analytic::{ros_slide_pivot, ros_slide_pivot_from};
-use helistab_analytic::{ros_slide_translation, ros_slide_translation_from};
 use helistab_analytic::{Geometry, LoadState, Reactions, TipAxis, Wheel};
 use nalgebra::Vector2;
 
@@ -94,16 +94,17 @@ pub fn analytic(
             out.values[axis.index()] = Some(tip.get(axis));
         }
     }
+    // Statics and the in-plane loads once, for the three sliding analyses.
+    let Ok((in_plane, r)) = helistab_analytic::sliding_inputs(geometry, load) else {
+        return out;
+    };
     if let (Ok(p), Ok(t)) = (
-        ros_slide_pivot(geometry, load, mu),
-        ros_slide_translation(geometry, load, mu),
+        ros_slide_pivot_from(geometry, &in_plane, &r, mu),
+        ros_slide_translation_from(&in_plane, &r, mu),
     ) {
         out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    let exact = helistab_analytic::sliding_inputs(geometry, load).and_then(|(in_plane, r)| {
-        ros_slide_exact_near(geometry, &in_plane, &r, mu, near_centre_body)
-    });
-    if let Ok(exact) = exact {
+    if let Ok(exact) = ros_slide_exact_near(geometry, &in_plane, &r, mu, near_centre_body) {
         out.values[Mode::SlideExact.index()] = Some(exact.ros);
         out.slide_centre_body = centre_point(geometry, &exact.centre);
     }

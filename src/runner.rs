@@ -299,12 +299,12 @@ fn non_finite_model_value(a: &QuasiStaticSample, ros_sim: &ModeRos) -> Option<St
 /// for a number. This runs at every step, so the names are put together only when a number is not finite.
 fn non_finite_output(s: &Sample) -> Option<String> {
     let mut all_finite = true;
-    output_numbers(s, &mut |_, _, v| all_finite &= v.is_finite());
+    output_numbers(s, |_, _, v| all_finite &= v.is_finite());
     if all_finite {
         return None;
     }
     let mut first = None;
-    output_numbers(s, &mut |what, which, v| {
+    output_numbers(s, |what, which, v| {
         if first.is_none() && !v.is_finite() {
             first = Some(format!("non-finite state: {what} {which} ({v})"));
         }
@@ -313,7 +313,7 @@ fn non_finite_output(s: &Sample) -> Option<String> {
 }
 
 /// Hands `visit` each number [`non_finite_output`] checks, with what it belongs to and which it is.
-fn output_numbers(s: &Sample, visit: &mut dyn FnMut(&'static str, &'static str, f64)) {
+fn output_numbers(s: &Sample, mut visit: impl FnMut(&'static str, &'static str, f64)) {
     let a = &s.analytic;
     let att = &a.attitude;
     for (which, v) in [("roll", att.roll), ("pitch", att.pitch), ("yaw", att.yaw)] {

@@ -365,15 +365,14 @@ impl Scene {
             step: 0,
             t: 0.0,
         };
-        for i in 0..3 {
-            scene.p_contact0_deck[i] = scene.contact_point_deck(i);
+        let centres = scene.wheel_centres_deck();
+        for (i, centre) in centres.iter().enumerate() {
+            scene.p_contact0_deck[i] = scene.contact_point_deck(i, centre);
         }
         if let Some(tyres) = model.tyres {
             let loads = crate::undercarriage::static_wheel_loads(model, g_world.norm());
-            scene.tyres = Some(
-                [0, 1, 2]
-                    .map(|i| TyreContact::new(tyres[i], loads[i], &scene.wheel_centre_deck(i))),
-            );
+            scene.tyres =
+                Some([0, 1, 2].map(|i| TyreContact::new(tyres[i], loads[i], &centres[i])));
         }
         scene
     }
@@ -411,11 +410,12 @@ impl Scene {
             .unwrap_or_default();
         let iso_frame_body = iso_from_rapier(self.bodies[self.heli].position());
         let q_deck_body = (self.iso_frame_deck().inverse() * iso_frame_body).rotation;
+        let centres = self.wheel_centres_deck();
         for (i, t) in tyres.iter_mut().enumerate() {
             let r = self.wheel_contacts_body[i];
             let d_body = Vector3::new(q.x - q.z * r.y, q.y + q.z * r.x, 0.0);
             let d_deck = q_deck_body * d_body;
-            t.preload(normal_n[i], d_deck.xy(), &self.wheel_centre_deck(i));
+            t.preload(normal_n[i], d_deck.xy(), &centres[i]);
         }
         self.tyres = Some(tyres);
     }
@@ -502,8 +502,9 @@ impl Scene {
             self.set_friction(0.0);
         } else if self.step == self.settle_steps as u64 && self.settle_steps > 0 {
             self.set_friction(self.mu);
-            for i in 0..3 {
-                self.p_contact0_deck[i] = self.contact_point_deck(i);
+            let centres = self.wheel_centres_deck();
+            for (i, centre) in centres.iter().enumerate() {
+                self.p_contact0_deck[i] = self.contact_point_deck(i, centre);
             }
         }
         // The external loads, from the world into rapier's frame.
@@ -593,18 +594,18 @@ impl Scene {
         self.iso_world_frame() * self.iso_frame_deck()
     }
 
-    /// Centre of wheel `i`'s sphere, deck frame.
-    fn wheel_centre_deck(&self, i: usize) -> Vector3<f64> {
-        let iso_frame_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
-        (self.iso_frame_deck().inverse()
-            * iso_frame_wheel
-            * Point3::from(self.wheel_centres_local[i]))
-        .coords
+    /// Centres of the wheels' spheres, deck frame.
+    fn wheel_centres_deck(&self) -> [Vector3<f64>; 3] {
+        let iso_deck_frame = self.iso_frame_deck().inverse();
+        std::array::from_fn(|i| {
+            let iso_frame_wheel = iso_from_rapier(self.bodies[self.wheel_bodies[i]].position());
+            (iso_deck_frame * iso_frame_wheel * Point3::from(self.wheel_centres_local[i])).coords
+        })
     }
 
-    /// Lowest point of wheel `i`'s sphere towards the deck, deck frame.
-    fn contact_point_deck(&self, i: usize) -> Vector3<f64> {
-        self.wheel_centre_deck(i) - Vector3::new(0.0, 0.0, self.wheel_radii[i])
+    /// Lowest point of wheel `i`'s sphere towards the deck, deck frame, from its centre.
+    fn contact_point_deck(&self, i: usize, centre_deck: &Vector3<f64>) -> Vector3<f64> {
+        centre_deck - Vector3::new(0.0, 0.0, self.wheel_radii[i])
     }
 
     /// The tyres' forces over the coming step, from the state at its start, on the wheels' bodies.
@@ -613,8 +614,8 @@ impl Scene {
             return;
         };
         let iso_frame_deck = self.iso_frame_deck();
-        for (i, tyre) in tyres.iter_mut().enumerate() {
-            let centre_deck = self.wheel_centre_deck(i);
+        let centres = self.wheel_centres_deck();
+        for (i, (tyre, &centre_deck)) in tyres.iter_mut().zip(&centres).enumerate() {
             let handle = self.wheel_bodies[i];
             let com_local = self.com_local_of(handle);
             let body = &self.bodies[handle];
@@ -702,19 +703,19 @@ impl Scene {
         let iso_world_deck = self.iso_world_deck();
         let iso_frame_deck = self.iso_frame_deck();
         let mut wheels = [WheelReading::default(); 3];
-        for (i, w) in wheels.iter_mut().enumerate() {
+        let centres = self.wheel_centres_deck();
+        for (i, (w, centre)) in wheels.iter_mut().zip(&centres).enumerate() {
             // With a tyre: its force, and the net lip's contact if any.
             let f_deck = iso_frame_deck
                 .rotation
                 .inverse_transform_vector(&self.wheel_contact_force_frame(i))
                 + self.tyre_forces[i].friction_deck
                 + Vector3::new(0.0, 0.0, self.tyre_forces[i].normal);
-            let p_contact_deck = self.contact_point_deck(i);
+            let p_contact_deck = self.contact_point_deck(i, centre);
             let (gap, tyre_deflection, slip) = match &self.tyres {
                 Some(t) => {
-                    let centre = self.wheel_centre_deck(i);
-                    let gap = t[i].gap(&centre, self.wheel_radii[i]);
-                    (gap, (-gap).max(0.0), t[i].slip_deck(&centre))
+                    let gap = t[i].gap(centre, self.wheel_radii[i]);
+                    (gap, (-gap).max(0.0), t[i].slip_deck(centre))
                 }
                 None => {
                     let mut slip = p_contact_deck - self.p_contact0_deck[i];

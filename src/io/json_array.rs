@@ -112,7 +112,10 @@ pub(crate) fn split_array(
                 inside = None;
                 i += 1;
                 let mut bytes = std::mem::take(&mut text);
-                bytes.truncate(bytes.trim_ascii_end().len());
+                // JSON's whitespace only (not `trim_ascii_end`'s, which takes a form feed too).
+                while let Some(b' ' | b'\t' | b'\r' | b'\n') = bytes.last() {
+                    bytes.pop();
+                }
                 let Ok(text) = String::from_utf8(bytes) else {
                     let (line, column) = started;
                     return Err(SplitError::Syntax {
@@ -295,6 +298,8 @@ mod tests {
         );
         assert_eq!(split(""), Err((1, 0, "EOF while parsing a list")));
         // Broken elements are the element parser's to name: the scan hands them on whole.
+        // A form feed is not JSON's whitespace: it stays in the element, whose parser refuses it.
+        assert_eq!(split("[1\u{c}]").unwrap()[0].0, "1\u{c}");
         let broken = split("[1 2, {]}]").unwrap();
         assert_eq!((broken[0].0.as_str(), broken[1].0.as_str()), ("1 2", "{]}"));
     }

@@ -98,16 +98,7 @@ pub fn analytic(
     let Ok((in_plane, r)) = helistab_analytic::sliding_inputs(geometry, load) else {
         return out;
     };
-    if let (Ok(p), Ok(t)) = (
-        ros_slide_pivot_from(geometry, &in_plane, &r, mu),
-        ros_slide_translation_from(&in_plane, &r, mu),
-    ) {
-        out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
-    }
-    if let Ok(exact) = ros_slide_exact_near(geometry, &in_plane, &r, mu, near_centre_body) {
-        out.values[Mode::SlideExact.index()] = Some(exact.ros);
-        out.slide_centre_body = centre_point(geometry, &exact.centre);
-    }
+    sliding(geometry, &in_plane, &r, mu, near_centre_body, &mut out);
     out
 }
 
@@ -137,15 +128,35 @@ pub fn measured(
         in_plane.f_h_body -= f;
         in_plane.m_z_n -= p.x * f.y - p.y * f.x;
     }
+    sliding(
+        geometry,
+        &in_plane,
+        reactions,
+        mu,
+        near_centre_body,
+        &mut out,
+    );
+    out
+}
+
+/// The sliding modes (the paper's pivots and translation, and the exact analysis) into `out`, from the in-plane
+/// loads friction must balance and the normal reactions, analytic or measured alike.
+fn sliding(
+    geometry: &Geometry,
+    in_plane: &InPlaneLoad,
+    reactions: &Reactions,
+    mu: f64,
+    near_centre_body: Option<Vector2<f64>>,
+    out: &mut ModeRos,
+) {
     if let (Ok(p), Ok(t)) = (
-        ros_slide_pivot_from(geometry, &in_plane, reactions, mu),
-        ros_slide_translation_from(&in_plane, reactions, mu),
+        ros_slide_pivot_from(geometry, in_plane, reactions, mu),
+        ros_slide_translation_from(in_plane, reactions, mu),
     ) {
         out.values[Mode::SlidePivot.index()] = Some(p.min().min(t));
     }
-    if let Ok(exact) = ros_slide_exact_near(geometry, &in_plane, reactions, mu, near_centre_body) {
+    if let Ok(exact) = ros_slide_exact_near(geometry, in_plane, reactions, mu, near_centre_body) {
         out.values[Mode::SlideExact.index()] = Some(exact.ros);
         out.slide_centre_body = centre_point(geometry, &exact.centre);
     }
-    out
 }

@@ -7,7 +7,7 @@
 //! the line and column, and the array written so far is left unclosed so that no reader takes it for whole.
 
 use crate::error::HarnessError;
-use crate::io::{split_array, SplitError};
+use crate::io::{position_in_file, split_array, SplitError};
 use crate::ros_case::{evaluate_case, without_position};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
@@ -185,10 +185,7 @@ impl Written<'_> {
                     // contents before its parser reached the fault, so its syntax is read on its own).
                     (Origin::Element(line, column), Some(_)) => {
                         if let Err(e) = serde_json::from_str::<serde::de::IgnoredAny>(case) {
-                            let (l, c) = match e.line() {
-                                1 => (*line, column + e.column() - 1),
-                                l => (line + l - 1, e.column()),
-                            };
+                            let (l, c) = position_in_file((*line, *column), (e.line(), e.column()));
                             return Err(format!(
                                 "line {l}, column {c}: not a JSON array of cases: {}",
                                 without_position(e)

@@ -60,6 +60,17 @@ struct Inside {
     escaped: bool,
 }
 
+/// Where a position given within an element's text (line and column from 1, as serde_json gives them) is in the
+/// file, for an element starting at `start` (its line and column there).
+pub(crate) fn position_in_file(start: (usize, usize), within: (usize, usize)) -> (usize, usize) {
+    let ((line, column), (l, c)) = (start, within);
+    // Only the element's first line is shifted: its later lines start at the file's lines' starts.
+    match l {
+        1 => (line, column + c - 1),
+        l => (line + l - 1, c),
+    }
+}
+
 /// Lines so far and where the current one starts (byte offsets from the input's start).
 struct Position {
     line: usize,
@@ -283,6 +294,20 @@ mod tests {
         }
         assert_eq!(split("[]").unwrap().len(), 0);
         assert_eq!(split(" [ \n ] \n").unwrap().len(), 0);
+    }
+
+    #[test]
+    fn a_position_in_an_element_is_found_in_the_file() {
+        // An element starting at line 3, column 5; a fault in it, found by serde_json in the element's own text.
+        let input = "[\n1,\n    {\"a\": 1,\n \"b\": oops}]";
+        let element = &split(input).unwrap()[1];
+        assert_eq!((element.1, element.2), (3, 5));
+        let e = serde_json::from_str::<serde::de::IgnoredAny>(&element.0).unwrap_err();
+        let (line, column) = position_in_file((element.1, element.2), (e.line(), e.column()));
+        // serde_json on the whole array puts the fault at the same place.
+        let whole = serde_json::from_str::<serde::de::IgnoredAny>(input).unwrap_err();
+        assert_eq!((line, column), (whole.line(), whole.column()));
+        assert_eq!(position_in_file((3, 5), (1, 2)), (3, 6));
     }
 
     #[test]

@@ -9,6 +9,6 @@ mod write;
 
 pub(crate) use check::Check;
 pub(crate) use exact::{exact, exact_option};
-pub(crate) use json_array::{split_array, SplitError};
+pub(crate) use json_array::{position_in_file, split_array, SplitError};
 pub(crate) use read::{read_text, read_toml};
 pub(crate) use write::{create_folder, write_atomic, write_atomic_with, write_error, AtomicFile};
